@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.22)
+project(floodline VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Exact hydrostatics and SOLAS II-1 B-1 probabilistic damage stability")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FLOODLINE_WERROR "Treat warnings as errors (on in CI)" OFF)
+option(FLOODLINE_BUILD_TESTS "Build the tests" ON)
+option(FLOODLINE_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+# Warnings for our own targets only (never for CGAL/Eigen headers, which are system includes).
+add_library(floodline_warnings INTERFACE)
+target_compile_options(floodline_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion $<$<BOOL:${FLOODLINE_WERROR}>:-Werror>)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+
+include(GNUInstallDirs)
+
+add_subdirectory(hull)
+add_subdirectory(compartments)
+add_subdirectory(regulations)
+add_subdirectory(src)
+
+if(FLOODLINE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# find_package(floodline) for library users: exported targets floodline::hull, ... floodline::engine.
+include(CMakePackageConfigHelpers)
+install(EXPORT floodlineTargets NAMESPACE floodline:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/floodline)
+configure_package_config_file(cmake/floodlineConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/floodlineConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/floodline)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/floodlineConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/floodlineConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/floodlineConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/floodline)

@@ -1,0 +1,84 @@
+#pragma once
+// Floating position for a given displacement and centre of gravity, and the free-trim GZ curve.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "floodline/hull/hydrostatics.hpp"
+
+namespace floodline::hull {
+
+// What floats: the ship's mass and centre of gravity (LCG, TCG, VCG in ship axes).
+struct MassProperties {
+  double displacement_t = 0.0;
+  Eigen::Vector3d centre_of_gravity_m = Eigen::Vector3d::Zero();
+};
+
+struct EquilibriumOptions {
+  int max_iterations = 60;
+  double volume_tolerance = 1e-12;   // |V - ∇| / ∇
+  double lever_tolerance_m = 1e-10;  // |B - G| across the vertical, per metre of Lpp
+  void validate() const;             // throws InputError on non-positive values
+};
+
+enum class EquilibriumStatus {
+  converged,
+  no_equilibrium,  // the iteration did not find a floating position (reported, never NaN)
+  sinks,           // the displacement exceeds what the whole closed hull can give
+};
+const char* to_string(EquilibriumStatus s);
+
+struct Equilibrium {
+  EquilibriumStatus status = EquilibriumStatus::no_equilibrium;
+  std::string message;
+  Attitude attitude;            // the plane itself, valid at any heel
+  Waterplane waterplane;        // draft amidships, heel, trim (draft/trim 0 where heel is ±90°)
+  double draft_aft_m = 0.0, draft_fwd_m = 0.0;
+  double gm_m = 0.0;            // transverse GM: slope of the free-trim GZ curve at the equilibrium heel
+  double gml_m = 0.0;           // longitudinal GM: KB + BMl - KG at the equilibrium
+  Eigen::Vector3d centre_of_buoyancy_m = Eigen::Vector3d::Zero();
+  int iterations = 0;
+};
+
+// Free floating: draft, heel and trim such that the volume is Δ/ρ and B lies on the vertical through G.
+// Newton with the analytic Jacobian (waterplane area, moments and inertia); a safeguarded fallback
+// (bracketed sinkage plus damped angle steps) when Newton stalls.
+Equilibrium solve_equilibrium(const Hull& hull, const MassProperties& mass, const Environment& env,
+                              const EquilibriumOptions& options = {});
+
+// One point of a GZ curve: the ship held at `heel_rad`, free to sink and trim at constant displacement.
+struct GzPoint {
+  EquilibriumStatus status = EquilibriumStatus::no_equilibrium;
+  double heel_rad = 0.0;
+  double gz_m = 0.0;  // positive = righting (moment back towards upright for a positive heel)
+  Attitude attitude;
+  Waterplane waterplane;
+  bool waterplane_defined = false;  // false at heel ±90° (no draft or trim there)
+};
+
+// GZ at one heel. `guess` (e.g. the previous point) speeds the solve; pass nullptr to start from level.
+GzPoint gz_at_heel(const Hull& hull, const MassProperties& mass, double heel_rad, const Environment& env,
+                   const EquilibriumOptions& options = {}, const Attitude* guess = nullptr);
+
+struct GzCurve {
+  EquilibriumStatus status = EquilibriumStatus::no_equilibrium;  // worst status over the points
+  std::string message;
+  std::vector<GzPoint> points;     // in the order of the requested heels
+  double gz_max_m = 0.0;           // largest GZ on the requested heels (interpolated maximum not assumed)
+  double heel_at_gz_max_rad = 0.0;
+  double vanishing_angle_rad = 0.0;  // first heel past `from_heel_rad` where GZ turns negative
+  bool vanishing_found = false;      // false: GZ stays positive to the last computed heel
+  double range_rad = 0.0;            // positive range from `from_heel_rad` (to the last heel if no vanishing)
+};
+
+// GZ at each heel (any order, both sides), warm-started from point to point. The summary (GZmax, range,
+// vanishing angle) is taken on the side of increasing heel starting at `from_heel_rad` (the equilibrium).
+GzCurve gz_curve(const Hull& hull, const MassProperties& mass, const std::vector<double>& heels_rad,
+                 const Environment& env, const EquilibriumOptions& options = {}, double from_heel_rad = 0.0);
+
+// KN cross curve at one displacement: GZ with G on the baseline at the centreline, at `lcg_m` (free trim).
+std::vector<GzPoint> kn_curve(const Hull& hull, double displacement_t, double lcg_m,
+                              const std::vector<double>& heels_rad, const Environment& env,
+                              const EquilibriumOptions& options = {});
+
+}  // namespace floodline::hull

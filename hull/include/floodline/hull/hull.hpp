@@ -1,0 +1,90 @@
+#pragma once
+// A hull ready for hydrostatics: a validated mesh plus the moment tree that makes every waterplane
+// evaluation O(triangles near the waterline) and allocation-free.
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "floodline/hull/mesh.hpp"
+
+namespace floodline::hull {
+
+// Principal dimensions used for drafts, trim and form coefficients.
+struct HullParticulars {
+  double length_m = 0.0;       // Lpp: AP at x = 0, FP at x = length_m
+  double breadth_m = 0.0;      // moulded breadth B
+  double depth_m = 0.0;        // moulded depth D (deck at side amidships)
+  double x_reference_m = 0.0;  // where "draft" is measured (Lpp/2 by convention)
+};
+
+namespace detail {
+// Surface moments of a piece of the hull surface, in coordinates relative to Hull::origin():
+//   a0[j]       = ∫ N_j dA                 (vector area)
+//   m1[i][j]    = ∫ p_i N_j dA
+//   m2[s][j]    = ∫ p_a p_b N_j dA,  s = symmetric index of (a, b): xx, yy, zz, xy, xz, yz
+//   area        = ∫ dA
+// N is the outward unit normal. Everything the hydrostatics need at any waterplane is a contraction of
+// these with the plane (see hydrostatics.cpp).
+struct SurfaceMoments {
+  double a0[3];
+  double m1[3][3];
+  double m2[6][3];
+  double area;
+};
+
+struct MomentNode {
+  double box_min[3], box_max[3];
+  SurfaceMoments moments;
+  std::int32_t first, count;  // leaf: triangle range; inner: count = -1, first = index of left child
+  std::int32_t right;         // inner: index of the right child
+};
+
+// Triangle corners (relative to the origin), stored in tree order for locality.
+struct TriangleCorners {
+  double v[3][3];
+};
+
+// A segment of the hull's section at x = x_reference, for the immersed midship area.
+struct SectionSegment {
+  double y0, z0, y1, z1;  // endpoints (relative to the origin)
+  double ny, nz;          // outward normal times length (in the section plane)
+};
+}  // namespace detail
+
+class Hull {
+ public:
+  // `mesh` must be closed and outward oriented (validate_hull_mesh); a broken contract is an assertion.
+  Hull(TriangleMesh mesh, HullParticulars particulars);
+
+  const TriangleMesh& mesh() const { return mesh_; }
+  const HullParticulars& particulars() const { return particulars_; }
+  double total_volume_m3() const { return total_volume_m3_; }
+  const Eigen::Vector3d& box_min() const { return box_min_; }
+  const Eigen::Vector3d& box_max() const { return box_max_; }
+
+  // Internals for the integration kernels.
+  const Eigen::Vector3d& origin() const { return origin_; }
+  const std::vector<detail::MomentNode>& nodes() const { return nodes_; }
+  const std::vector<detail::TriangleCorners>& corners() const { return corners_; }
+  const std::vector<detail::SectionSegment>& midship_section() const { return section_; }
+
+ private:
+  TriangleMesh mesh_;
+  HullParticulars particulars_;
+  Eigen::Vector3d origin_, box_min_, box_max_;
+  double total_volume_m3_ = 0.0;
+  std::vector<detail::MomentNode> nodes_;
+  std::vector<detail::TriangleCorners> corners_;
+  std::vector<detail::SectionSegment> section_;
+};
+
+// Builds a Hull from a mesh that may still need validation (throws MeshError naming `source`).
+Hull make_hull(TriangleMesh mesh, const HullParticulars& particulars, const std::string& source,
+               std::vector<std::string>* warnings = nullptr);
+
+// Particulars from the mesh extents: Lpp = x extent (AP at the mesh's aft end must be x = 0 for drafts to
+// mean what interfaces.md says), B = y extent, D = z extent, reference at Lpp/2.
+HullParticulars particulars_from_extent(const TriangleMesh& mesh);
+
+}  // namespace floodline::hull

@@ -1,0 +1,80 @@
+#pragma once
+// Exact hydrostatics of a closed hull mesh cut by a plane (divergence theorem, triangle-by-triangle
+// clipping). No CGAL and no allocation in this path.
+#include <Eigen/Core>
+
+#include "floodline/hull/hull.hpp"
+
+namespace floodline::hull {
+
+// Physical constants, passed explicitly (conventions.md §6).
+struct Environment {
+  double water_density_t_per_m3 = 1.025;
+  double gravity_m_per_s2 = 9.80665;
+  void validate() const;  // throws InputError if density or g is not positive and finite
+};
+
+// A waterplane in naval-architecture terms: draft at x_reference on the centreline, heel (positive
+// starboard down), trim = draft at AP - draft at FP (positive by the stern). Drafts perpendicular to the
+// baseline. Its plane is z = T - (trim/Lpp)(x - x_ref) - y tan(heel) in ship axes.
+struct Waterplane {
+  double draft_m = 0.0;
+  double heel_rad = 0.0;
+  double trim_m = 0.0;
+};
+
+// The same plane as attitude angles, valid at any heel (also 90° and beyond): the upward unit normal in
+// ship axes is n = (sin t, cos t sin h, cos t cos h) with h the heel and t the trim angle
+// (tan t = cos h · trim/Lpp); points with n·p < offset are under water.
+struct Attitude {
+  double heel_rad = 0.0;
+  double trim_angle_rad = 0.0;
+  double offset_m = 0.0;  // n·p on the waterplane
+};
+
+Eigen::Vector3d attitude_normal(double heel_rad, double trim_angle_rad);
+Attitude to_attitude(const Waterplane& wp, const HullParticulars& hp);
+// Inverse of to_attitude. At |cos heel| < 1e-9 draft and trim are not defined: returns false there.
+bool to_waterplane(const Attitude& a, const HullParticulars& hp, Waterplane* wp);
+
+// Raw integrals of the immersed body and its waterplane, in ship axes (not relative to any origin).
+struct ImmersedIntegrals {
+  double volume_m3 = 0.0;
+  Eigen::Vector3d volume_moment_m4 = Eigen::Vector3d::Zero();  // ∫ p dV
+  double waterplane_area_m2 = 0.0;
+  Eigen::Vector3d waterplane_moment_m3 = Eigen::Vector3d::Zero();   // ∫cap p dA
+  Eigen::Matrix3d waterplane_second_m4 = Eigen::Matrix3d::Zero();   // ∫cap p pᵀ dA
+  double wetted_area_m2 = 0.0;
+};
+
+// The kernel every solver calls: O(triangles near the waterline), allocation-free, deterministic.
+ImmersedIntegrals integrate_immersed(const Hull& hull, const Eigen::Vector3d& normal, double offset_m);
+
+enum class HydrostaticsStatus {
+  floating,   // the plane cuts the hull
+  submerged,  // the plane is above the whole hull: no waterplane
+  dry,        // the plane is below the whole hull: nothing immersed
+};
+const char* to_string(HydrostaticsStatus s);
+
+struct Hydrostatics {
+  HydrostaticsStatus status = HydrostaticsStatus::dry;
+  Waterplane waterplane;
+  double volume_m3 = 0, displacement_t = 0;
+  double lcb_m = 0, tcb_m = 0, kb_m = 0;       // centre of buoyancy (0 when dry)
+  double waterplane_area_m2 = 0, lcf_m = 0, tcf_m = 0;
+  double it_m4 = 0, il_m4 = 0;                 // waterplane inertia about its centroid: transverse, longitudinal
+  double bmt_m = 0, bml_m = 0, kmt_m = 0, kml_m = 0;
+  double tpc_t_per_cm = 0;
+  double mct_tm_per_cm = 0;  // Δ·BMl/(100 Lpp): the table value (KG unknown); see mct_tm_per_cm() with KG
+  double cb = 0, cp = 0, cm = 0, cwp = 0;      // with Lpp, B and the draft amidships
+  double wetted_area_m2 = 0;
+  double midship_area_m2 = 0;                  // immersed section at x_reference
+};
+
+Hydrostatics hydrostatics(const Hull& hull, const Waterplane& wp, const Environment& env);
+
+// Moment to change trim 1 cm with a known KG: Δ·GMl/(100 Lpp), GMl = KB + BMl - KG.
+double mct_tm_per_cm(const Hydrostatics& h, double vcg_m, double length_m);
+
+}  // namespace floodline::hull

@@ -1,0 +1,177 @@
+#include "floodline/hull/hull.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "floodline/hull/error.hpp"
+#include "moments.hpp"
+
+namespace floodline::hull {
+namespace {
+
+// Leaf size of the moment tree: small leaves mean fewer triangles clipped one by one near the waterline,
+// more nodes visited; 8 measured fastest on the 20 000-triangle Wigley benchmark.
+constexpr std::int32_t kLeafSize = 8;
+
+struct TreeBuilder {
+  const std::vector<detail::TriangleCorners>& tri;  // unordered corners
+  std::vector<Eigen::Vector3d> centroid;
+  std::vector<std::int32_t> order;
+  std::vector<detail::MomentNode>& nodes;
+
+  std::int32_t build(std::int32_t first, std::int32_t count) {
+    const auto index = static_cast<std::int32_t>(nodes.size());
+    nodes.emplace_back();
+    detail::MomentNode node{};
+    for (int k = 0; k < 3; ++k) {
+      node.box_min[k] = std::numeric_limits<double>::infinity();
+      node.box_max[k] = -std::numeric_limits<double>::infinity();
+    }
+    Eigen::Vector3d cmin = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Vector3d cmax = -cmin;
+    for (std::int32_t t = first; t < first + count; ++t) {
+      const auto& c = tri[static_cast<std::size_t>(order[static_cast<std::size_t>(t)])];
+      for (int v = 0; v < 3; ++v)
+        for (int k = 0; k < 3; ++k) {
+          node.box_min[k] = std::min(node.box_min[k], c.v[v][k]);
+          node.box_max[k] = std::max(node.box_max[k], c.v[v][k]);
+        }
+      cmin = cmin.cwiseMin(centroid[static_cast<std::size_t>(order[static_cast<std::size_t>(t)])]);
+      cmax = cmax.cwiseMax(centroid[static_cast<std::size_t>(order[static_cast<std::size_t>(t)])]);
+    }
+    if (count <= kLeafSize) {
+      node.first = first;
+      node.count = count;
+      node.right = -1;
+      nodes[static_cast<std::size_t>(index)] = node;
+      return index;
+    }
+    int axis = 0;
+    (cmax - cmin).maxCoeff(&axis);
+    const std::int32_t half = count / 2;
+    auto begin = order.begin() + first;
+    // Ties broken by triangle index, so the tree (and every sum over it) is the same on every platform.
+    std::nth_element(begin, begin + half, begin + count, [&](std::int32_t a, std::int32_t b) {
+      const double ca = centroid[static_cast<std::size_t>(a)][axis];
+      const double cb = centroid[static_cast<std::size_t>(b)][axis];
+      return ca < cb || (ca == cb && a < b);
+    });
+    node.count = -1;
+    nodes[static_cast<std::size_t>(index)] = node;
+    const std::int32_t left = build(first, half);
+    const std::int32_t right = build(first + half, count - half);
+    nodes[static_cast<std::size_t>(index)].first = left;
+    nodes[static_cast<std::size_t>(index)].right = right;
+    return index;
+  }
+};
+
+}  // namespace
+
+Hull::Hull(TriangleMesh mesh, HullParticulars particulars)
+    : mesh_(std::move(mesh)), particulars_(particulars) {
+  assert(!mesh_.triangles.empty());
+  box_min_ = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  box_max_ = -box_min_;
+  for (const auto& v : mesh_.vertices) {
+    box_min_ = box_min_.cwiseMin(v);
+    box_max_ = box_max_.cwiseMax(v);
+  }
+  // Integrals are taken about the box centre: keeps moments small, so results do not depend on where the
+  // mesh sits in space beyond round-off.
+  origin_ = 0.5 * (box_min_ + box_max_);
+  total_volume_m3_ = enclosed_volume_m3(mesh_);
+  assert(total_volume_m3_ > 0.0);
+
+  const std::size_t nt = mesh_.triangles.size();
+  std::vector<detail::TriangleCorners> raw(nt);
+  std::vector<Eigen::Vector3d> centroid(nt);
+  for (std::size_t t = 0; t < nt; ++t) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (int v = 0; v < 3; ++v) {
+      const Eigen::Vector3d p = mesh_.vertices[static_cast<std::size_t>(mesh_.triangles[t][v])] - origin_;
+      for (int k = 0; k < 3; ++k) raw[t].v[v][k] = p[k];
+      sum += p;
+    }
+    centroid[t] = sum / 3.0;
+  }
+  std::vector<std::int32_t> order(nt);
+  std::iota(order.begin(), order.end(), 0);
+  nodes_.reserve(2 * nt / kLeafSize + 2);
+  TreeBuilder builder{raw, std::move(centroid), std::move(order), nodes_};
+  builder.build(0, static_cast<std::int32_t>(nt));
+  corners_.resize(nt);
+  for (std::size_t t = 0; t < nt; ++t) corners_[t] = raw[static_cast<std::size_t>(builder.order[t])];
+
+  // Node moments, children before parents (children always have larger indices).
+  for (std::size_t i = nodes_.size(); i-- > 0;) {
+    detail::MomentNode& n = nodes_[i];
+    detail::clear(n.moments);
+    if (n.count >= 0) {
+      for (std::int32_t t = n.first; t < n.first + n.count; ++t) {
+        const auto& c = corners_[static_cast<std::size_t>(t)];
+        detail::accumulate_triangle(n.moments, c.v[0], c.v[1], c.v[2]);
+      }
+    } else {
+      detail::add(n.moments, nodes_[static_cast<std::size_t>(n.first)].moments);
+      detail::add(n.moments, nodes_[static_cast<std::size_t>(n.right)].moments);
+    }
+  }
+
+  // Section at x_reference for the immersed midship area: each triangle that the plane crosses gives one
+  // segment. A vertex on the plane counts as "ahead" (x >= x_ref), so a station exactly there is handled
+  // consistently by the two triangles that share each edge.
+  const double xr = particulars_.x_reference_m;
+  for (const auto& t : mesh_.triangles) {
+    const Eigen::Vector3d* p[3];
+    bool ahead[3];
+    for (int v = 0; v < 3; ++v) {
+      p[v] = &mesh_.vertices[static_cast<std::size_t>(t[v])];
+      ahead[v] = (*p[v])[0] >= xr;
+    }
+    if (ahead[0] == ahead[1] && ahead[1] == ahead[2]) continue;
+    Eigen::Vector3d cut[2];
+    int n = 0;
+    for (int v = 0; v < 3; ++v) {
+      const int w = (v + 1) % 3;
+      if (ahead[v] != ahead[w]) {
+        const double s = (xr - (*p[v])[0]) / ((*p[w])[0] - (*p[v])[0]);
+        cut[n++] = *p[v] + s * (*p[w] - *p[v]);
+      }
+    }
+    const Eigen::Vector3d normal = (*p[1] - *p[0]).cross(*p[2] - *p[0]);
+    const double inplane = std::hypot(normal[1], normal[2]);
+    if (n != 2 || inplane == 0.0) continue;
+    const double length = std::hypot(cut[1][1] - cut[0][1], cut[1][2] - cut[0][2]);
+    section_.push_back({cut[0][1], cut[0][2], cut[1][1], cut[1][2], normal[1] / inplane * length,
+                        normal[2] / inplane * length});
+  }
+}
+
+HullParticulars particulars_from_extent(const TriangleMesh& mesh) {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d hi = -lo;
+  for (const auto& v : mesh.vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  HullParticulars p;
+  p.length_m = hi[0] - lo[0];
+  p.breadth_m = hi[1] - lo[1];
+  p.depth_m = hi[2] - lo[2];
+  p.x_reference_m = lo[0] + 0.5 * p.length_m;
+  return p;
+}
+
+Hull make_hull(TriangleMesh mesh, const HullParticulars& particulars, const std::string& source,
+               std::vector<std::string>* warnings) {
+  if (!(particulars.length_m > 0) || !(particulars.breadth_m > 0) || !(particulars.depth_m > 0))
+    throw InputError(source, "length, breadth and depth must be positive", "check the hull's dimensions");
+  validate_hull_mesh(mesh, source, warnings);
+  return Hull(std::move(mesh), particulars);
+}
+
+}  // namespace floodline::hull

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Installs, from Debian's packages only, whatever floodline needs that is not yet installed.
+# Idempotent: asks dpkg which packages are missing and installs just those (apt-get update once, only
+# when something is missing). Run as root or with sudo available.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build ccache pkg-config
+  libeigen3-dev        # small dense algebra: Newton steps, fits, monodromy matrices
+  libcgal-dev          # mesh validation: closed, oriented, self-intersections (built-once geometry)
+  libgmp-dev libmpfr-dev   # CGAL's exact number types
+  libsuitesparse-dev   # sparse factorisations (flooding network)
+  libboost-dev         # Boost.Odeint for adaptive roll integration (header-only)
+  libgtest-dev libgmock-dev   # unit and property tests
+  libbenchmark-dev     # Google Benchmark binaries
+  libyaml-cpp-dev      # ship files
+  nlohmann-json3-dev   # --json output
+  libcli11-dev         # command line parsing
+  libfmt-dev           # formatting of tables and messages
+  libgsl-dev           # test-only oracle: Mathieu characteristic values
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg -s "$p" >/dev/null 2>&1 || ! dpkg -s "$p" 2>/dev/null | grep -q '^Status: install ok installed'; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

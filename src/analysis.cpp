@@ -1,0 +1,68 @@
+#include "floodline/engine/analysis.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "floodline/hull/error.hpp"
+
+namespace floodline::engine {
+
+namespace {
+double parse_number(const std::string& s, const std::string& option, const std::string& text) {
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(s, &used);
+    if (used != s.size() || !std::isfinite(v)) throw std::invalid_argument(s);
+    return v;
+  } catch (const std::exception&) {
+    throw InputError(option + " " + text, "'" + s + "' is not a number", "write A:STEP:B or a single number");
+  }
+}
+}  // namespace
+
+std::vector<double> parse_range(const std::string& text, const std::string& option) {
+  std::vector<std::string> parts;
+  std::stringstream ss(text);
+  std::string p;
+  while (std::getline(ss, p, ':')) parts.push_back(p);
+  if (parts.size() == 1) return {parse_number(parts[0], option, text)};
+  if (parts.size() != 3) throw InputError(option + " " + text, "expected A:STEP:B", "for example 0:5:60");
+  const double a = parse_number(parts[0], option, text), step = parse_number(parts[1], option, text),
+               b = parse_number(parts[2], option, text);
+  if (step == 0.0) throw InputError(option + " " + text, "the step is zero", "give a non-zero step");
+  if ((b - a) * step < 0.0)
+    throw InputError(option + " " + text, "the step goes away from the end value", "flip the sign of the step");
+  const double count = std::floor((b - a) / step + 1e-9) + 1.0;
+  if (count > 100000) throw InputError(option + " " + text, "more than 100 000 values", "use a larger step");
+  std::vector<double> out;
+  for (int i = 0; i < static_cast<int>(count); ++i) out.push_back(a + i * step);
+  return out;
+}
+
+std::vector<hull::Hydrostatics> hydrostatic_table(const Ship& ship, const std::vector<double>& drafts_m,
+                                                  double heel_deg, double trim_m) {
+  std::vector<hull::Hydrostatics> out;
+  out.reserve(drafts_m.size());
+  for (double t : drafts_m)
+    out.push_back(hull::hydrostatics(ship.hull, {t, heel_deg * kRadPerDeg, trim_m}, ship.environment));
+  return out;
+}
+
+IntactStability intact_stability(const Ship& ship, const LoadCase& lc, const std::vector<double>& heels_deg) {
+  IntactStability r;
+  r.loadcase = lc.name;
+  r.equilibrium = hull::solve_equilibrium(ship.hull, lc.mass(), ship.environment);
+  std::vector<double> heels;
+  heels.reserve(heels_deg.size());
+  for (double h : heels_deg) heels.push_back(h * kRadPerDeg);
+  const double from = r.equilibrium.status == hull::EquilibriumStatus::converged ? r.equilibrium.attitude.heel_rad : 0.0;
+  if (r.equilibrium.status == hull::EquilibriumStatus::sinks) {
+    r.gz.status = hull::EquilibriumStatus::sinks;
+    r.gz.message = r.equilibrium.message;
+    return r;
+  }
+  r.gz = hull::gz_curve(ship.hull, lc.mass(), heels, ship.environment, {}, from);
+  return r;
+}
+
+}  // namespace floodline::engine

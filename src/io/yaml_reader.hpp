@@ -1,0 +1,136 @@
+#pragma once
+// Private: strict reading of YAML maps. Every key read is recorded; finish() rejects the rest, so a typo is
+// an error with its line, never a silently ignored setting.
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "floodline/hull/error.hpp"
+
+namespace floodline::engine::io {
+
+inline std::string where(const std::string& file, const YAML::Node& node, const std::string& key) {
+  const YAML::Mark m = node.Mark();
+  std::string w = file;
+  if (m.line >= 0) w += ":" + std::to_string(m.line + 1);
+  if (!key.empty()) w += " (key " + key + ")";
+  return w;
+}
+
+class MapReader {
+ public:
+  MapReader(const YAML::Node& node, std::string file, std::string path)
+      : node_(node), file_(std::move(file)), path_(std::move(path)) {
+    if (!node_.IsMap())
+      throw InputError(where(file_, node_, path_), "expected a map of keys", "write `key: value` lines under it");
+  }
+
+  const std::string& file() const { return file_; }
+  std::string key_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  std::string where_key(const std::string& key) const {
+    const YAML::Node n = node_[key];
+    return where(file_, n ? n : node_, key_path(key));
+  }
+
+  bool has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+
+  YAML::Node child(const std::string& key, bool required = true) {
+    seen_.insert(key);
+    YAML::Node n = node_[key];
+    if (!n && required)
+      throw InputError(where(file_, node_, key_path(key)), "required key '" + key + "' is missing",
+                       "add it (see docs/ship-file.md)");
+    return n;
+  }
+
+  double number(const std::string& key) { return to_number(child(key), key_path(key)); }
+  std::optional<double> optional_number(const std::string& key) {
+    YAML::Node n = child(key, false);
+    if (!n) return std::nullopt;
+    return to_number(n, key_path(key));
+  }
+  double positive(const std::string& key) {
+    const double v = number(key);
+    if (!(v > 0))
+      throw InputError(where_key(key), "must be positive, got " + std::to_string(v), "give a positive value");
+    return v;
+  }
+  std::optional<double> optional_positive(const std::string& key) {
+    auto v = optional_number(key);
+    if (v && !(*v > 0))
+      throw InputError(where_key(key), "must be positive, got " + std::to_string(*v), "give a positive value");
+    return v;
+  }
+  std::string text(const std::string& key) { return to_text(child(key), key_path(key)); }
+  std::optional<std::string> optional_text(const std::string& key) {
+    YAML::Node n = child(key, false);
+    if (!n) return std::nullopt;
+    return to_text(n, key_path(key));
+  }
+  int integer(const std::string& key, int fallback) {
+    YAML::Node n = child(key, false);
+    if (!n) return fallback;
+    const double v = to_number(n, key_path(key));
+    if (v != std::floor(v) || std::abs(v) > 1e9)
+      throw InputError(where(file_, n, key_path(key)), "must be a whole number", "write an integer");
+    return static_cast<int>(v);
+  }
+  std::vector<double> numbers(const std::string& key, std::size_t exact_size = 0) {
+    YAML::Node n = child(key);
+    if (!n.IsSequence())
+      throw InputError(where(file_, n, key_path(key)), "expected a list of numbers", "write [a, b, ...]");
+    std::vector<double> out;
+    for (std::size_t i = 0; i < n.size(); ++i) out.push_back(to_number(n[i], key_path(key)));
+    if (exact_size && out.size() != exact_size)
+      throw InputError(where(file_, n, key_path(key)),
+                       "expected " + std::to_string(exact_size) + " numbers, got " + std::to_string(out.size()),
+                       "write [min, max]");
+    return out;
+  }
+
+  // Rejects every key that was not read.
+  void finish() const {
+    for (auto it = node_.begin(); it != node_.end(); ++it) {
+      const std::string k = it->first.as<std::string>();
+      if (!seen_.count(k)) {
+        std::string known;
+        for (const auto& s : seen_) known += (known.empty() ? "" : ", ") + s;
+        throw InputError(where(file_, it->first, key_path(k)), "unknown key '" + k + "'",
+                         "remove it or correct its spelling (known here: " + known + ")");
+      }
+    }
+  }
+
+  double to_number(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar())
+      throw InputError(where(file_, n, key), "expected a number", "write a plain number in SI units");
+    const std::string s = n.Scalar();
+    try {
+      std::size_t used = 0;
+      const double v = std::stod(s, &used);
+      if (used != s.size()) throw std::invalid_argument(s);
+      if (!std::isfinite(v))
+        throw InputError(where(file_, n, key), "'" + s + "' is not a finite number", "write a finite number");
+      return v;
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::exception&) {
+      throw InputError(where(file_, n, key), "'" + s + "' is not a number", "write a plain number in SI units");
+    }
+  }
+  std::string to_text(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) throw InputError(where(file_, n, key), "expected a text value", "write a plain word");
+    return n.Scalar();
+  }
+
+ private:
+  YAML::Node node_;
+  std::string file_, path_;
+  std::set<std::string> seen_;
+};
+
+}  // namespace floodline::engine::io
