@@ -49,6 +49,7 @@ struct Evaluation {
   Eigen::Vector3d f = Eigen::Vector3d::Zero();  // f1, f2, f3
   Eigen::Matrix3d jac = Eigen::Matrix3d::Zero();  // columns: d/dc, d/dt, d/dh
   double waterplane_area = 0;
+  Eigen::Vector3d waterplane_centroid = Eigen::Vector3d::Zero();
 };
 
 Evaluation evaluate(const System& s, double c, double t, double h) {
@@ -72,6 +73,7 @@ Evaluation evaluate(const System& s, double c, double t, double h) {
   Evaluation e;
   e.volume = v;
   e.waterplane_area = a;
+  if (a > 0) e.waterplane_centroid = m / a;
   e.f << v - s.target_volume_m3, d.dot(el), d.dot(et);
   e.jac << dv_dc, dv_dt, dv_dh,                                            //
       dd_dc.dot(el), dd_dt.dot(el) - d.dot(n), dd_dh.dot(el) - st * d.dot(et),  //
@@ -352,15 +354,18 @@ GzPoint gz_at_heel(const Hull& hull, const MassProperties& mass, double heel_rad
     p.status = EquilibriumStatus::sinks;
     return p;
   }
-  double t = guess ? guess->trim_angle_rad : 0.0;
+  const double t = guess ? guess->trim_angle_rad : 0.0;
   int evals = 0;
-  double c = solve_offset(s, t, heel_rad, guess ? guess->offset_m : std::numeric_limits<double>::quiet_NaN(),
-                          &evals);
+  // With a guess (the previous point of a curve, its plane turned about the old waterplane centroid) Newton
+  // starts from it directly: the volume there is already right to second order in the heel step.
+  const double c = guess ? guess->offset_m
+                         : solve_offset(s, t, heel_rad, std::numeric_limits<double>::quiet_NaN(), &evals);
   const Solution sol = solve(s, options, c, t, heel_rad, false);
   p.status = sol.ok ? EquilibriumStatus::converged : EquilibriumStatus::no_equilibrium;
   p.gz_m = -sol.eval.f[2] / sol.eval.volume;
   p.attitude = {heel_rad, sol.t, sol.c};
   p.waterplane_defined = to_waterplane(p.attitude, hull.particulars(), &p.waterplane);
+  p.waterplane_centroid_m = sol.eval.waterplane_centroid;
   return p;
 }
 
@@ -371,8 +376,15 @@ GzCurve gz_curve(const Hull& hull, const MassProperties& mass, const std::vector
   curve.points.reserve(heels_rad.size());
   const GzPoint* prev = nullptr;
   for (double heel : heels_rad) {
-    GzPoint p = gz_at_heel(hull, mass, heel, env, options,
-                           prev && prev->status == EquilibriumStatus::converged ? &prev->attitude : nullptr);
+    Attitude guess;
+    const bool warm = prev && prev->status == EquilibriumStatus::converged && prev->waterplane_centroid_m.allFinite() &&
+                      std::abs(heel - prev->heel_rad) <= 0.2;
+    if (warm) {
+      guess.heel_rad = heel;
+      guess.trim_angle_rad = prev->attitude.trim_angle_rad;
+      guess.offset_m = attitude_normal(heel, guess.trim_angle_rad).dot(prev->waterplane_centroid_m);
+    }
+    GzPoint p = gz_at_heel(hull, mass, heel, env, options, warm ? &guess : nullptr);
     if (p.status != EquilibriumStatus::converged && curve.status == EquilibriumStatus::converged) {
       curve.status = p.status;
       curve.message = std::string("GZ not found at heel ") + std::to_string(heel * 180.0 / kPi) + "°";

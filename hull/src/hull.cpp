@@ -15,6 +15,9 @@ namespace {
 // Leaf size of the moment tree: small leaves mean fewer triangles clipped one by one near the waterline,
 // more nodes visited; 8 measured fastest on the 20 000-triangle Wigley benchmark.
 constexpr std::int32_t kLeafSize = 8;
+// Waterplanes are never far from horizontal in x (trim is small) but turn freely about x (heel): a box
+// that is short in y and z is cut by fewer of them, so the tree splits x only when it is at least five times the longest of y and z (measured best on the 20 000-triangle Wigley benchmark).
+const Eigen::Vector3d kSplitWeight(0.2, 1.0, 1.0);
 
 struct TreeBuilder {
   const std::vector<detail::TriangleCorners>& tri;  // unordered corners
@@ -26,9 +29,10 @@ struct TreeBuilder {
     const auto index = static_cast<std::int32_t>(nodes.size());
     nodes.emplace_back();
     detail::MomentNode node{};
+    double box_min[3], box_max[3];
     for (int k = 0; k < 3; ++k) {
-      node.box_min[k] = std::numeric_limits<double>::infinity();
-      node.box_max[k] = -std::numeric_limits<double>::infinity();
+      box_min[k] = std::numeric_limits<double>::infinity();
+      box_max[k] = -std::numeric_limits<double>::infinity();
     }
     Eigen::Vector3d cmin = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
     Eigen::Vector3d cmax = -cmin;
@@ -36,11 +40,15 @@ struct TreeBuilder {
       const auto& c = tri[static_cast<std::size_t>(order[static_cast<std::size_t>(t)])];
       for (int v = 0; v < 3; ++v)
         for (int k = 0; k < 3; ++k) {
-          node.box_min[k] = std::min(node.box_min[k], c.v[v][k]);
-          node.box_max[k] = std::max(node.box_max[k], c.v[v][k]);
+          box_min[k] = std::min(box_min[k], c.v[v][k]);
+          box_max[k] = std::max(box_max[k], c.v[v][k]);
         }
       cmin = cmin.cwiseMin(centroid[static_cast<std::size_t>(order[static_cast<std::size_t>(t)])]);
       cmax = cmax.cwiseMax(centroid[static_cast<std::size_t>(order[static_cast<std::size_t>(t)])]);
+    }
+    for (int k = 0; k < 3; ++k) {
+      node.centre[k] = 0.5 * (box_min[k] + box_max[k]);
+      node.half[k] = 0.5 * (box_max[k] - box_min[k]);
     }
     if (count <= kLeafSize) {
       node.first = first;
@@ -50,7 +58,7 @@ struct TreeBuilder {
       return index;
     }
     int axis = 0;
-    (cmax - cmin).maxCoeff(&axis);
+    ((cmax - cmin).cwiseProduct(kSplitWeight)).maxCoeff(&axis);
     const std::int32_t half = count / 2;
     auto begin = order.begin() + first;
     // Ties broken by triangle index, so the tree (and every sum over it) is the same on every platform.
@@ -104,20 +112,38 @@ Hull::Hull(TriangleMesh mesh, HullParticulars particulars)
   TreeBuilder builder{raw, std::move(centroid), std::move(order), nodes_};
   builder.build(0, static_cast<std::int32_t>(nt));
   corners_.resize(nt);
-  for (std::size_t t = 0; t < nt; ++t) corners_[t] = raw[static_cast<std::size_t>(builder.order[t])];
+  for (std::size_t t = 0; t < nt; ++t) {
+    detail::TriangleCorners& c = corners_[t];
+    c = raw[static_cast<std::size_t>(builder.order[t])];
+    detail::SurfaceMoments one;
+    detail::clear(one);
+    detail::accumulate_triangle(one, c.v[0], c.v[1], c.v[2]);
+    for (int k = 0; k < 3; ++k) {
+      c.nv[k] = one.a0[k];
+      c.s[k] = c.v[0][k] + c.v[1][k] + c.v[2][k];
+    }
+    c.area = one.area;
+    constexpr int pa[6] = {0, 1, 2, 0, 0, 1};
+    constexpr int pb[6] = {0, 1, 2, 1, 2, 2};
+    for (int k = 0; k < 6; ++k)
+      c.q[k] = c.v[0][pa[k]] * c.v[0][pb[k]] + c.v[1][pa[k]] * c.v[1][pb[k]] + c.v[2][pa[k]] * c.v[2][pb[k]] +
+               c.s[pa[k]] * c.s[pb[k]];
+  }
 
   // Node moments, children before parents (children always have larger indices).
+  node_moments_.resize(nodes_.size());
   for (std::size_t i = nodes_.size(); i-- > 0;) {
-    detail::MomentNode& n = nodes_[i];
-    detail::clear(n.moments);
+    const detail::MomentNode& n = nodes_[i];
+    detail::SurfaceMoments& m = node_moments_[i];
+    detail::clear(m);
     if (n.count >= 0) {
       for (std::int32_t t = n.first; t < n.first + n.count; ++t) {
         const auto& c = corners_[static_cast<std::size_t>(t)];
-        detail::accumulate_triangle(n.moments, c.v[0], c.v[1], c.v[2]);
+        detail::accumulate_triangle(m, c.v[0], c.v[1], c.v[2]);
       }
     } else {
-      detail::add(n.moments, nodes_[static_cast<std::size_t>(n.first)].moments);
-      detail::add(n.moments, nodes_[static_cast<std::size_t>(n.right)].moments);
+      detail::add(m, node_moments_[static_cast<std::size_t>(n.first)]);
+      detail::add(m, node_moments_[static_cast<std::size_t>(n.right)]);
     }
   }
 

@@ -54,47 +54,100 @@ bool to_waterplane(const Attitude& a, const HullParticulars& hp, Waterplane* wp)
 
 namespace {
 
-// Clips triangle (h = signed height above the plane at each corner) to h < 0 and adds the moments of the
-// immersed part. A corner with h >= 0 counts as dry, so a vertex on the plane is treated the same way by
-// every triangle that shares it and the clipped surface stays closed against the waterplane cap.
-inline void add_immersed_part(detail::SurfaceMoments& acc, const detail::TriangleCorners& t, const double h[3]) {
-  double poly[4][3];
-  int n = 0;
-  for (int v = 0; v < 3; ++v) {
-    const int w = (v + 1) % 3;
-    const bool wet_v = h[v] < 0.0, wet_w = h[w] < 0.0;
-    if (wet_v) {
-      for (int k = 0; k < 3; ++k) poly[n][k] = t.v[v][k];
-      ++n;
-    }
-    if (wet_v != wet_w) {
-      const double s = h[v] / (h[v] - h[w]);
-      for (int k = 0; k < 3; ++k) poly[n][k] = t.v[v][k] + s * (t.v[w][k] - t.v[v][k]);
-      ++n;
-    }
-  }
-  for (int k = 1; k + 1 < n; ++k) detail::accumulate_triangle(acc, poly[0], poly[k], poly[k + 1]);
+// The surface moments contracted with the plane normal n, which is all the hydrostatics need:
+//   na0 = ∫ (n·N) dA,  u_k = ∫ p_k (n·N) dA,  w_ab = ∫ p_a p_b (n·N) dA (xx, yy, zz, xy, xz, yz),  area.
+// Triangles near the waterline are accumulated straight into these 11 numbers (instead of the 31
+// plane-independent moments the tree nodes store), which is what keeps the kernel fast.
+struct Contracted {
+  double na0 = 0, u[3] = {0, 0, 0}, w[6] = {0, 0, 0, 0, 0, 0}, area = 0;
+};
+
+inline void add_node(Contracted& acc, const detail::SurfaceMoments& m, const double n[3]) {
+  acc.na0 += n[0] * m.a0[0] + n[1] * m.a0[1] + n[2] * m.a0[2];
+  for (int k = 0; k < 3; ++k) acc.u[k] += n[0] * m.m1[k][0] + n[1] * m.m1[k][1] + n[2] * m.m1[k][2];
+  for (int s = 0; s < 6; ++s) acc.w[s] += n[0] * m.m2[s][0] + n[1] * m.m2[s][1] + n[2] * m.m2[s][2];
+  acc.area += m.area;
 }
 
-// Immersed surface moments in local coordinates (relative to hull.origin()); plane n·p = c_local.
-void immersed_moments(const Hull& hull, const double n[3], double c_local, detail::SurfaceMoments& acc) {
-  detail::clear(acc);
+// A whole triangle, from its precomputed sums: ∫ p_k (n·N) = (n·Nv) S_k/3, ∫ p_a p_b (n·N) = (n·Nv) q_ab/12.
+inline void add_triangle(Contracted& acc, const detail::TriangleCorners& t, const double n[3], double sign) {
+  const double nn = sign * (n[0] * t.nv[0] + n[1] * t.nv[1] + n[2] * t.nv[2]);
+  const double k1 = nn * (1.0 / 3.0), k2 = nn * (1.0 / 12.0);
+  acc.na0 += nn;
+  for (int k = 0; k < 3; ++k) acc.u[k] += k1 * t.s[k];
+  for (int k = 0; k < 6; ++k) acc.w[k] += k2 * t.q[k];
+  acc.area += sign * t.area;
+}
+
+// The corner (a, a + sb (b - a), a + sc (c - a)) of a triangle, same orientation; its vector area is the
+// triangle's scaled by sb·sc, so no cross product or square root is needed.
+inline void add_corner(Contracted& acc, const detail::TriangleCorners& t, int ia, double sb, double sc,
+                       const double n[3], double sign) {
+  const double* a = t.v[ia];
+  const double* b = t.v[(ia + 1) % 3];
+  const double* c = t.v[(ia + 2) % 3];
+  double p[3], q[3], s[3];
+  for (int k = 0; k < 3; ++k) {
+    p[k] = a[k] + sb * (b[k] - a[k]);
+    q[k] = a[k] + sc * (c[k] - a[k]);
+    s[k] = a[k] + p[k] + q[k];
+  }
+  const double ratio = sign * sb * sc;
+  const double nn = ratio * (n[0] * t.nv[0] + n[1] * t.nv[1] + n[2] * t.nv[2]);
+  const double k1 = nn * (1.0 / 3.0), k2 = nn * (1.0 / 12.0);
+  acc.na0 += nn;
+  acc.u[0] += k1 * s[0];
+  acc.u[1] += k1 * s[1];
+  acc.u[2] += k1 * s[2];
+  acc.w[0] += k2 * (a[0] * a[0] + p[0] * p[0] + q[0] * q[0] + s[0] * s[0]);
+  acc.w[1] += k2 * (a[1] * a[1] + p[1] * p[1] + q[1] * q[1] + s[1] * s[1]);
+  acc.w[2] += k2 * (a[2] * a[2] + p[2] * p[2] + q[2] * q[2] + s[2] * s[2]);
+  acc.w[3] += k2 * (a[0] * a[1] + p[0] * p[1] + q[0] * q[1] + s[0] * s[1]);
+  acc.w[4] += k2 * (a[0] * a[2] + p[0] * p[2] + q[0] * q[2] + s[0] * s[2]);
+  acc.w[5] += k2 * (a[1] * a[2] + p[1] * p[2] + q[1] * q[2] + s[1] * s[2]);
+  acc.area += ratio * t.area;
+}
+
+// The immersed part (h < 0) of a triangle that the plane crosses. A corner with h >= 0 counts as dry, so a
+// vertex on the plane is treated the same way by every triangle that shares it and the clipped surface
+// stays closed against the waterplane cap. One wet corner: that corner's triangle; two: the whole triangle
+// less the dry corner's.
+inline void add_immersed_part(Contracted& acc, const detail::TriangleCorners& t, const double h[3],
+                              const double n[3]) {
+  const bool wet[3] = {h[0] < 0.0, h[1] < 0.0, h[2] < 0.0};
+  const int wet_count = int(wet[0]) + int(wet[1]) + int(wet[2]);
+  const bool want = wet_count == 1;  // the odd corner is the wet one (1 wet) or the dry one (2 wet)
+  int odd = 0;
+  while (wet[odd] != want) ++odd;
+  const int ib = (odd + 1) % 3, ic = (odd + 2) % 3;
+  const double sb = h[odd] / (h[odd] - h[ib]);
+  const double sc = h[odd] / (h[odd] - h[ic]);
+  if (wet_count == 1) {
+    add_corner(acc, t, odd, sb, sc, n, 1.0);
+  } else {
+    add_triangle(acc, t, n, 1.0);
+    add_corner(acc, t, odd, sb, sc, n, -1.0);
+  }
+}
+
+// Immersed moments in local coordinates (relative to hull.origin()); plane n·p = c_local.
+Contracted immersed_moments(const Hull& hull, const double n[3], double c_local) {
+  Contracted acc;
   const auto& nodes = hull.nodes();
   const auto& corners = hull.corners();
   const double an[3] = {std::abs(n[0]), std::abs(n[1]), std::abs(n[2])};
   std::int32_t stack[128];
   int top = 0;
   stack[top++] = 0;
+  const auto& moments = hull.node_moments();
   while (top > 0) {
-    const detail::MomentNode& node = nodes[static_cast<std::size_t>(stack[--top])];
-    double hc = -c_local, r = 0.0;
-    for (int k = 0; k < 3; ++k) {
-      hc += n[k] * 0.5 * (node.box_min[k] + node.box_max[k]);
-      r += an[k] * 0.5 * (node.box_max[k] - node.box_min[k]);
-    }
+    const std::int32_t index = stack[--top];
+    const detail::MomentNode& node = nodes[static_cast<std::size_t>(index)];
+    const double hc = n[0] * node.centre[0] + n[1] * node.centre[1] + n[2] * node.centre[2] - c_local;
+    const double r = an[0] * node.half[0] + an[1] * node.half[1] + an[2] * node.half[2];
     if (hc - r >= 0.0) continue;  // wholly dry
     if (hc + r < 0.0) {           // wholly immersed
-      detail::add(acc, node.moments);
+      add_node(acc, moments[static_cast<std::size_t>(index)], n);
       continue;
     }
     if (node.count < 0) {
@@ -108,11 +161,12 @@ void immersed_moments(const Hull& hull, const double n[3], double c_local, detai
       for (int v = 0; v < 3; ++v) h[v] = n[0] * t.v[v][0] + n[1] * t.v[v][1] + n[2] * t.v[v][2] - c_local;
       if (h[0] >= 0.0 && h[1] >= 0.0 && h[2] >= 0.0) continue;
       if (h[0] < 0.0 && h[1] < 0.0 && h[2] < 0.0)
-        detail::accumulate_triangle(acc, t.v[0], t.v[1], t.v[2]);
+        add_triangle(acc, t, n, 1.0);
       else
-        add_immersed_part(acc, t, h);
+        add_immersed_part(acc, t, h, n);
     }
   }
+  return acc;
 }
 
 }  // namespace
@@ -121,8 +175,7 @@ ImmersedIntegrals integrate_immersed(const Hull& hull, const Eigen::Vector3d& no
   const Eigen::Vector3d& o = hull.origin();
   const double n[3] = {normal[0], normal[1], normal[2]};
   const double c = offset_m - normal.dot(o);
-  detail::SurfaceMoments m;
-  immersed_moments(hull, n, c, m);
+  const Contracted m = immersed_moments(hull, n, c);
 
   // Contractions (divergence theorem over the immersed surface S closed by the waterplane cap; the fields
   // are chosen to vanish on the cap, or to give the cap integrals, see docs/hydrostatics-method.md):
@@ -131,18 +184,14 @@ ImmersedIntegrals integrate_immersed(const Hull& hull, const Eigen::Vector3d& no
   //   ∫Ω p_k dV    = ∫S p_k h (n·N) - n_k ∫Ω h dV
   //   ∫cap p_k     = -∫S (p_k - n_k h)(n·N)
   //   ∫cap p_k p_l = -∫S q_k q_l (n·N),  q = p - n h
-  double na0 = 0.0, u[3] = {0, 0, 0};
-  for (int j = 0; j < 3; ++j) na0 += n[j] * m.a0[j];
-  for (int k = 0; k < 3; ++k)
-    for (int j = 0; j < 3; ++j) u[k] += m.m1[k][j] * n[j];
+  const double na0 = m.na0;
+  const double u[3] = {m.u[0], m.u[1], m.u[2]};
   constexpr int pa[6] = {0, 1, 2, 0, 0, 1};
   constexpr int pb[6] = {0, 1, 2, 1, 2, 2};
   Eigen::Matrix3d w;  // W_ab = ∫S p_a p_b (n·N)
   for (int s = 0; s < 6; ++s) {
-    double v = 0.0;
-    for (int j = 0; j < 3; ++j) v += m.m2[s][j] * n[j];
-    w(pa[s], pb[s]) = v;
-    w(pb[s], pa[s]) = v;
+    w(pa[s], pb[s]) = m.w[s];
+    w(pb[s], pa[s]) = m.w[s];
   }
   const Eigen::Vector3d nv(n[0], n[1], n[2]);
   const Eigen::Vector3d uv(u[0], u[1], u[2]);

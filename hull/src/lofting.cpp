@@ -55,9 +55,15 @@ struct MeshBuilder {
   TriangleMesh mesh;
   // port[i][k] and starboard[i][k]: vertex indices of station i, point k.
   std::vector<std::vector<std::int32_t>> port, starboard;
+  std::vector<bool> on_centreline;  // per vertex
 
   void add(std::int32_t a, std::int32_t b, std::int32_t c) {
     if (a == b || b == c || a == c) return;  // collapsed on the centreline
+    // A triangle with all three corners on the centreline lies in y = 0, and its mirror is the same triangle
+    // reversed: the pair would be a zero-thickness fin (at a stem or a knife-edge end). Neither is surface.
+    if (on_centreline[static_cast<std::size_t>(a)] && on_centreline[static_cast<std::size_t>(b)] &&
+        on_centreline[static_cast<std::size_t>(c)])
+      return;
     mesh.triangles.push_back({a, b, c});
   }
 };
@@ -87,11 +93,14 @@ TriangleMesh loft_stations(const std::vector<Station>& stations, const std::stri
       const auto idx = static_cast<std::int32_t>(b.mesh.vertices.size());
       if (y <= kCentrelineTolerance_m) {
         b.mesh.vertices.emplace_back(s.x_m, 0.0, s.z_m[k]);
+        b.on_centreline.push_back(true);
         b.port[i].push_back(idx);
         b.starboard[i].push_back(idx);
       } else {
         b.mesh.vertices.emplace_back(s.x_m, y, s.z_m[k]);
         b.mesh.vertices.emplace_back(s.x_m, -y, s.z_m[k]);
+        b.on_centreline.push_back(false);
+        b.on_centreline.push_back(false);
         b.port[i].push_back(idx);
         b.starboard[i].push_back(idx + 1);
       }

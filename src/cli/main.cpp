@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -21,6 +22,12 @@ namespace hull = floodline::hull;
 namespace engine = floodline::engine;
 
 constexpr int kExitOk = 0, kExitBadInput = 2, kExitNoAnswer = 3;
+
+// For human tables: a value that rounds to zero at the printed precision prints as 0, not -0.
+double shown(double v, int decimals) {
+  const double scale = std::pow(10.0, decimals);
+  return std::round(v * scale) == 0.0 ? 0.0 : v;
+}
 
 struct OutputFlags {
   bool json = false, csv = false;
@@ -185,13 +192,14 @@ int run_gz(const std::string& ship_path, const std::string& loadcase, const std:
     fmt::print("equilibrium: {}  draft {:.4f} m (aft {:.4f}, fwd {:.4f}), heel {:.3f}°, trim {:.4f} m, GM {:.4f} m, "
                "GMl {:.3f} m\n",
                hull::to_string(e.status), e.waterplane.draft_m, e.draft_aft_m, e.draft_fwd_m,
-               e.attitude.heel_rad * kDegPerRad, e.waterplane.trim_m, e.gm_m, e.gml_m);
+               shown(e.attitude.heel_rad * kDegPerRad, 3), shown(e.waterplane.trim_m, 4), e.gm_m, e.gml_m);
     if (!e.message.empty()) fmt::print("  {}\n", e.message);
     fmt::print("\n{:>10} {:>10} {:>10} {:>10}  {}\n", "heel °", "GZ m", "draft m", "trim m", "status");
     for (const auto& p : r.gz.points)
-      fmt::print("{:10.2f} {:10.4f} {:>10} {:>10}  {}\n", p.heel_rad * kDegPerRad, p.gz_m,
-                 p.waterplane_defined ? fmt::format("{:.4f}", p.waterplane.draft_m) : "-",
-                 p.waterplane_defined ? fmt::format("{:.4f}", p.waterplane.trim_m) : "-", hull::to_string(p.status));
+      fmt::print("{:10.2f} {:10.4f} {:>10} {:>10}  {}\n", shown(p.heel_rad * kDegPerRad, 2), shown(p.gz_m, 4),
+                 p.waterplane_defined ? fmt::format("{:.4f}", shown(p.waterplane.draft_m, 4)) : "-",
+                 p.waterplane_defined ? fmt::format("{:.4f}", shown(p.waterplane.trim_m, 4)) : "-",
+                 hull::to_string(p.status));
     fmt::print("\nGZmax {:.4f} m at {:.1f}°, range {:.2f}° {}\n", r.gz.gz_max_m, r.gz.heel_at_gz_max_rad * kDegPerRad,
                r.gz.range_rad * kDegPerRad,
                r.gz.vanishing_found ? fmt::format("(vanishing at {:.2f}°)", r.gz.vanishing_angle_rad * kDegPerRad)

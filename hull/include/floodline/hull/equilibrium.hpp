@@ -54,9 +54,11 @@ struct GzPoint {
   Attitude attitude;
   Waterplane waterplane;
   bool waterplane_defined = false;  // false at heel ±90° (no draft or trim there)
+  Eigen::Vector3d waterplane_centroid_m = Eigen::Vector3d::Zero();  // pivot for the next point's guess
 };
 
-// GZ at one heel. `guess` (e.g. the previous point) speeds the solve; pass nullptr to start from level.
+// GZ at one heel. `guess` (offset and trim angle; e.g. the previous point's plane turned to this heel about
+// its waterplane centroid) is where Newton starts; nullptr starts from the level plane of the right volume.
 GzPoint gz_at_heel(const Hull& hull, const MassProperties& mass, double heel_rad, const Environment& env,
                    const EquilibriumOptions& options = {}, const Attitude* guess = nullptr);
 

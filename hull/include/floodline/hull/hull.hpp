@@ -33,16 +33,23 @@ struct SurfaceMoments {
   double area;
 };
 
+// A node of the moment tree: its bounding box as centre and half-extent (the plane test is then two dot
+// products), kept compact so the traversal stays in cache; the node's moments live in a separate array.
 struct MomentNode {
-  double box_min[3], box_max[3];
-  SurfaceMoments moments;
+  double centre[3], half[3];
   std::int32_t first, count;  // leaf: triangle range; inner: count = -1, first = index of left child
   std::int32_t right;         // inner: index of the right child
 };
 
-// Triangle corners (relative to the origin), stored in tree order for locality.
+// A triangle of the tree (relative to the origin), stored in tree order for locality, with what the
+// kernel would otherwise recompute at every waterplane: vector area, area, corner sum S and the quadratic
+// corner sums q_ab = Σ_v v_a v_b + S_a S_b (xx, yy, zz, xy, xz, yz).
 struct TriangleCorners {
   double v[3][3];
+  double nv[3];
+  double area;
+  double s[3];
+  double q[6];
 };
 
 // A segment of the hull's section at x = x_reference, for the immersed midship area.
@@ -66,6 +73,7 @@ class Hull {
   // Internals for the integration kernels.
   const Eigen::Vector3d& origin() const { return origin_; }
   const std::vector<detail::MomentNode>& nodes() const { return nodes_; }
+  const std::vector<detail::SurfaceMoments>& node_moments() const { return node_moments_; }
   const std::vector<detail::TriangleCorners>& corners() const { return corners_; }
   const std::vector<detail::SectionSegment>& midship_section() const { return section_; }
 
@@ -75,6 +83,7 @@ class Hull {
   Eigen::Vector3d origin_, box_min_, box_max_;
   double total_volume_m3_ = 0.0;
   std::vector<detail::MomentNode> nodes_;
+  std::vector<detail::SurfaceMoments> node_moments_;
   std::vector<detail::TriangleCorners> corners_;
   std::vector<detail::SectionSegment> section_;
 };

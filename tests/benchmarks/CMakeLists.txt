@@ -1,0 +1,6 @@
+find_package(benchmark REQUIRED)
+add_executable(bench_hull bench_hull.cpp)
+target_link_libraries(bench_hull PRIVATE floodline::hull floodline_test_support benchmark::benchmark floodline_warnings)
+# Runs in CI with a short minimum time so the benchmarks cannot rot; real figures: docs/performance.md.
+add_test(NAME bench.hull.smoke COMMAND bench_hull --benchmark_min_time=0.01)
+set_tests_properties(bench.hull.smoke PROPERTIES LABELS unit)

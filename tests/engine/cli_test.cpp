@@ -1,0 +1,130 @@
+// The command-line contract of interfaces.md: JSON keys, exit statuses, errors on stderr.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "test_hulls.hpp"
+
+namespace ft = floodline::testing;
+using json = nlohmann::json;
+
+namespace {
+
+struct CliRun {
+  int status;
+  std::string out, err;
+};
+
+CliRun run(const std::string& args) {
+  const auto dir = ft::temp_dir("cli");
+  // One stderr file per call and process: ctest runs tests in parallel processes.
+  static int calls = 0;
+  const std::string err_path =
+      (dir / ("stderr-" + std::to_string(getpid()) + "-" + std::to_string(++calls) + ".txt")).string();
+  const std::string cmd = std::string(FLOODLINE_EXE) + " " + args + " 2>" + err_path;
+  CliRun r{};
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int st = pclose(p);
+  r.status = WEXITSTATUS(st);
+  std::ifstream e(err_path);
+  r.err.assign(std::istreambuf_iterator<char>(e), {});
+  return r;
+}
+
+const std::string kBox = std::string(FLOODLINE_EXAMPLES) + "/box-barge/ship.yaml";
+
+}  // namespace
+
+TEST(Cli, HydrostaticsJsonHasEveryContractKey) {
+  const CliRun r = run("hydrostatics " + kBox + " --draft 5 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  ASSERT_EQ(j["hydrostatics"].size(), 1u);
+  const json& h = j["hydrostatics"][0];
+  for (const char* key : {"draft_m", "heel_deg", "trim_m", "volume_m3", "displacement_t", "lcb_m", "tcb_m", "kb_m",
+                          "waterplane_area_m2", "lcf_m", "bmt_m", "bml_m", "kmt_m", "kml_m", "tpc_t_per_cm",
+                          "mct_tm_per_cm", "cb", "cp", "cm", "cwp", "wetted_area_m2"})
+    EXPECT_TRUE(h.contains(key)) << key;
+  EXPECT_NEAR(h["displacement_t"].get<double>(), 10250.0, 1e-6);
+}
+
+TEST(Cli, DraftRangeAndCsv) {
+  const CliRun r = run("hydrostatics " + kBox + " --drafts 1:1:9 --csv");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 10);  // header + 9 rows
+  EXPECT_EQ(r.out.rfind("status,draft_m,heel_deg", 0), 0u);
+}
+
+TEST(Cli, GzJsonHasEveryContractKey) {
+  const CliRun r = run("gz " + kBox + " --loadcase LC --heel 0:10:60 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  for (const char* key : {"draft_m", "heel_deg", "trim_m", "gm_m"}) EXPECT_TRUE(j["equilibrium"].contains(key)) << key;
+  ASSERT_EQ(j["gz"].size(), 7u);
+  for (const char* key : {"heel_deg", "gz_m", "draft_m", "trim_m"}) EXPECT_TRUE(j["gz"][0].contains(key)) << key;
+  for (const char* key : {"gz_max_m", "heel_at_gz_max_deg", "range_deg"}) EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_NEAR(j["equilibrium"]["gm_m"].get<double>(), 3.1666667, 1e-6);
+  EXPECT_NEAR(j["gz"][4]["gz_m"].get<double>(), 2.0957, 5e-5);
+}
+
+TEST(Cli, HumanTableIsAlignedWithUnits) {
+  const CliRun r = run("gz " + kBox + " --loadcase LC");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("GZ m"), std::string::npos);
+  EXPECT_EQ(r.out.find("nan"), std::string::npos);
+  EXPECT_EQ(r.out.find("-0.0000"), std::string::npos);
+}
+
+TEST(Cli, BadInputExitsTwoWithAMessage) {
+  CliRun r = run("hydrostatics /nonexistent.yaml --draft 5");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("/nonexistent.yaml"), std::string::npos) << r.err;
+  r = run("gz " + kBox + " --loadcase NOPE");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("NOPE"), std::string::npos) << r.err;
+  r = run("hydrostatics " + kBox + " --drafts 1:0:5");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--drafts"), std::string::npos) << r.err;
+  r = run("hydrostatics " + kBox);
+  EXPECT_EQ(r.status, 2);
+  r = run("frobnicate " + kBox);
+  EXPECT_EQ(r.status, 2);
+}
+
+TEST(Cli, ShipThatSinksExitsThreeWithAStatus) {
+  const auto dir = ft::temp_dir("cli-sinks");
+  std::ifstream in(kBox);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  text.replace(text.find("displacement_t: 10250"), 21, "displacement_t: 30000");
+  const std::string path = (dir / "heavy.yaml").string();
+  std::ofstream(path) << text;
+  const CliRun r = run("gz " + path + " --loadcase LC --json");
+  EXPECT_EQ(r.status, 3) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["equilibrium"]["status"], "sinks");
+  EXPECT_NE(r.err.find("buoyancy"), std::string::npos) << r.err;
+}
+
+TEST(Cli, MeshHullWithDefectsIsRejected) {
+  const auto dir = ft::temp_dir("cli-mesh");
+  // An open box: five faces of a cube.
+  std::ofstream((dir / "open.off").string())
+      << "OFF\n8 10 0\n0 0 0\n10 0 0\n10 4 0\n0 4 0\n0 0 4\n10 0 4\n10 4 4\n0 4 4\n"
+         "3 0 2 1\n3 0 3 2\n3 4 5 6\n3 4 6 7\n3 0 1 5\n3 0 5 4\n3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n";
+  std::ofstream((dir / "ship.yaml").string())
+      << "ship: {name: t, type: cargo, subdivision_length_m: 10, breadth_m: 4}\nhull:\n  mesh: open.off\n";
+  const CliRun r = run("hydrostatics " + (dir / "ship.yaml").string() + " --draft 1");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("open.off"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("open"), std::string::npos) << r.err;
+}

@@ -1,0 +1,210 @@
+// Box barge, verification.md §1: flat faces, so the mesh is exact and every quantity must equal its
+// closed form to round-off (1e-9 relative).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "floodline/hull/equilibrium.hpp"
+#include "floodline/hull/hydrostatics.hpp"
+#include "test_hulls.hpp"
+
+namespace fh = floodline::hull;
+namespace ft = floodline::testing;
+
+namespace {
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+const double L = 100, B = 20, D = 10, T = 5, KG = 6;
+
+void expect_rel(double actual, double expected, double rel, const char* what) {
+  EXPECT_NEAR(actual, expected, rel * std::max(1.0, std::abs(expected))) << what;
+}
+
+// Independent 2-D reference for a prismatic box: clip the section rectangle by the heeled waterline,
+// find the waterline giving the area ∇/L by bisection, take GZ from the clipped polygon's centroid.
+struct Pt {
+  double y, z;
+};
+double section_gz(double heel_rad) {
+  const double sh = std::sin(heel_rad), ch = std::cos(heel_rad);
+  const std::vector<Pt> rect = {{-B / 2, 0}, {B / 2, 0}, {B / 2, D}, {-B / 2, D}};
+  auto clip = [&](double c) {
+    std::vector<Pt> out;
+    for (std::size_t i = 0; i < rect.size(); ++i) {
+      const Pt a = rect[i], b = rect[(i + 1) % rect.size()];
+      const double ha = sh * a.y + ch * a.z - c, hb = sh * b.y + ch * b.z - c;
+      if (ha < 0) out.push_back(a);
+      if ((ha < 0) != (hb < 0)) {
+        const double s = ha / (ha - hb);
+        out.push_back({a.y + s * (b.y - a.y), a.z + s * (b.z - a.z)});
+      }
+    }
+    return out;
+  };
+  auto props = [](const std::vector<Pt>& p, double* area, double* cy, double* cz) {
+    double a = 0, sy = 0, sz = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const Pt u = p[i], v = p[(i + 1) % p.size()];
+      const double cr = u.y * v.z - v.y * u.z;
+      a += cr;
+      sy += (u.y + v.y) * cr;
+      sz += (u.z + v.z) * cr;
+    }
+    *area = 0.5 * a;
+    *cy = sy / (3 * a);
+    *cz = sz / (3 * a);
+  };
+  double lo = -30, hi = 30, area = 0, cy = 0, cz = 0;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    props(clip(mid), &area, &cy, &cz);
+    (area < B * T ? lo : hi) = mid;
+  }
+  props(clip(0.5 * (lo + hi)), &area, &cy, &cz);
+  // GZ = -(B - G)·e_T with e_T = (cos h, -sin h) in (y, z).
+  return -((cy - 0.0) * ch - (cz - KG) * sh);
+}
+
+}  // namespace
+
+TEST(BoxBarge, HydrostaticsEqualClosedForms) {
+  const fh::Hull hull = ft::box_barge();
+  const fh::Hydrostatics h = fh::hydrostatics(hull, {T, 0.0, 0.0}, {});
+  const double rel = 1e-9;
+  EXPECT_EQ(h.status, fh::HydrostaticsStatus::floating);
+  expect_rel(h.volume_m3, 10000.0, rel, "volume");
+  expect_rel(h.displacement_t, 10250.0, rel, "displacement");
+  expect_rel(h.lcb_m, 50.0, rel, "LCB");
+  EXPECT_NEAR(h.tcb_m, 0.0, 1e-12);
+  expect_rel(h.kb_m, 2.5, rel, "KB");
+  expect_rel(h.waterplane_area_m2, 2000.0, rel, "Awp");
+  expect_rel(h.lcf_m, 50.0, rel, "LCF");
+  expect_rel(h.bmt_m, B * B / (12 * T), rel, "BMt");
+  expect_rel(h.bml_m, L * L / (12 * T), rel, "BMl");
+  expect_rel(h.kmt_m, 2.5 + B * B / (12 * T), rel, "KMt");
+  expect_rel(h.kml_m, 2.5 + L * L / (12 * T), rel, "KMl");
+  expect_rel(h.tpc_t_per_cm, 20.5, rel, "TPC");
+  expect_rel(h.mct_tm_per_cm, 10250.0 * (L * L / (12 * T)) / (100 * L), rel, "MCT from BMl");
+  // verification.md: MCT 1 cm = Δ·GMl/(100 L) = 167.25 t·m/cm with GMl = 163.167 m (KG = 6 m).
+  expect_rel(fh::mct_tm_per_cm(h, KG, L), 10250.0 * (2.5 + L * L / (12 * T) - KG) / (100 * L), rel, "MCT with KG");
+  EXPECT_NEAR(fh::mct_tm_per_cm(h, KG, L), 167.25, 0.005);
+  expect_rel(h.cb, 1.0, rel, "Cb");
+  expect_rel(h.cp, 1.0, rel, "Cp");
+  expect_rel(h.cm, 1.0, rel, "Cm");
+  expect_rel(h.cwp, 1.0, rel, "Cwp");
+  expect_rel(h.midship_area_m2, B * T, rel, "midship area");
+  expect_rel(h.wetted_area_m2, L * B + 2 * L * T + 2 * B * T, rel, "wetted area");
+}
+
+TEST(BoxBarge, OutsideTheHullIsDryOrSubmergedNeverNaN) {
+  const fh::Hull hull = ft::box_barge();
+  const fh::Hydrostatics dry = fh::hydrostatics(hull, {-1.0, 0.0, 0.0}, {});
+  EXPECT_EQ(dry.status, fh::HydrostaticsStatus::dry);
+  EXPECT_EQ(dry.volume_m3, 0.0);
+  const fh::Hydrostatics sub = fh::hydrostatics(hull, {12.0, 0.0, 0.0}, {});
+  EXPECT_EQ(sub.status, fh::HydrostaticsStatus::submerged);
+  expect_rel(sub.volume_m3, L * B * D, 1e-12, "whole volume");
+  expect_rel(sub.kb_m, D / 2, 1e-12, "KB submerged");
+  EXPECT_EQ(sub.waterplane_area_m2, 0.0);
+  EXPECT_EQ(sub.bmt_m, 0.0);
+  for (double heel : {0.0, 45.0, 89.999, 90.0, 135.0, 180.0}) {
+    const fh::Hydrostatics h = fh::hydrostatics(hull, {5.0, heel * kDeg, 0.0}, {});
+    for (double v : {h.volume_m3, h.kb_m, h.bmt_m, h.bml_m, h.cb, h.cm, h.cp, h.cwp, h.midship_area_m2})
+      EXPECT_TRUE(std::isfinite(v)) << "heel " << heel;
+  }
+}
+
+TEST(BoxBarge, WallSidedGzUpToDeckEdgeImmersion) {
+  const fh::Hull hull = ft::box_barge();
+  const fh::MassProperties m{10250.0, {50.0, 0.0, KG}};
+  const double gm = T / 2 + B * B / (12 * T) - KG, bmt = B * B / (12 * T);
+  // Deck edge immerses and bilge emerges at tan φ = min(2(D-T)/B, 2T/B) = 0.5 -> 26.57°.
+  for (double deg = 1.0; deg <= 26.0; deg += 1.0) {
+    const double phi = deg * kDeg;
+    const fh::GzPoint p = fh::gz_at_heel(hull, m, phi, {});
+    ASSERT_EQ(p.status, fh::EquilibriumStatus::converged);
+    const double wall = std::sin(phi) * (gm + 0.5 * bmt * std::tan(phi) * std::tan(phi));
+    EXPECT_NEAR(p.gz_m, wall, 1e-9) << deg << "°";
+    EXPECT_NEAR(p.waterplane.trim_m, 0.0, 1e-9);
+  }
+}
+
+TEST(BoxBarge, GzBeyondDeckEdgeEqualsExactClipping) {
+  const fh::Hull hull = ft::box_barge();
+  const fh::MassProperties m{10250.0, {50.0, 0.0, KG}};
+  for (double deg : {27.0, 30.0, 35.0, 40.0, 50.0, 60.0, 70.0, 80.0, 90.0, 100.0}) {
+    const fh::GzPoint p = fh::gz_at_heel(hull, m, deg * kDeg, {});
+    ASSERT_EQ(p.status, fh::EquilibriumStatus::converged) << deg;
+    EXPECT_NEAR(p.gz_m, section_gz(deg * kDeg), 1e-9) << deg << "°";
+  }
+  // The published values (verification.md §1), given to 4 decimals.
+  EXPECT_NEAR(fh::gz_at_heel(hull, m, 40 * kDeg, {}).gz_m, 2.0957, 5e-5);
+  EXPECT_NEAR(fh::gz_at_heel(hull, m, 60 * kDeg, {}).gz_m, 1.1479, 5e-5);
+}
+
+TEST(BoxBarge, EquilibriumAndGm) {
+  const fh::Hull hull = ft::box_barge();
+  const fh::Equilibrium e = fh::solve_equilibrium(hull, {10250.0, {50.0, 0.0, KG}}, {});
+  ASSERT_EQ(e.status, fh::EquilibriumStatus::converged);
+  EXPECT_NEAR(e.waterplane.draft_m, 5.0, 1e-9);
+  EXPECT_NEAR(e.attitude.heel_rad, 0.0, 1e-12);
+  EXPECT_NEAR(e.waterplane.trim_m, 0.0, 1e-9);
+  EXPECT_NEAR(e.gm_m, 3.0 + 1.0 / 6.0, 1e-9);          // 3.1667
+  EXPECT_NEAR(e.gml_m, 2.5 + L * L / (12 * T) - KG, 1e-7);  // 163.167
+}
+
+TEST(BoxBarge, TrimByLcgIsWallSidedExact) {
+  // LCG 2 m aft of amidships: exact for a box while the ends stay wet and dry: tan θ = (x_G - 50)/(BMl... ) via
+  // the longitudinal wall-sided relation  x_B - 50 = BMl tan θ,  z_B = T/2 + BMl tan²θ / 2,  B above... G.
+  const fh::Hull hull = ft::box_barge();
+  const double lcg = 48.0;
+  const fh::Equilibrium e = fh::solve_equilibrium(hull, {10250.0, {lcg, 0.0, KG}}, {});
+  ASSERT_EQ(e.status, fh::EquilibriumStatus::converged);
+  EXPECT_GT(e.waterplane.trim_m, 0.0);  // LCG aft: trim by the stern
+  const double bml = L * L / (12 * T);
+  const double tan_t = e.waterplane.trim_m / L;  // for a box, trim/L = tan θ
+  // Equilibrium: B - G parallel to the normal (-sin θ, 0, cos θ)·... in ship axes: (x_B - x_G) = -(z_B - z_G) tan θ.
+  const double xb = 50.0 - bml * tan_t, zb = T / 2 + 0.5 * bml * tan_t * tan_t;
+  EXPECT_NEAR((xb - lcg), (zb - KG) * tan_t, 1e-9);
+  EXPECT_NEAR(e.draft_aft_m - e.draft_fwd_m, e.waterplane.trim_m, 1e-12);
+  EXPECT_NEAR(0.5 * (e.draft_aft_m + e.draft_fwd_m), 5.0, 1e-9);  // rotation about the centre of flotation
+}
+
+TEST(BoxBarge, OffCentreWeightHeelsToItsSideByTheWallSidedAngle) {
+  const fh::Hull hull = ft::box_barge();
+  const double gm = T / 2 + B * B / (12 * T) - KG, bmt = B * B / (12 * T);
+  for (double tcg : {0.3, -0.3}) {
+    const fh::Equilibrium e = fh::solve_equilibrium(hull, {10250.0, {50.0, tcg, KG}}, {});
+    ASSERT_EQ(e.status, fh::EquilibriumStatus::converged);
+    // G to port (tcg > 0) lists the ship to port: negative heel (heel is positive starboard down).
+    EXPECT_LT(e.attitude.heel_rad * tcg, 0.0);
+    const double phi = std::abs(e.attitude.heel_rad);
+    // Upright-G lever equals the transverse shift of G: sin φ (GM + ½ BMt tan²φ) = |tcg| cos φ.
+    EXPECT_NEAR(std::sin(phi) * (gm + 0.5 * bmt * std::tan(phi) * std::tan(phi)), std::abs(tcg) * std::cos(phi),
+                1e-9);
+  }
+  const auto a = fh::solve_equilibrium(hull, {10250.0, {50.0, 0.3, KG}}, {});
+  const auto b = fh::solve_equilibrium(hull, {10250.0, {50.0, -0.3, KG}}, {});
+  EXPECT_NEAR(a.attitude.heel_rad, -b.attitude.heel_rad, 1e-12);
+}
+
+TEST(BoxBarge, NegativeGmLollsToTheWallSidedAngle) {
+  const fh::Hull hull = ft::box_barge();
+  const double kg = 9.5, gm = T / 2 + B * B / (12 * T) - kg, bmt = B * B / (12 * T);
+  ASSERT_LT(gm, 0.0);
+  const fh::Equilibrium e = fh::solve_equilibrium(hull, {10250.0, {50.0, 0.0, kg}}, {});
+  ASSERT_EQ(e.status, fh::EquilibriumStatus::converged);
+  EXPECT_NEAR(std::tan(std::abs(e.attitude.heel_rad)), std::sqrt(-2 * gm / bmt), 1e-9);  // angle of loll
+  EXPECT_GT(e.gm_m, 0.0);  // stable at the loll angle: GM there is 2|GM_upright|/cos²... positive
+  EXPECT_NEAR(e.gm_m, -2.0 * gm / std::cos(e.attitude.heel_rad), 1e-6);
+}
+
+TEST(BoxBarge, TooHeavySinksWithAStatus) {
+  const fh::Hull hull = ft::box_barge();
+  const fh::Equilibrium e = fh::solve_equilibrium(hull, {20600.0, {50.0, 0.0, KG}}, {});
+  EXPECT_EQ(e.status, fh::EquilibriumStatus::sinks);
+  EXPECT_FALSE(e.message.empty());
+  const fh::GzPoint p = fh::gz_at_heel(hull, {20600.0, {50.0, 0.0, KG}}, 0.3, {});
+  EXPECT_EQ(p.status, fh::EquilibriumStatus::sinks);
+  EXPECT_TRUE(std::isfinite(p.gz_m));
+}

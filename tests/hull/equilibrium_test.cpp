@@ -1,0 +1,91 @@
+// GZ curve summaries, KN cross curves, and the solver on harder cases.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "floodline/hull/equilibrium.hpp"
+#include "floodline/hull/error.hpp"
+#include "test_hulls.hpp"
+
+namespace fh = floodline::hull;
+namespace ft = floodline::testing;
+
+namespace {
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+std::vector<double> heels(double a, double step, double b) {
+  std::vector<double> h;
+  for (double x = a; x <= b + 1e-9; x += step) h.push_back(x * kDeg);
+  return h;
+}
+}  // namespace
+
+TEST(GzCurve, BoxBargeSummary) {
+  const fh::Hull hull = ft::box_barge();
+  const fh::MassProperties m{10250.0, {50.0, 0.0, 6.0}};
+  const fh::GzCurve c = fh::gz_curve(hull, m, heels(0, 1, 90), {});
+  ASSERT_EQ(c.status, fh::EquilibriumStatus::converged);
+  ASSERT_EQ(c.points.size(), 91u);
+  // At 90° the box lies on its side with B at half depth (5 m) below G (6 m): GZ = -1 m exactly, so the
+  // curve vanishes between 60° (GZ = 1.1479 m) and 90°.
+  EXPECT_NEAR(c.points[90].gz_m, -1.0, 1e-9);
+  ASSERT_TRUE(c.vanishing_found);
+  EXPECT_GT(c.vanishing_angle_rad, 60 * kDeg);
+  EXPECT_LT(c.vanishing_angle_rad, 90 * kDeg);
+  EXPECT_NEAR(c.range_rad, c.vanishing_angle_rad, 1e-12);
+  double best = 0;
+  for (const auto& p : c.points) best = std::max(best, p.gz_m);
+  EXPECT_EQ(c.gz_max_m, best);
+  EXPECT_NEAR(c.heel_at_gz_max_rad, 37 * kDeg, 1.5 * kDeg);
+}
+
+TEST(GzCurve, VanishingAngleIsInterpolatedWhereGzChangesSign) {
+  const fh::Hull hull = ft::box_barge();
+  const fh::MassProperties m{10250.0, {50.0, 0.0, 8.5}};  // high KG: GZ vanishes well before 90°
+  const fh::GzCurve c = fh::gz_curve(hull, m, heels(0, 2, 90), {});
+  ASSERT_TRUE(c.vanishing_found);
+  // Refine around the reported angle: GZ changes sign within the 2° interval around it.
+  const double v = c.vanishing_angle_rad;
+  EXPECT_GT(fh::gz_at_heel(hull, m, v - 2 * kDeg, {}).gz_m, 0.0);
+  EXPECT_LT(fh::gz_at_heel(hull, m, v + 2 * kDeg, {}).gz_m, 0.0);
+  EXPECT_NEAR(c.range_rad, v, 1e-12);
+}
+
+TEST(KnCurve, EqualsGzPlusKgSinOnAPrism) {
+  // For a prismatic hull free trim stays zero, so KN = GZ + KG sin φ exactly.
+  const fh::Hull hull = ft::box_barge();
+  const std::vector<double> h = heels(0, 10, 80);
+  const std::vector<fh::GzPoint> kn = fh::kn_curve(hull, 10250.0, 50.0, h, {});
+  const fh::GzCurve gz = fh::gz_curve(hull, {10250.0, {50.0, 0.0, 6.0}}, h, {});
+  for (std::size_t i = 0; i < h.size(); ++i) EXPECT_NEAR(kn[i].gz_m, gz.points[i].gz_m + 6.0 * std::sin(h[i]), 1e-9);
+}
+
+TEST(GzCurve, FreeTrimMovesTheTrimOfAnAsymmetricHull) {
+  // The transom hull is not symmetric fore and aft: heeling changes the trim needed for balance.
+  const fh::Hull hull = ft::transom_hull();
+  const fh::Hydrostatics h = fh::hydrostatics(hull, {6.0, 0.0, 0.0}, {});
+  const fh::MassProperties m{h.displacement_t, {h.lcb_m, 0.0, 5.5}};
+  const fh::GzPoint p0 = fh::gz_at_heel(hull, m, 0.0, {});
+  const fh::GzPoint p60 = fh::gz_at_heel(hull, m, 60 * kDeg, {});
+  ASSERT_EQ(p60.status, fh::EquilibriumStatus::converged);
+  EXPECT_NEAR(p0.waterplane.trim_m, 0.0, 1e-8);
+  EXPECT_GT(std::abs(p60.waterplane.trim_m), 0.01);
+}
+
+TEST(GzCurve, WarmStartDoesNotChangeTheAnswer) {
+  const fh::Hull hull = ft::wigley();
+  const fh::MassProperties m{2777.0, {50.0, 0.0, 4.0}};
+  const fh::GzCurve c = fh::gz_curve(hull, m, heels(0, 1, 80), {});
+  for (std::size_t i = 0; i < c.points.size(); i += 13) {
+    const fh::GzPoint cold = fh::gz_at_heel(hull, m, c.points[i].heel_rad, {});
+    EXPECT_NEAR(cold.gz_m, c.points[i].gz_m, 1e-9);
+  }
+}
+
+TEST(Equilibrium, BadMassIsAnInputError) {
+  const fh::Hull hull = ft::box_barge();
+  EXPECT_THROW(fh::solve_equilibrium(hull, {-5.0, {50, 0, 6}}, {}), floodline::InputError);
+  EXPECT_THROW(fh::solve_equilibrium(hull, {100.0, {std::nan(""), 0, 6}}, {}), floodline::InputError);
+  fh::Environment env;
+  env.water_density_t_per_m3 = 0;
+  EXPECT_THROW(fh::solve_equilibrium(hull, {100.0, {50, 0, 6}}, env), floodline::InputError);
+}

@@ -1,0 +1,156 @@
+// Properties that must hold for every hull fixture (conventions.md §9): Archimedes balance at the found
+// equilibrium, symmetric hulls float upright, GZ odd in heel, invariance to translation and re-triangulation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "floodline/hull/equilibrium.hpp"
+#include "floodline/hull/hydrostatics.hpp"
+#include "test_hulls.hpp"
+
+namespace fh = floodline::hull;
+namespace ft = floodline::testing;
+
+namespace {
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+struct Fixture {
+  const char* name;
+  std::function<fh::TriangleMesh()> mesh;
+  double draft_m, kg_m;
+};
+
+std::vector<Fixture> fixtures() {
+  return {
+      {"box", [] { return fh::make_box_mesh(100, 20, 10); }, 5.0, 6.0},
+      {"wigley", [] { return fh::make_wigley_mesh({}); }, 6.25, 4.0},
+      {"transom", [] { return fh::loft_stations(ft::transom_stations()); }, 6.0, 5.5},
+  };
+}
+
+fh::Hull make(const fh::TriangleMesh& m) { return fh::Hull(m, fh::particulars_from_extent(m)); }
+
+// Mass of the fixture at its draft, G on the vertical through B (so level equilibrium exists for symmetric hulls).
+fh::MassProperties mass_at_draft(const fh::Hull& hull, const Fixture& f) {
+  const fh::Hydrostatics h = fh::hydrostatics(hull, {f.draft_m, 0.0, 0.0}, {});
+  return {h.displacement_t, {h.lcb_m, 0.0, f.kg_m}};
+}
+
+}  // namespace
+
+class HullProperties : public ::testing::TestWithParam<Fixture> {};
+
+TEST_P(HullProperties, ArchimedesBalanceAtEquilibrium) {
+  const Fixture& f = GetParam();
+  const fh::Hull hull = make(f.mesh());
+  for (const double tcg : {0.0, 0.4}) {
+    fh::MassProperties m = mass_at_draft(hull, f);
+    m.centre_of_gravity_m[0] -= 1.5;  // trims as well
+    m.centre_of_gravity_m[1] = tcg;   // heels as well
+    const fh::Equilibrium e = fh::solve_equilibrium(hull, m, {});
+    ASSERT_EQ(e.status, fh::EquilibriumStatus::converged) << f.name;
+    const Eigen::Vector3d n = fh::attitude_normal(e.attitude.heel_rad, e.attitude.trim_angle_rad);
+    const fh::ImmersedIntegrals in = fh::integrate_immersed(hull, n, e.attitude.offset_m);
+    EXPECT_NEAR(in.volume_m3 * 1.025, m.displacement_t, 1e-9 * m.displacement_t) << f.name;
+    // B on the vertical through G: (B - G) × n = 0.
+    const Eigen::Vector3d bg = in.volume_moment_m4 / in.volume_m3 - m.centre_of_gravity_m;
+    EXPECT_LT(bg.cross(n).norm(), 1e-9 * hull.particulars().length_m) << f.name;
+    EXPECT_GT(e.gm_m, 0.0) << f.name;
+  }
+}
+
+TEST_P(HullProperties, SymmetricHullFloatsUpright) {
+  const Fixture& f = GetParam();
+  const fh::Hull hull = make(f.mesh());
+  const fh::Equilibrium e = fh::solve_equilibrium(hull, mass_at_draft(hull, f), {});
+  ASSERT_EQ(e.status, fh::EquilibriumStatus::converged);
+  EXPECT_NEAR(e.attitude.heel_rad, 0.0, 1e-12) << f.name;
+  EXPECT_NEAR(e.waterplane.draft_m, f.draft_m, 1e-9) << f.name;
+  EXPECT_NEAR(e.waterplane.trim_m, 0.0, 1e-9) << f.name;
+}
+
+TEST_P(HullProperties, GzIsOddInHeel) {
+  const Fixture& f = GetParam();
+  const fh::Hull hull = make(f.mesh());
+  const fh::MassProperties m = mass_at_draft(hull, f);
+  for (double deg : {5.0, 15.0, 30.0, 50.0, 75.0, 90.0, 120.0}) {
+    const fh::GzPoint a = fh::gz_at_heel(hull, m, deg * kDeg, {});
+    const fh::GzPoint b = fh::gz_at_heel(hull, m, -deg * kDeg, {});
+    ASSERT_EQ(a.status, fh::EquilibriumStatus::converged) << f.name << " " << deg;
+    ASSERT_EQ(b.status, fh::EquilibriumStatus::converged) << f.name << " " << -deg;
+    EXPECT_NEAR(a.gz_m, -b.gz_m, 1e-9) << f.name << " " << deg;
+    EXPECT_NEAR(a.attitude.trim_angle_rad, b.attitude.trim_angle_rad, 1e-9) << f.name << " " << deg;
+  }
+}
+
+TEST_P(HullProperties, InvariantUnderTranslation) {
+  const Fixture& f = GetParam();
+  const fh::TriangleMesh m = f.mesh();
+  const fh::Hull a = make(m);
+  const Eigen::Vector3d d(731.25, -48.5, 113.0);
+  const fh::Hull b(ft::translated(m, d), a.particulars());  // same particulars: plane moved by hand below
+  for (double deg : {0.0, 20.0, 60.0}) {
+    const Eigen::Vector3d n = fh::attitude_normal(deg * kDeg, 0.01);
+    const double c = n.dot(Eigen::Vector3d(50, 0, f.draft_m));
+    const fh::ImmersedIntegrals ia = fh::integrate_immersed(a, n, c);
+    const fh::ImmersedIntegrals ib = fh::integrate_immersed(b, n, c + n.dot(d));
+    const double v = ia.volume_m3, s = a.particulars().length_m;
+    EXPECT_NEAR(ib.volume_m3, v, 1e-9 * v) << f.name;
+    EXPECT_LT((ib.volume_moment_m4 / ib.volume_m3 - d - ia.volume_moment_m4 / v).norm(), 1e-9 * s) << f.name;
+    EXPECT_NEAR(ib.waterplane_area_m2, ia.waterplane_area_m2, 1e-9 * ia.waterplane_area_m2) << f.name;
+    const Eigen::Vector3d fa = ia.waterplane_moment_m3 / ia.waterplane_area_m2;
+    const Eigen::Vector3d fb = ib.waterplane_moment_m3 / ib.waterplane_area_m2;
+    EXPECT_LT((fb - d - fa).norm(), 1e-9 * s) << f.name;
+    const Eigen::Matrix3d ca = ia.waterplane_second_m4 - ia.waterplane_area_m2 * fa * fa.transpose();
+    const Eigen::Matrix3d cb = ib.waterplane_second_m4 - ib.waterplane_area_m2 * fb * fb.transpose();
+    EXPECT_LT((ca - cb).norm(), 1e-9 * ca.norm()) << f.name;
+  }
+}
+
+TEST_P(HullProperties, InvariantUnderRetriangulation) {
+  const Fixture& f = GetParam();
+  const fh::TriangleMesh m = f.mesh();
+  const fh::Hull a = make(m);
+  const fh::Hull b(ft::refined(m), a.particulars());
+  for (double deg : {0.0, 25.0, 70.0}) {
+    const fh::Hydrostatics ha = fh::hydrostatics(a, {f.draft_m, deg * kDeg, 0.7}, {});
+    const fh::Hydrostatics hb = fh::hydrostatics(b, {f.draft_m, deg * kDeg, 0.7}, {});
+    for (auto [x, y] : {std::pair{ha.volume_m3, hb.volume_m3}, {ha.lcb_m, hb.lcb_m}, {ha.tcb_m, hb.tcb_m},
+                        {ha.kb_m, hb.kb_m}, {ha.waterplane_area_m2, hb.waterplane_area_m2}, {ha.lcf_m, hb.lcf_m},
+                        {ha.bmt_m, hb.bmt_m}, {ha.bml_m, hb.bml_m}, {ha.wetted_area_m2, hb.wetted_area_m2},
+                        {ha.midship_area_m2, hb.midship_area_m2}})
+      EXPECT_NEAR(x, y, 1e-9 * std::max(1.0, std::abs(x))) << f.name << " heel " << deg;
+  }
+}
+
+TEST_P(HullProperties, VolumeIsMonotoneInDraftAndReachesTheWholeHull) {
+  const Fixture& f = GetParam();
+  const fh::Hull hull = make(f.mesh());
+  double prev = -1.0;
+  for (double t = -1.0; t <= hull.box_max()[2] + 1.0; t += 0.25) {
+    const fh::Hydrostatics h = fh::hydrostatics(hull, {t, 0.0, 0.0}, {});
+    EXPECT_GE(h.volume_m3, prev - 1e-9);
+    prev = h.volume_m3;
+  }
+  EXPECT_NEAR(prev, hull.total_volume_m3(), 1e-9 * prev);
+  // dV/dT = Awp: central difference agrees with the exact waterplane area.
+  const double dt = 1e-4;
+  const double v1 = fh::hydrostatics(hull, {f.draft_m + dt, 0.0, 0.0}, {}).volume_m3;
+  const double v0 = fh::hydrostatics(hull, {f.draft_m - dt, 0.0, 0.0}, {}).volume_m3;
+  const double awp = fh::hydrostatics(hull, {f.draft_m, 0.0, 0.0}, {}).waterplane_area_m2;
+  EXPECT_NEAR((v1 - v0) / (2 * dt), awp, 1e-5 * awp) << f.name;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllHulls, HullProperties, ::testing::ValuesIn(fixtures()),
+                         [](const auto& param_info) { return std::string(param_info.param.name); });
+
+TEST(Determinism, RepeatedEvaluationIsBitIdentical) {
+  const fh::Hull hull = ft::wigley();
+  const fh::Hydrostatics a = fh::hydrostatics(hull, {5.0, 0.3, 0.5}, {});
+  for (int k = 0; k < 5; ++k) {
+    const fh::Hydrostatics b = fh::hydrostatics(hull, {5.0, 0.3, 0.5}, {});
+    EXPECT_EQ(a.volume_m3, b.volume_m3);
+    EXPECT_EQ(a.bmt_m, b.bmt_m);
+  }
+}

@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.22)
+project(floodline_consumer LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+find_package(floodline REQUIRED)
+add_executable(consumer consumer.cpp)
+target_link_libraries(consumer PRIVATE floodline::hull)

@@ -1,0 +1,96 @@
+#pragma once
+// Hull fixtures shared by the tests.
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "floodline/hull/hull.hpp"
+#include "floodline/hull/mesh.hpp"
+
+namespace floodline::testing {
+
+inline hull::Hull box_barge() {  // verification.md §1
+  return hull::Hull(hull::make_box_mesh(100, 20, 10), {100, 20, 10, 50});
+}
+
+inline hull::Hull wigley(int stations = 81, int waterlines = 41) {  // verification.md §2
+  hull::WigleyParameters p;
+  p.stations = stations;
+  p.waterlines = waterlines;
+  return hull::Hull(hull::make_wigley_mesh(p), {p.length_m, p.breadth_m, p.depth_m, 0.5 * p.length_m});
+}
+
+// A ship-like asymmetric-free hull with a transom, flare, rising floor and sheer: stations of varying point
+// counts, so lofting has to triangulate unequal strips.
+inline std::vector<hull::Station> transom_stations() {
+  std::vector<hull::Station> st;
+  const int n = 25;
+  for (int i = 0; i < n; ++i) {
+    const double x = 120.0 * i / (n - 1);
+    const double xi = x / 120.0;
+    const double full = xi < 0.7 ? 1.0 : 1.0 - std::pow((xi - 0.7) / 0.3, 2);  // fine bow
+    const double aft = xi < 0.15 ? 0.75 + 0.25 * xi / 0.15 : 1.0;              // transom keeps breadth
+    hull::Station s;
+    s.x_m = x;
+    const int pts = 6 + (i % 3);
+    const double keel = xi < 0.1 ? 2.0 * (0.1 - xi) / 0.1 : 0.0;  // rising aft keel
+    const double deck = 12.0 + 1.5 * std::pow(xi - 0.4, 2);       // sheer
+    for (int k = 0; k < pts; ++k) {
+      const double f = static_cast<double>(k) / (pts - 1);
+      const double z = keel + (deck - keel) * f;
+      double y = 8.0 * full * aft * std::sqrt(std::sin(0.5 * 3.14159265358979 * std::min(1.0, f * 1.6)));
+      if (k == 0) y = i == n - 1 ? 0.0 : 0.5 * full;  // flat of bottom narrowing to the stem
+      if (i == n - 1) y = 0.0;                         // stem
+      s.z_m.push_back(z);
+      s.half_breadth_m.push_back(y);
+    }
+    st.push_back(s);
+  }
+  return st;
+}
+
+inline hull::Hull transom_hull() {
+  hull::TriangleMesh m = hull::loft_stations(transom_stations());
+  return hull::Hull(m, hull::particulars_from_extent(m));
+}
+
+inline hull::TriangleMesh translated(hull::TriangleMesh m, const Eigen::Vector3d& d) {
+  for (auto& v : m.vertices) v += d;
+  return m;
+}
+
+// Each triangle split into four at its edge midpoints: the same surface, a different mesh.
+inline hull::TriangleMesh refined(const hull::TriangleMesh& m) {
+  hull::TriangleMesh r;
+  r.vertices = m.vertices;
+  std::map<std::pair<int, int>, int> mid;
+  auto midpoint = [&](int a, int b) {
+    const auto key = std::minmax(a, b);
+    auto it = mid.find(key);
+    if (it != mid.end()) return it->second;
+    const int idx = static_cast<int>(r.vertices.size());
+    r.vertices.push_back(0.5 * (m.vertices[static_cast<std::size_t>(a)] + m.vertices[static_cast<std::size_t>(b)]));
+    mid[key] = idx;
+    return idx;
+  };
+  for (const auto& t : m.triangles) {
+    const int a = t[0], b = t[1], c = t[2];
+    const int ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
+    r.triangles.push_back({a, ab, ca});
+    r.triangles.push_back({ab, b, bc});
+    r.triangles.push_back({ca, bc, c});
+    r.triangles.push_back({ab, bc, ca});
+  }
+  return r;
+}
+
+inline std::filesystem::path temp_dir(const std::string& name) {
+  auto d = std::filesystem::temp_directory_path() / ("floodline-test-" + name);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+}  // namespace floodline::testing
