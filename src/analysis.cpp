@@ -31,7 +31,8 @@ std::vector<double> parse_range(const std::string& text, const std::string& opti
                b = parse_number(parts[2], option, text);
   if (step == 0.0) throw InputError(option + " " + text, "the step is zero", "give a non-zero step");
   if ((b - a) * step < 0.0)
-    throw InputError(option + " " + text, "the step goes away from the end value", "flip the sign of the step");
+    throw InputError(option + " " + text, "the step goes away from the end value",
+                     "flip the sign of the step");
   const double count = std::floor((b - a) / step + 1e-9) + 1.0;
   if (count > 100000) throw InputError(option + " " + text, "more than 100 000 values", "use a larger step");
   std::vector<double> out;
@@ -55,7 +56,8 @@ IntactStability intact_stability(const Ship& ship, const LoadCase& lc, const std
   std::vector<double> heels;
   heels.reserve(heels_deg.size());
   for (double h : heels_deg) heels.push_back(h * kRadPerDeg);
-  const double from = r.equilibrium.status == hull::EquilibriumStatus::converged ? r.equilibrium.attitude.heel_rad : 0.0;
+  const double from =
+      r.equilibrium.status == hull::EquilibriumStatus::converged ? r.equilibrium.attitude.heel_rad : 0.0;
   if (r.equilibrium.status == hull::EquilibriumStatus::sinks) {
     r.gz.status = hull::EquilibriumStatus::sinks;
     r.gz.message = r.equilibrium.message;

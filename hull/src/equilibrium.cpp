@@ -25,9 +25,12 @@ void EquilibriumOptions::validate() const {
 
 const char* to_string(EquilibriumStatus s) {
   switch (s) {
-    case EquilibriumStatus::converged: return "converged";
-    case EquilibriumStatus::no_equilibrium: return "no_equilibrium";
-    case EquilibriumStatus::sinks: return "sinks";
+    case EquilibriumStatus::converged:
+      return "converged";
+    case EquilibriumStatus::no_equilibrium:
+      return "no_equilibrium";
+    case EquilibriumStatus::sinks:
+      return "sinks";
   }
   return "unknown";
 }
@@ -46,7 +49,7 @@ struct System {
 
 struct Evaluation {
   double volume = 0;
-  Eigen::Vector3d f = Eigen::Vector3d::Zero();  // f1, f2, f3
+  Eigen::Vector3d f = Eigen::Vector3d::Zero();    // f1, f2, f3
   Eigen::Matrix3d jac = Eigen::Matrix3d::Zero();  // columns: d/dc, d/dt, d/dh
   double waterplane_area = 0;
   Eigen::Vector3d waterplane_centroid = Eigen::Vector3d::Zero();
@@ -75,7 +78,7 @@ Evaluation evaluate(const System& s, double c, double t, double h) {
   e.waterplane_area = a;
   if (a > 0) e.waterplane_centroid = m / a;
   e.f << v - s.target_volume_m3, d.dot(el), d.dot(et);
-  e.jac << dv_dc, dv_dt, dv_dh,                                            //
+  e.jac << dv_dc, dv_dt, dv_dh,                                                 //
       dd_dc.dot(el), dd_dt.dot(el) - d.dot(n), dd_dh.dot(el) - st * d.dot(et),  //
       dd_dc.dot(et), dd_dt.dot(et), dd_dh.dot(et) + d.dot(et_h);
   return e;
@@ -107,7 +110,10 @@ double solve_offset(const System& s, double t, double h, double guess, int* eval
     ++*evaluations;
     const double f = in.volume_m3 - s.target_volume_m3;
     if (std::abs(f) <= tol) return c;
-    if (f < 0) lo = c; else hi = c;
+    if (f < 0)
+      lo = c;
+    else
+      hi = c;
     double next = in.waterplane_area_m2 > 0 ? c - f / in.waterplane_area_m2 : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     if (hi - lo <= 1e-15 * (std::abs(hi) + std::abs(lo) + s.length_m)) return next;
@@ -216,7 +222,8 @@ Solution reduced_newton(const System& s, const EquilibriumOptions& o, double c, 
       const double t1 = t + lambda * step[0], h1 = h + lambda * step[1];
       const double c1 = solve_offset(s, t1, h1, c, &evals);
       Evaluation e1 = evaluate(s, c1, t1, h1);
-      if (merit(s, Eigen::Vector3d(0, e1.f[1], e1.f[2]), free_heel) < m0 || converged(s, o, e1.f, free_heel)) {
+      if (merit(s, Eigen::Vector3d(0, e1.f[1], e1.f[2]), free_heel) < m0 ||
+          converged(s, o, e1.f, free_heel)) {
         c = c1;
         t = t1;
         h = h1;
@@ -377,8 +384,8 @@ GzCurve gz_curve(const Hull& hull, const MassProperties& mass, const std::vector
   const GzPoint* prev = nullptr;
   for (double heel : heels_rad) {
     Attitude guess;
-    const bool warm = prev && prev->status == EquilibriumStatus::converged && prev->waterplane_centroid_m.allFinite() &&
-                      std::abs(heel - prev->heel_rad) <= 0.2;
+    const bool warm = prev && prev->status == EquilibriumStatus::converged &&
+                      prev->waterplane_centroid_m.allFinite() && std::abs(heel - prev->heel_rad) <= 0.2;
     if (warm) {
       guess.heel_rad = heel;
       guess.trim_angle_rad = prev->attitude.trim_angle_rad;
@@ -396,14 +403,15 @@ GzCurve gz_curve(const Hull& hull, const MassProperties& mass, const std::vector
   std::vector<const GzPoint*> side;
   for (const auto& p : curve.points)
     if (p.heel_rad >= from_heel_rad - 1e-12 && p.status == EquilibriumStatus::converged) side.push_back(&p);
-  std::sort(side.begin(), side.end(), [](const GzPoint* a, const GzPoint* b) { return a->heel_rad < b->heel_rad; });
+  std::sort(side.begin(), side.end(),
+            [](const GzPoint* a, const GzPoint* b) { return a->heel_rad < b->heel_rad; });
   if (side.empty()) return curve;
   curve.gz_max_m = side.front()->gz_m;
   curve.heel_at_gz_max_rad = side.front()->heel_rad;
   double end = side.back()->heel_rad;
   for (std::size_t k = 0; k < side.size(); ++k) {
-    if (k > 0 && side[k]->gz_m < 0.0 && side[k - 1]->gz_m >= 0.0 && side[k - 1]->heel_rad > from_heel_rad - 1e-12 &&
-        !curve.vanishing_found) {
+    if (k > 0 && side[k]->gz_m < 0.0 && side[k - 1]->gz_m >= 0.0 &&
+        side[k - 1]->heel_rad > from_heel_rad - 1e-12 && !curve.vanishing_found) {
       const double g0 = side[k - 1]->gz_m, g1 = side[k]->gz_m;
       end = side[k - 1]->heel_rad + (side[k]->heel_rad - side[k - 1]->heel_rad) * g0 / (g0 - g1);
       curve.vanishing_found = true;

@@ -16,7 +16,8 @@ namespace {
 // more nodes visited; 8 measured fastest on the 20 000-triangle Wigley benchmark.
 constexpr std::int32_t kLeafSize = 8;
 // Waterplanes are never far from horizontal in x (trim is small) but turn freely about x (heel): a box
-// that is short in y and z is cut by fewer of them, so the tree splits x only when it is at least five times the longest of y and z (measured best on the 20 000-triangle Wigley benchmark).
+// that is short in y and z is cut by fewer of them, so the tree splits x only when it is at least five times
+// the longest of y and z (measured best on the 20 000-triangle Wigley benchmark).
 const Eigen::Vector3d kSplitWeight(0.2, 1.0, 1.0);
 
 struct TreeBuilder {

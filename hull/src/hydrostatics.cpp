@@ -17,9 +17,12 @@ void Environment::validate() const {
 
 const char* to_string(HydrostaticsStatus s) {
   switch (s) {
-    case HydrostaticsStatus::floating: return "floating";
-    case HydrostaticsStatus::submerged: return "submerged";
-    case HydrostaticsStatus::dry: return "dry";
+    case HydrostaticsStatus::floating:
+      return "floating";
+    case HydrostaticsStatus::submerged:
+      return "submerged";
+    case HydrostaticsStatus::dry:
+      return "dry";
   }
   return "unknown";
 }
@@ -203,16 +206,16 @@ ImmersedIntegrals integrate_immersed(const Hull& hull, const Eigen::Vector3d& no
   const Eigen::Vector3d cap_moment = -uv + nv * volume;
   const Eigen::Matrix3d proj = Eigen::Matrix3d::Identity() - nv * nv.transpose();
   const Eigen::Vector3d pu = proj * uv;
-  const Eigen::Matrix3d cap_second =
-      -(proj * w * proj + c * (pu * nv.transpose() + nv * pu.transpose()) + (c * c * na0) * (nv * nv.transpose()));
+  const Eigen::Matrix3d cap_second = -(proj * w * proj + c * (pu * nv.transpose() + nv * pu.transpose()) +
+                                       (c * c * na0) * (nv * nv.transpose()));
 
   ImmersedIntegrals r;
   r.volume_m3 = volume;
   r.volume_moment_m4 = vol_moment + o * volume;
   r.waterplane_area_m2 = cap_area;
   r.waterplane_moment_m3 = cap_moment + o * cap_area;
-  r.waterplane_second_m4 = cap_second + cap_moment * o.transpose() + o * cap_moment.transpose() +
-                           cap_area * (o * o.transpose());
+  r.waterplane_second_m4 =
+      cap_second + cap_moment * o.transpose() + o * cap_moment.transpose() + cap_area * (o * o.transpose());
   r.wetted_area_m2 = m.area;
   return r;
 }
@@ -233,7 +236,7 @@ double midship_area(const Hull& hull, const Eigen::Vector3d& n, double offset_m)
     const double h1 = base + gy * s.y1 + gz * s.z1;
     if (h0 >= 0.0 && h1 >= 0.0) continue;
     const double flux = (gy * s.ny + gz * s.nz) / g2;  // (g·ν)·length / |g|²
-    double hmean_fraction;                              // ∫ h ds / length over the wet part
+    double hmean_fraction;                             // ∫ h ds / length over the wet part
     if (h0 < 0.0 && h1 < 0.0) {
       hmean_fraction = 0.5 * (h0 + h1);
     } else {
@@ -263,7 +266,7 @@ Hydrostatics hydrostatics(const Hull& hull, const Waterplane& wp, const Environm
     return h;
   }
   h.status = in.waterplane_area_m2 <= 1e-14 * scale_area ? HydrostaticsStatus::submerged
-                                                          : HydrostaticsStatus::floating;
+                                                         : HydrostaticsStatus::floating;
   h.volume_m3 = in.volume_m3;
   h.displacement_t = in.volume_m3 * env.water_density_t_per_m3;
   const Eigen::Vector3d b = in.volume_moment_m4 / in.volume_m3;

@@ -26,18 +26,20 @@ void check_stations(const std::vector<Station>& stations, const std::string& sou
     if (!std::isfinite(s.x_m)) throw InputError(where, "x is not a finite number", "give x in metres");
     if (i > 0 && !(s.x_m > stations[i - 1].x_m))
       throw InputError(where,
-                       "station x = " + std::to_string(s.x_m) + " m is not greater than the previous station's " +
+                       "station x = " + std::to_string(s.x_m) +
+                           " m is not greater than the previous station's " +
                            std::to_string(stations[i - 1].x_m) + " m",
                        "list stations in strictly increasing x, from aft to forward");
     if (s.z_m.size() != s.half_breadth_m.size())
       throw InputError(where, "z and half-breadth lists differ in length", "give one half-breadth per z");
     if (s.z_m.size() < 2)
-      throw InputError(where, "a station needs at least two points (keel and deck), found " +
-                                  std::to_string(s.z_m.size()),
-                       "list the station's points from keel to deck");
+      throw InputError(
+          where, "a station needs at least two points (keel and deck), found " + std::to_string(s.z_m.size()),
+          "list the station's points from keel to deck");
     for (std::size_t k = 0; k < s.z_m.size(); ++k) {
       if (!std::isfinite(s.z_m[k]) || !std::isfinite(s.half_breadth_m[k]))
-        throw InputError(where + ", point " + std::to_string(k + 1), "z or half-breadth is not a finite number",
+        throw InputError(where + ", point " + std::to_string(k + 1),
+                         "z or half-breadth is not a finite number",
                          "replace NaN or infinite values by numbers in metres");
       if (s.half_breadth_m[k] < 0.0)
         throw InputError(where + ", point " + std::to_string(k + 1),
@@ -158,7 +160,8 @@ TriangleMesh loft_stations(const std::vector<Station>& stations, const std::stri
 
 TriangleMesh make_box_mesh(double length_m, double breadth_m, double depth_m) {
   if (!(length_m > 0) || !(breadth_m > 0) || !(depth_m > 0))
-    throw InputError("box", "length, breadth and depth must be positive", "give positive dimensions in metres");
+    throw InputError("box", "length, breadth and depth must be positive",
+                     "give positive dimensions in metres");
   std::vector<Station> st(2);
   for (int i = 0; i < 2; ++i) {
     st[i].x_m = i * length_m;
@@ -197,7 +200,9 @@ std::vector<Station> wigley_stations(const WigleyParameters& p) {
   return st;
 }
 
-TriangleMesh make_wigley_mesh(const WigleyParameters& p) { return loft_stations(wigley_stations(p), "wigley"); }
+TriangleMesh make_wigley_mesh(const WigleyParameters& p) {
+  return loft_stations(wigley_stations(p), "wigley");
+}
 
 double enclosed_volume_m3(const TriangleMesh& mesh) {
   double six_v = 0.0;

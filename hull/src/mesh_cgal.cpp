@@ -43,7 +43,8 @@ TriangleMesh read_mesh_file(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))
     throw InputError(path, "mesh file does not exist", "check the path (relative to the ship file)");
-  if (!std::ifstream(path).good()) throw InputError(path, "mesh file cannot be read", "check its permissions");
+  if (!std::ifstream(path).good())
+    throw InputError(path, "mesh file cannot be read", "check its permissions");
   const std::string ext = lower_extension(path);
   if (ext != ".stl" && ext != ".obj" && ext != ".off" && ext != ".ply")
     throw InputError(path, "unknown mesh format '" + ext + "'", "use STL (ASCII or binary), OBJ, OFF or PLY");
@@ -110,7 +111,8 @@ MeshCheck check_and_orient_mesh(TriangleMesh& mesh) {
     const auto& t = mesh.triangles[f];
     for (int k = 0; k < 3; ++k)
       if (t[k] < 0 || static_cast<std::size_t>(t[k]) >= points.size()) {
-        check.errors.push_back("triangle " + std::to_string(f + 1) + " refers to a vertex that does not exist");
+        check.errors.push_back("triangle " + std::to_string(f + 1) +
+                               " refers to a vertex that does not exist");
         return check;
       }
     const auto a = static_cast<std::size_t>(t[0]), b = static_cast<std::size_t>(t[1]),
@@ -122,14 +124,16 @@ MeshCheck check_and_orient_mesh(TriangleMesh& mesh) {
   }
   if (degenerate > 0) {
     const auto& t = mesh.triangles[first_degenerate];
-    check.errors.push_back(std::to_string(degenerate) + " degenerate triangle(s) (zero area), the first is triangle " +
+    check.errors.push_back(std::to_string(degenerate) +
+                           " degenerate triangle(s) (zero area), the first is triangle " +
                            std::to_string(first_degenerate + 1) + " at " +
                            fmt_point(mesh.vertices[static_cast<std::size_t>(t[0])]));
     return check;
   }
   if (!PMP::is_polygon_soup_a_polygon_mesh(polygons)) {
     check.errors.push_back(
-        "the triangles do not form a consistently oriented manifold surface (an edge is shared by more than two "
+        "the triangles do not form a consistently oriented manifold surface (an edge is shared by more than "
+        "two "
         "triangles, or two neighbours traverse their shared edge in the same direction)");
     return check;
   }
@@ -154,8 +158,8 @@ MeshCheck check_and_orient_mesh(TriangleMesh& mesh) {
     PMP::self_intersections(sm, std::back_inserter(pairs));
     std::string msg = "the mesh intersects itself: " + std::to_string(pairs.size()) + " pair(s) of triangles";
     if (!pairs.empty())
-      msg += ", the first triangles " + std::to_string(static_cast<std::size_t>(pairs[0].first) + 1) + " and " +
-             std::to_string(static_cast<std::size_t>(pairs[0].second) + 1);
+      msg += ", the first triangles " + std::to_string(static_cast<std::size_t>(pairs[0].first) + 1) +
+             " and " + std::to_string(static_cast<std::size_t>(pairs[0].second) + 1);
     check.errors.push_back(msg);
     return check;
   }
@@ -169,8 +173,9 @@ MeshCheck check_and_orient_mesh(TriangleMesh& mesh) {
 void validate_hull_mesh(TriangleMesh& mesh, const std::string& source, std::vector<std::string>* warnings) {
   MeshCheck c = check_and_orient_mesh(mesh);
   if (!c.ok())
-    throw MeshError(source, c.errors.front(),
-                    "a hull must be a closed, consistently oriented triangle mesh without self-intersections");
+    throw MeshError(
+        source, c.errors.front(),
+        "a hull must be a closed, consistently oriented triangle mesh without self-intersections");
   if (warnings)
     for (auto& w : c.warnings) warnings->push_back(source + ": " + w);
 }

@@ -6,7 +6,9 @@
 
 namespace floodline::hull::detail {
 
-inline void clear(SurfaceMoments& m) { std::memset(&m, 0, sizeof(m)); }
+inline void clear(SurfaceMoments& m) {
+  std::memset(&m, 0, sizeof(m));
+}
 
 inline void add(SurfaceMoments& acc, const SurfaceMoments& m) {
   for (int j = 0; j < 3; ++j) acc.a0[j] += m.a0[j];

@@ -1,8 +1,8 @@
 // floodline command line (interfaces.md "Command line"). Exit status: 0 success, 2 bad input, 3 a
 // computation that has no answer (no equilibrium, the ship sinks).
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -73,10 +73,12 @@ int run_hydrostatics(const std::string& ship_path, const std::optional<double>& 
                      const OutputFlags& out) {
   if (draft && !drafts.empty())
     throw InputError("--draft/--drafts", "both given", "give either one draft or a range");
-  if (!draft && drafts.empty()) throw InputError("--draft", "no draft given", "add --draft T or --drafts A:STEP:B");
+  if (!draft && drafts.empty())
+    throw InputError("--draft", "no draft given", "add --draft T or --drafts A:STEP:B");
   const engine::Ship ship = engine::load_ship(ship_path);
   print_warnings(ship);
-  const std::vector<double> ts = draft ? std::vector<double>{*draft} : engine::parse_range(drafts, "--drafts");
+  const std::vector<double> ts =
+      draft ? std::vector<double>{*draft} : engine::parse_range(drafts, "--drafts");
   const auto table = engine::hydrostatic_table(ship, ts, heel_deg, trim_m);
   const double lpp = ship.hull.particulars().length_m;
   auto mct = [&](const hull::Hydrostatics& h) -> std::optional<double> {
@@ -115,17 +117,20 @@ int run_hydrostatics(const std::string& ship_path, const std::optional<double>& 
   fmt::print("{} — {}\nheel {:.2f}°, trim {:.3f} m, ρ = {} t/m³{}\n\n", ship.info.name, ship.hull_description,
              heel_deg, trim_m, ship.environment.water_density_t_per_m3,
              vcg ? fmt::format(", MCT with KG = {} m", *vcg) : std::string(", MCT from BMl (no KG given)"));
-  fmt::print("{:>8} {:>11} {:>11} {:>8} {:>8} {:>10} {:>8} {:>8} {:>9} {:>8} {:>8} {:>10} {:>6} {:>6} {:>6} {:>6} {:>10} "
-             "{}\n",
-             "T m", "Δ t", "∇ m³", "LCB m", "KB m", "Awp m²", "LCF m", "BMt m", "BMl m", "KMt m", "TPC t/cm",
-             "MCT t·m/cm", "Cb", "Cp", "Cm", "Cwp", "S m²", "status");
+  fmt::print(
+      "{:>8} {:>11} {:>11} {:>8} {:>8} {:>10} {:>8} {:>8} {:>9} {:>8} {:>8} {:>10} {:>6} {:>6} {:>6} {:>6} "
+      "{:>10} "
+      "{}\n",
+      "T m", "Δ t", "∇ m³", "LCB m", "KB m", "Awp m²", "LCF m", "BMt m", "BMl m", "KMt m", "TPC t/cm",
+      "MCT t·m/cm", "Cb", "Cp", "Cm", "Cwp", "S m²", "status");
   for (const auto& h : table) {
     const double m = mct(h).value_or(h.mct_tm_per_cm);
-    fmt::print("{:8.3f} {:11.2f} {:11.2f} {:8.3f} {:8.3f} {:10.2f} {:8.3f} {:8.3f} {:9.3f} {:8.3f} {:8.3f} {:10.3f} "
-               "{:6.4f} {:6.4f} {:6.4f} {:6.4f} {:10.2f} {}\n",
-               h.waterplane.draft_m, h.displacement_t, h.volume_m3, h.lcb_m, h.kb_m, h.waterplane_area_m2, h.lcf_m,
-               h.bmt_m, h.bml_m, h.kmt_m, h.tpc_t_per_cm, m, h.cb, h.cp, h.cm, h.cwp, h.wetted_area_m2,
-               hull::to_string(h.status));
+    fmt::print(
+        "{:8.3f} {:11.2f} {:11.2f} {:8.3f} {:8.3f} {:10.2f} {:8.3f} {:8.3f} {:9.3f} {:8.3f} {:8.3f} {:10.3f} "
+        "{:6.4f} {:6.4f} {:6.4f} {:6.4f} {:10.2f} {}\n",
+        h.waterplane.draft_m, h.displacement_t, h.volume_m3, h.lcb_m, h.kb_m, h.waterplane_area_m2, h.lcf_m,
+        h.bmt_m, h.bml_m, h.kmt_m, h.tpc_t_per_cm, m, h.cb, h.cp, h.cm, h.cwp, h.wetted_area_m2,
+        hull::to_string(h.status));
   }
   return kExitOk;
 }
@@ -176,7 +181,8 @@ int run_gz(const std::string& ship_path, const std::string& loadcase, const std:
     doc["gz_max_m"] = r.gz.gz_max_m;
     doc["heel_at_gz_max_deg"] = r.gz.heel_at_gz_max_rad * kDegPerRad;
     doc["range_deg"] = r.gz.range_rad * kDegPerRad;
-    doc["vanishing_angle_deg"] = r.gz.vanishing_found ? json(r.gz.vanishing_angle_rad * kDegPerRad) : json(nullptr);
+    doc["vanishing_angle_deg"] =
+        r.gz.vanishing_found ? json(r.gz.vanishing_angle_rad * kDegPerRad) : json(nullptr);
     std::cout << doc.dump(2) << "\n";
   } else if (out.csv) {
     std::cout << "heel_deg,gz_m,draft_m,trim_m,status\n";
@@ -187,12 +193,13 @@ int run_gz(const std::string& ship_path, const std::string& loadcase, const std:
                                hull::to_string(p.status));
   } else {
     const auto& e = r.equilibrium;
-    fmt::print("{} — load case {}: Δ = {} t, G = ({}, {}, {}) m\n", ship.info.name, lc.name, lc.displacement_t,
-               lc.lcg_m, lc.tcg_m, lc.vcg_m);
-    fmt::print("equilibrium: {}  draft {:.4f} m (aft {:.4f}, fwd {:.4f}), heel {:.3f}°, trim {:.4f} m, GM {:.4f} m, "
-               "GMl {:.3f} m\n",
-               hull::to_string(e.status), e.waterplane.draft_m, e.draft_aft_m, e.draft_fwd_m,
-               shown(e.attitude.heel_rad * kDegPerRad, 3), shown(e.waterplane.trim_m, 4), e.gm_m, e.gml_m);
+    fmt::print("{} — load case {}: Δ = {} t, G = ({}, {}, {}) m\n", ship.info.name, lc.name,
+               lc.displacement_t, lc.lcg_m, lc.tcg_m, lc.vcg_m);
+    fmt::print(
+        "equilibrium: {}  draft {:.4f} m (aft {:.4f}, fwd {:.4f}), heel {:.3f}°, trim {:.4f} m, GM {:.4f} m, "
+        "GMl {:.3f} m\n",
+        hull::to_string(e.status), e.waterplane.draft_m, e.draft_aft_m, e.draft_fwd_m,
+        shown(e.attitude.heel_rad * kDegPerRad, 3), shown(e.waterplane.trim_m, 4), e.gm_m, e.gml_m);
     if (!e.message.empty()) fmt::print("  {}\n", e.message);
     fmt::print("\n{:>10} {:>10} {:>10} {:>10}  {}\n", "heel °", "GZ m", "draft m", "trim m", "status");
     for (const auto& p : r.gz.points)
@@ -200,13 +207,15 @@ int run_gz(const std::string& ship_path, const std::string& loadcase, const std:
                  p.waterplane_defined ? fmt::format("{:.4f}", shown(p.waterplane.draft_m, 4)) : "-",
                  p.waterplane_defined ? fmt::format("{:.4f}", shown(p.waterplane.trim_m, 4)) : "-",
                  hull::to_string(p.status));
-    fmt::print("\nGZmax {:.4f} m at {:.1f}°, range {:.2f}° {}\n", r.gz.gz_max_m, r.gz.heel_at_gz_max_rad * kDegPerRad,
-               r.gz.range_rad * kDegPerRad,
-               r.gz.vanishing_found ? fmt::format("(vanishing at {:.2f}°)", r.gz.vanishing_angle_rad * kDegPerRad)
-                                    : std::string("(GZ positive to the last heel computed)"));
+    fmt::print("\nGZmax {:.4f} m at {:.1f}°, range {:.2f}° {}\n", r.gz.gz_max_m,
+               r.gz.heel_at_gz_max_rad * kDegPerRad, r.gz.range_rad * kDegPerRad,
+               r.gz.vanishing_found
+                   ? fmt::format("(vanishing at {:.2f}°)", r.gz.vanishing_angle_rad * kDegPerRad)
+                   : std::string("(GZ positive to the last heel computed)"));
   }
   if (!answered) {
-    std::cerr << "floodline: " << (r.equilibrium.message.empty() ? r.gz.message : r.equilibrium.message) << "\n";
+    std::cerr << "floodline: " << (r.equilibrium.message.empty() ? r.gz.message : r.equilibrium.message)
+              << "\n";
     return kExitNoAnswer;
   }
   return kExitOk;

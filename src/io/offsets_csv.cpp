@@ -64,7 +64,8 @@ std::vector<hull::Station> read_offsets_csv(const std::string& path) {
         if (used != cells[static_cast<std::size_t>(k)].size()) throw std::invalid_argument("trailing");
       } catch (const std::exception&) {
         throw InputError(where + " (column " + names[k] + ")",
-                         "'" + cells[static_cast<std::size_t>(k)] + "' is not a number", "write a number in metres");
+                         "'" + cells[static_cast<std::size_t>(k)] + "' is not a number",
+                         "write a number in metres");
       }
       if (!std::isfinite(v[k]))
         throw InputError(where + " (column " + names[k] + ")", "value is not finite", "replace NaN or inf");
@@ -82,17 +83,20 @@ std::vector<hull::Station> read_offsets_csv(const std::string& path) {
     }
     hull::Station& s = stations.back();
     if (!s.z_m.empty() && !(v[1] > s.z_m.back()))
-      throw InputError(where + " (column z_m)", "z does not increase within the station at x = " + cells[0] + " m",
+      throw InputError(where + " (column z_m)",
+                       "z does not increase within the station at x = " + cells[0] + " m",
                        "list each station's points from keel to deck with increasing z");
     s.z_m.push_back(v[1]);
     s.half_breadth_m.push_back(v[2]);
   }
   if (stations.size() < 2)
-    throw InputError(path, "found " + std::to_string(stations.size()) + " station(s); a hull needs at least two",
+    throw InputError(path,
+                     "found " + std::to_string(stations.size()) + " station(s); a hull needs at least two",
                      "give one station at each end");
   for (std::size_t i = 0; i < stations.size(); ++i)
     if (stations[i].z_m.size() < 2)
-      throw InputError(path, "the station at x = " + std::to_string(stations[i].x_m) + " m has a single point",
+      throw InputError(path,
+                       "the station at x = " + std::to_string(stations[i].x_m) + " m has a single point",
                        "give each station at least a keel and a deck point");
   return stations;
 }

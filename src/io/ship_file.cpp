@@ -124,7 +124,8 @@ Ship load_ship(const std::string& path) {
     throw InputError(path + ":" + std::to_string(e.mark.line + 1), "malformed YAML: " + e.msg,
                      "fix the YAML syntax on that line (indentation, colons, brackets)");
   }
-  if (!root || root.IsNull()) throw InputError(path, "the ship file is empty", "see examples/box-barge/ship.yaml");
+  if (!root || root.IsNull())
+    throw InputError(path, "the ship file is empty", "see examples/box-barge/ship.yaml");
   MapReader top(root, path, "");
   const fs::path dir = fs::path(path).parent_path();
 
@@ -132,9 +133,12 @@ Ship load_ship(const std::string& path) {
   ShipInfo info;
   info.name = s.text("name");
   const std::string type = s.text("type");
-  if (type == "cargo") info.type = ShipType::cargo;
-  else if (type == "passenger") info.type = ShipType::passenger;
-  else throw InputError(s.where_key("type"), "unknown ship type '" + type + "'", "use cargo or passenger");
+  if (type == "cargo")
+    info.type = ShipType::cargo;
+  else if (type == "passenger")
+    info.type = ShipType::passenger;
+  else
+    throw InputError(s.where_key("type"), "unknown ship type '" + type + "'", "use cargo or passenger");
   info.subdivision_length_m = s.positive("subdivision_length_m");
   info.breadth_m = s.positive("breadth_m");
   hull::Environment env;
@@ -150,7 +154,8 @@ Ship load_ship(const std::string& path) {
   std::set<std::string> names;
   if (YAML::Node lcs = top.child("loadcases", false)) {
     if (!lcs.IsSequence())
-      throw InputError(io::where(path, lcs, "loadcases"), "expected a list of load cases", "write `- name: ...`");
+      throw InputError(io::where(path, lcs, "loadcases"), "expected a list of load cases",
+                       "write `- name: ...`");
     for (std::size_t i = 0; i < lcs.size(); ++i) {
       MapReader l(lcs[i], path, "loadcases[" + std::to_string(i) + "]");
       LoadCase lc;
@@ -169,15 +174,18 @@ Ship load_ship(const std::string& path) {
   std::set<std::string> compartment_names;
   if (YAML::Node cs = top.child("compartments", false)) {
     if (!cs.IsSequence())
-      throw InputError(io::where(path, cs, "compartments"), "expected a list of compartments", "write `- name: ...`");
-    static const std::set<std::string> kTypes = {"void",      "stores",    "accommodation", "machinery", "dry_cargo",
-                                                 "container", "ro_ro",     "liquid",        "cargo_liquid"};
+      throw InputError(io::where(path, cs, "compartments"), "expected a list of compartments",
+                       "write `- name: ...`");
+    static const std::set<std::string> kTypes = {"void",      "stores",    "accommodation",
+                                                 "machinery", "dry_cargo", "container",
+                                                 "ro_ro",     "liquid",    "cargo_liquid"};
     for (std::size_t i = 0; i < cs.size(); ++i) {
       MapReader c(cs[i], path, "compartments[" + std::to_string(i) + "]");
       CompartmentSpec spec;
       spec.name = c.text("name");
       if (!compartment_names.insert(spec.name).second)
-        throw InputError(c.where_key("name"), "compartment '" + spec.name + "' is defined twice", "rename one");
+        throw InputError(c.where_key("name"), "compartment '" + spec.name + "' is defined twice",
+                         "rename one");
       MapReader b(c.child("box"), path, c.key_path("box"));
       spec.x_m = range2(b, "x_m");
       spec.y_m = range2(b, "y_m");
@@ -199,7 +207,8 @@ Ship load_ship(const std::string& path) {
 
   if (YAML::Node ds = top.child("damage_cases", false)) {
     if (!ds.IsSequence())
-      throw InputError(io::where(path, ds, "damage_cases"), "expected a list of damage cases", "write `- name: ...`");
+      throw InputError(io::where(path, ds, "damage_cases"), "expected a list of damage cases",
+                       "write `- name: ...`");
     for (std::size_t i = 0; i < ds.size(); ++i) {
       MapReader d(ds[i], path, "damage_cases[" + std::to_string(i) + "]");
       DamageCaseSpec spec;
@@ -211,7 +220,8 @@ Ship load_ship(const std::string& path) {
       for (std::size_t k = 0; k < list.size(); ++k) {
         const std::string n = d.to_text(list[k], d.key_path("compartments"));
         if (!compartment_names.count(n))
-          throw InputError(io::where(path, list[k], d.key_path("compartments")), "unknown compartment '" + n + "'",
+          throw InputError(io::where(path, list[k], d.key_path("compartments")),
+                           "unknown compartment '" + n + "'",
                            "name a compartment defined under `compartments:`");
         spec.compartments.push_back(n);
       }
@@ -225,7 +235,8 @@ Ship load_ship(const std::string& path) {
     SubdivisionSpec spec;
     spec.zones_x_m = r.numbers("zones_x_m");
     if (spec.zones_x_m.size() < 2)
-      throw InputError(r.where_key("zones_x_m"), "needs at least two zone limits", "list the aft and forward limits");
+      throw InputError(r.where_key("zones_x_m"), "needs at least two zone limits",
+                       "list the aft and forward limits");
     for (std::size_t k = 1; k < spec.zones_x_m.size(); ++k)
       if (!(spec.zones_x_m[k] > spec.zones_x_m[k - 1]))
         throw InputError(r.where_key("zones_x_m"),
@@ -233,7 +244,8 @@ Ship load_ship(const std::string& path) {
                              fixed(spec.zones_x_m[k]) + " m) is not above the one before",
                          "list the limits from aft to forward");
     MapReader ic(r.child("initial_conditions"), path, "subdivision.initial_conditions");
-    for (auto [key, target] : {std::pair<const char*, std::string*>{"ds", &spec.ds}, {"dp", &spec.dp}, {"dl", &spec.dl}}) {
+    for (auto [key, target] :
+         {std::pair<const char*, std::string*>{"ds", &spec.ds}, {"dp", &spec.dp}, {"dl", &spec.dl}}) {
       *target = ic.text(key);
       if (!names.count(*target))
         throw InputError(ic.where_key(key), "initial condition names unknown load case '" + *target + "'",

@@ -26,7 +26,8 @@ class MapReader {
   MapReader(const YAML::Node& node, std::string file, std::string path)
       : node_(node), file_(std::move(file)), path_(std::move(path)) {
     if (!node_.IsMap())
-      throw InputError(where(file_, node_, path_), "expected a map of keys", "write `key: value` lines under it");
+      throw InputError(where(file_, node_, path_), "expected a map of keys",
+                       "write `key: value` lines under it");
   }
 
   const std::string& file() const { return file_; }
@@ -62,7 +63,8 @@ class MapReader {
   std::optional<double> optional_positive(const std::string& key) {
     auto v = optional_number(key);
     if (v && !(*v > 0))
-      throw InputError(where_key(key), "must be positive, got " + std::to_string(*v), "give a positive value");
+      throw InputError(where_key(key), "must be positive, got " + std::to_string(*v),
+                       "give a positive value");
     return v;
   }
   std::string text(const std::string& key) { return to_text(child(key), key_path(key)); }
@@ -86,9 +88,10 @@ class MapReader {
     std::vector<double> out;
     for (std::size_t i = 0; i < n.size(); ++i) out.push_back(to_number(n[i], key_path(key)));
     if (exact_size && out.size() != exact_size)
-      throw InputError(where(file_, n, key_path(key)),
-                       "expected " + std::to_string(exact_size) + " numbers, got " + std::to_string(out.size()),
-                       "write [min, max]");
+      throw InputError(
+          where(file_, n, key_path(key)),
+          "expected " + std::to_string(exact_size) + " numbers, got " + std::to_string(out.size()),
+          "write [min, max]");
     return out;
   }
 
@@ -119,7 +122,8 @@ class MapReader {
     } catch (const InputError&) {
       throw;
     } catch (const std::exception&) {
-      throw InputError(where(file_, n, key), "'" + s + "' is not a number", "write a plain number in SI units");
+      throw InputError(where(file_, n, key), "'" + s + "' is not a number",
+                       "write a plain number in SI units");
     }
   }
   std::string to_text(const YAML::Node& n, const std::string& key) const {

@@ -1,10 +1,10 @@
 // The command-line contract of interfaces.md: JSON keys, exit statuses, errors on stderr.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <array>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <algorithm>
+#include <array>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -51,9 +51,27 @@ TEST(Cli, HydrostaticsJsonHasEveryContractKey) {
   const json j = json::parse(r.out);
   ASSERT_EQ(j["hydrostatics"].size(), 1u);
   const json& h = j["hydrostatics"][0];
-  for (const char* key : {"draft_m", "heel_deg", "trim_m", "volume_m3", "displacement_t", "lcb_m", "tcb_m", "kb_m",
-                          "waterplane_area_m2", "lcf_m", "bmt_m", "bml_m", "kmt_m", "kml_m", "tpc_t_per_cm",
-                          "mct_tm_per_cm", "cb", "cp", "cm", "cwp", "wetted_area_m2"})
+  for (const char* key : {"draft_m",
+                          "heel_deg",
+                          "trim_m",
+                          "volume_m3",
+                          "displacement_t",
+                          "lcb_m",
+                          "tcb_m",
+                          "kb_m",
+                          "waterplane_area_m2",
+                          "lcf_m",
+                          "bmt_m",
+                          "bml_m",
+                          "kmt_m",
+                          "kml_m",
+                          "tpc_t_per_cm",
+                          "mct_tm_per_cm",
+                          "cb",
+                          "cp",
+                          "cm",
+                          "cwp",
+                          "wetted_area_m2"})
     EXPECT_TRUE(h.contains(key)) << key;
   EXPECT_NEAR(h["displacement_t"].get<double>(), 10250.0, 1e-6);
 }
@@ -69,9 +87,11 @@ TEST(Cli, GzJsonHasEveryContractKey) {
   const CliRun r = run("gz " + kBox + " --loadcase LC --heel 0:10:60 --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);
-  for (const char* key : {"draft_m", "heel_deg", "trim_m", "gm_m"}) EXPECT_TRUE(j["equilibrium"].contains(key)) << key;
+  for (const char* key : {"draft_m", "heel_deg", "trim_m", "gm_m"})
+    EXPECT_TRUE(j["equilibrium"].contains(key)) << key;
   ASSERT_EQ(j["gz"].size(), 7u);
-  for (const char* key : {"heel_deg", "gz_m", "draft_m", "trim_m"}) EXPECT_TRUE(j["gz"][0].contains(key)) << key;
+  for (const char* key : {"heel_deg", "gz_m", "draft_m", "trim_m"})
+    EXPECT_TRUE(j["gz"][0].contains(key)) << key;
   for (const char* key : {"gz_max_m", "heel_at_gz_max_deg", "range_deg"}) EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_NEAR(j["equilibrium"]["gm_m"].get<double>(), 3.1666667, 1e-6);
   EXPECT_NEAR(j["gz"][4]["gz_m"].get<double>(), 2.0957, 5e-5);

@@ -86,34 +86,42 @@ TEST(ShipFile, MissingFileAndEmptyFile) {
 }
 
 TEST(ShipFile, MalformedYamlNamesTheLine) {
-  const std::string msg = error_of("malformed.yaml", replace(kMinimum, "  breadth_m: 20\n", "  breadth_m: [20\n"));
+  const std::string msg =
+      error_of("malformed.yaml", replace(kMinimum, "  breadth_m: 20\n", "  breadth_m: [20\n"));
   EXPECT_NE(msg.find("malformed YAML"), std::string::npos) << msg;
   EXPECT_NE(msg.find("malformed.yaml:"), std::string::npos) << msg;
 }
 
 TEST(ShipFile, UnknownKeyNamesLineAndKey) {
-  const std::string msg = error_of("unknown.yaml", replace(kMinimum, "    tcg_m: 0\n", "    tcg_m: 0\n    kg_m: 6\n"));
+  const std::string msg =
+      error_of("unknown.yaml", replace(kMinimum, "    tcg_m: 0\n", "    tcg_m: 0\n    kg_m: 6\n"));
   EXPECT_NE(msg.find("unknown.yaml:17"), std::string::npos) << msg;
   EXPECT_NE(msg.find("loadcases[0].kg_m"), std::string::npos) << msg;
 }
 
 TEST(ShipFile, BadValuesNameTheirKey) {
-  EXPECT_NE(error_of("negative.yaml", replace(kMinimum, "{length_m: 100", "{length_m: -100")).find("hull.box.length_m"),
+  EXPECT_NE(error_of("negative.yaml", replace(kMinimum, "{length_m: 100", "{length_m: -100"))
+                .find("hull.box.length_m"),
             std::string::npos);
   EXPECT_NE(error_of("zero.yaml", replace(kMinimum, "depth_m: 10}", "depth_m: 0}")).find("must be positive"),
             std::string::npos);
-  EXPECT_NE(error_of("nan.yaml", replace(kMinimum, "vcg_m: 6", "vcg_m: .nan")).find("vcg_m"), std::string::npos);
+  EXPECT_NE(error_of("nan.yaml", replace(kMinimum, "vcg_m: 6", "vcg_m: .nan")).find("vcg_m"),
+            std::string::npos);
   EXPECT_NE(error_of("text.yaml", replace(kMinimum, "vcg_m: 6", "vcg_m: six")).find("not a number"),
             std::string::npos);
   EXPECT_NE(error_of("type.yaml", replace(kMinimum, "type: cargo", "type: yacht")).find("ship.type"),
             std::string::npos);
-  EXPECT_NE(error_of("perm.yaml", replace(kMinimum, "permeability: 0.95", "permeability: 1.5")).find("[0, 1]"),
+  EXPECT_NE(
+      error_of("perm.yaml", replace(kMinimum, "permeability: 0.95", "permeability: 1.5")).find("[0, 1]"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of("missing.yaml", replace(kMinimum, "    displacement_t: 10250\n", "")).find("displacement_t"),
+      std::string::npos);
+  EXPECT_NE(error_of("twohulls.yaml", replace(kMinimum, "hull:\n", "hull:\n  mesh: hull.stl\n"))
+                .find("exactly one"),
             std::string::npos);
-  EXPECT_NE(error_of("missing.yaml", replace(kMinimum, "    displacement_t: 10250\n", "")).find("displacement_t"),
-            std::string::npos);
-  EXPECT_NE(error_of("twohulls.yaml", replace(kMinimum, "hull:\n", "hull:\n  mesh: hull.stl\n")).find("exactly one"),
-            std::string::npos);
-  EXPECT_NE(error_of("zones.yaml", replace(kMinimum, "[0, 20, 40, 60, 80, 100]", "[0, 40, 20, 100]")).find("increase"),
+  EXPECT_NE(error_of("zones.yaml", replace(kMinimum, "[0, 20, 40, 60, 80, 100]", "[0, 40, 20, 100]"))
+                .find("increase"),
             std::string::npos);
   EXPECT_NE(error_of("ic.yaml", replace(kMinimum, "ds: LC,", "ds: LC9,")).find("LC9"), std::string::npos);
   EXPECT_NE(error_of("dc.yaml", replace(kMinimum, "compartments: [C1]", "compartments: [C7]")).find("C7"),
@@ -138,12 +146,15 @@ TEST(OffsetsCsv, WigleyTableEqualsThePrimitive) {
   csv.precision(17);
   csv << "x_m,z_m,half_breadth_m\n";
   for (const auto& st : fh::wigley_stations(p))
-    for (std::size_t k = 0; k < st.z_m.size(); ++k) csv << st.x_m << "," << st.z_m[k] << "," << st.half_breadth_m[k] << "\n";
+    for (std::size_t k = 0; k < st.z_m.size(); ++k)
+      csv << st.x_m << "," << st.z_m[k] << "," << st.half_breadth_m[k] << "\n";
   csv.close();
   const std::string yaml = replace(replace(kMinimum, "box: {length_m: 100, breadth_m: 20, depth_m: 10}",
                                            "offsets: ../floodline-test-offsets/wigley.csv"),
-                                   "  box: {x_m: [40, 60], y_m: [-10, 10], z_m: [0, 10]}", "  box: {x_m: [40, 60], y_m: [-5, 5], z_m: [0, 10]}");
-  const fe::Ship s = fe::load_ship(write("offsets.yaml", replace(yaml, "displacement_t: 10250", "displacement_t: 2847")));
+                                   "  box: {x_m: [40, 60], y_m: [-10, 10], z_m: [0, 10]}",
+                                   "  box: {x_m: [40, 60], y_m: [-5, 5], z_m: [0, 10]}");
+  const fe::Ship s =
+      fe::load_ship(write("offsets.yaml", replace(yaml, "displacement_t: 10250", "displacement_t: 2847")));
   const fh::Hull primitive(fh::make_wigley_mesh(p), {100, 10, 10, 50});
   const fh::Hydrostatics a = fh::hydrostatics(s.hull, {6.25, 0.2, 0.3}, {});
   const fh::Hydrostatics b = fh::hydrostatics(primitive, {6.25, 0.2, 0.3}, {});
@@ -169,10 +180,12 @@ TEST(OffsetsCsv, BadTablesNameTheLine) {
   EXPECT_NE(err("header.csv", "x,z,y\n0,0,0\n").find("header"), std::string::npos);
   EXPECT_NE(err("order.csv", "x_m,z_m,half_breadth_m\n10,0,0\n10,5,3\n0,0,0\n0,5,3\n").find("order.csv:4"),
             std::string::npos);
-  EXPECT_NE(err("z.csv", "x_m,z_m,half_breadth_m\n0,5,0\n0,0,3\n10,0,0\n10,5,3\n").find("z.csv:3"), std::string::npos);
+  EXPECT_NE(err("z.csv", "x_m,z_m,half_breadth_m\n0,5,0\n0,0,3\n10,0,0\n10,5,3\n").find("z.csv:3"),
+            std::string::npos);
   EXPECT_NE(err("nan.csv", "x_m,z_m,half_breadth_m\n0,0,0\n0,nan,3\n10,0,0\n10,5,3\n").find("nan.csv:3"),
             std::string::npos);
-  EXPECT_NE(err("text.csv", "x_m,z_m,half_breadth_m\n0,0,0\n0,five,3\n").find("not a number"), std::string::npos);
+  EXPECT_NE(err("text.csv", "x_m,z_m,half_breadth_m\n0,0,0\n0,five,3\n").find("not a number"),
+            std::string::npos);
   EXPECT_NE(err("cols.csv", "x_m,z_m,half_breadth_m\n0,0\n").find("expected 3"), std::string::npos);
   EXPECT_NE(err("one.csv", "x_m,z_m,half_breadth_m\n0,0,0\n0,5,3\n").find("at least two"), std::string::npos);
 }

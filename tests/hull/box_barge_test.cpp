@@ -86,7 +86,8 @@ TEST(BoxBarge, HydrostaticsEqualClosedForms) {
   expect_rel(h.tpc_t_per_cm, 20.5, rel, "TPC");
   expect_rel(h.mct_tm_per_cm, 10250.0 * (L * L / (12 * T)) / (100 * L), rel, "MCT from BMl");
   // verification.md: MCT 1 cm = Δ·GMl/(100 L) = 167.25 t·m/cm with GMl = 163.167 m (KG = 6 m).
-  expect_rel(fh::mct_tm_per_cm(h, KG, L), 10250.0 * (2.5 + L * L / (12 * T) - KG) / (100 * L), rel, "MCT with KG");
+  expect_rel(fh::mct_tm_per_cm(h, KG, L), 10250.0 * (2.5 + L * L / (12 * T) - KG) / (100 * L), rel,
+             "MCT with KG");
   EXPECT_NEAR(fh::mct_tm_per_cm(h, KG, L), 167.25, 0.005);
   expect_rel(h.cb, 1.0, rel, "Cb");
   expect_rel(h.cp, 1.0, rel, "Cp");
@@ -149,13 +150,14 @@ TEST(BoxBarge, EquilibriumAndGm) {
   EXPECT_NEAR(e.waterplane.draft_m, 5.0, 1e-9);
   EXPECT_NEAR(e.attitude.heel_rad, 0.0, 1e-12);
   EXPECT_NEAR(e.waterplane.trim_m, 0.0, 1e-9);
-  EXPECT_NEAR(e.gm_m, 3.0 + 1.0 / 6.0, 1e-9);          // 3.1667
+  EXPECT_NEAR(e.gm_m, 3.0 + 1.0 / 6.0, 1e-9);               // 3.1667
   EXPECT_NEAR(e.gml_m, 2.5 + L * L / (12 * T) - KG, 1e-7);  // 163.167
 }
 
 TEST(BoxBarge, TrimByLcgIsWallSidedExact) {
-  // LCG 2 m aft of amidships: exact for a box while the ends stay wet and dry: tan θ = (x_G - 50)/(BMl... ) via
-  // the longitudinal wall-sided relation  x_B - 50 = BMl tan θ,  z_B = T/2 + BMl tan²θ / 2,  B above... G.
+  // LCG 2 m aft of amidships: exact for a box while the ends stay wet and dry: tan θ = (x_G - 50)/(BMl... )
+  // via the longitudinal wall-sided relation  x_B - 50 = BMl tan θ,  z_B = T/2 + BMl tan²θ / 2,  B above...
+  // G.
   const fh::Hull hull = ft::box_barge();
   const double lcg = 48.0;
   const fh::Equilibrium e = fh::solve_equilibrium(hull, {10250.0, {lcg, 0.0, KG}}, {});
@@ -163,7 +165,8 @@ TEST(BoxBarge, TrimByLcgIsWallSidedExact) {
   EXPECT_GT(e.waterplane.trim_m, 0.0);  // LCG aft: trim by the stern
   const double bml = L * L / (12 * T);
   const double tan_t = e.waterplane.trim_m / L;  // for a box, trim/L = tan θ
-  // Equilibrium: B - G parallel to the normal (-sin θ, 0, cos θ)·... in ship axes: (x_B - x_G) = -(z_B - z_G) tan θ.
+  // Equilibrium: B - G parallel to the normal (-sin θ, 0, cos θ)·... in ship axes: (x_B - x_G) = -(z_B - z_G)
+  // tan θ.
   const double xb = 50.0 - bml * tan_t, zb = T / 2 + 0.5 * bml * tan_t * tan_t;
   EXPECT_NEAR((xb - lcg), (zb - KG) * tan_t, 1e-9);
   EXPECT_NEAR(e.draft_aft_m - e.draft_fwd_m, e.waterplane.trim_m, 1e-12);
@@ -180,8 +183,8 @@ TEST(BoxBarge, OffCentreWeightHeelsToItsSideByTheWallSidedAngle) {
     EXPECT_LT(e.attitude.heel_rad * tcg, 0.0);
     const double phi = std::abs(e.attitude.heel_rad);
     // Upright-G lever equals the transverse shift of G: sin φ (GM + ½ BMt tan²φ) = |tcg| cos φ.
-    EXPECT_NEAR(std::sin(phi) * (gm + 0.5 * bmt * std::tan(phi) * std::tan(phi)), std::abs(tcg) * std::cos(phi),
-                1e-9);
+    EXPECT_NEAR(std::sin(phi) * (gm + 0.5 * bmt * std::tan(phi) * std::tan(phi)),
+                std::abs(tcg) * std::cos(phi), 1e-9);
   }
   const auto a = fh::solve_equilibrium(hull, {10250.0, {50.0, 0.3, KG}}, {});
   const auto b = fh::solve_equilibrium(hull, {10250.0, {50.0, -0.3, KG}}, {});

@@ -56,7 +56,8 @@ TEST(KnCurve, EqualsGzPlusKgSinOnAPrism) {
   const std::vector<double> h = heels(0, 10, 80);
   const std::vector<fh::GzPoint> kn = fh::kn_curve(hull, 10250.0, 50.0, h, {});
   const fh::GzCurve gz = fh::gz_curve(hull, {10250.0, {50.0, 0.0, 6.0}}, h, {});
-  for (std::size_t i = 0; i < h.size(); ++i) EXPECT_NEAR(kn[i].gz_m, gz.points[i].gz_m + 6.0 * std::sin(h[i]), 1e-9);
+  for (std::size_t i = 0; i < h.size(); ++i)
+    EXPECT_NEAR(kn[i].gz_m, gz.points[i].gz_m + 6.0 * std::sin(h[i]), 1e-9);
 }
 
 TEST(GzCurve, FreeTrimMovesTheTrimOfAnAsymmetricHull) {

@@ -60,7 +60,8 @@ void write_stl_binary(const fh::TriangleMesh& m, const std::string& path) {
   for (const auto& t : m.triangles) {
     float f[12] = {};
     for (int k = 0; k < 3; ++k)
-      for (int c = 0; c < 3; ++c) f[3 + 3 * k + c] = static_cast<float>(m.vertices[static_cast<std::size_t>(t[k])][c]);
+      for (int c = 0; c < 3; ++c)
+        f[3 + 3 * k + c] = static_cast<float>(m.vertices[static_cast<std::size_t>(t[k])][c]);
     o.write(reinterpret_cast<const char*>(f), 48);
     const std::uint16_t attr = 0;
     o.write(reinterpret_cast<const char*>(&attr), 2);
@@ -74,8 +75,11 @@ TEST(MeshFiles, EveryFormatRoundTrips) {
   const fh::TriangleMesh box = fh::make_box_mesh(100, 20, 10);
   const auto dir = ft::temp_dir("mesh-formats");
   const std::pair<std::string, void (*)(const fh::TriangleMesh&, const std::string&)> writers[] = {
-      {"hull.off", write_off}, {"hull.obj", write_obj},       {"hull.ply", write_ply},
-      {"ascii.stl", write_stl_ascii}, {"binary.stl", write_stl_binary}};
+      {"hull.off", write_off},
+      {"hull.obj", write_obj},
+      {"hull.ply", write_ply},
+      {"ascii.stl", write_stl_ascii},
+      {"binary.stl", write_stl_binary}};
   for (const auto& [name, writer] : writers) {
     const std::string path = (dir / name).string();
     writer(box, path);

@@ -29,9 +29,12 @@ std::vector<Fixture> fixtures() {
   };
 }
 
-fh::Hull make(const fh::TriangleMesh& m) { return fh::Hull(m, fh::particulars_from_extent(m)); }
+fh::Hull make(const fh::TriangleMesh& m) {
+  return fh::Hull(m, fh::particulars_from_extent(m));
+}
 
-// Mass of the fixture at its draft, G on the vertical through B (so level equilibrium exists for symmetric hulls).
+// Mass of the fixture at its draft, G on the vertical through B (so level equilibrium exists for symmetric
+// hulls).
 fh::MassProperties mass_at_draft(const fh::Hull& hull, const Fixture& f) {
   const fh::Hydrostatics h = fh::hydrostatics(hull, {f.draft_m, 0.0, 0.0}, {});
   return {h.displacement_t, {h.lcb_m, 0.0, f.kg_m}};
@@ -116,9 +119,15 @@ TEST_P(HullProperties, InvariantUnderRetriangulation) {
   for (double deg : {0.0, 25.0, 70.0}) {
     const fh::Hydrostatics ha = fh::hydrostatics(a, {f.draft_m, deg * kDeg, 0.7}, {});
     const fh::Hydrostatics hb = fh::hydrostatics(b, {f.draft_m, deg * kDeg, 0.7}, {});
-    for (auto [x, y] : {std::pair{ha.volume_m3, hb.volume_m3}, {ha.lcb_m, hb.lcb_m}, {ha.tcb_m, hb.tcb_m},
-                        {ha.kb_m, hb.kb_m}, {ha.waterplane_area_m2, hb.waterplane_area_m2}, {ha.lcf_m, hb.lcf_m},
-                        {ha.bmt_m, hb.bmt_m}, {ha.bml_m, hb.bml_m}, {ha.wetted_area_m2, hb.wetted_area_m2},
+    for (auto [x, y] : {std::pair{ha.volume_m3, hb.volume_m3},
+                        {ha.lcb_m, hb.lcb_m},
+                        {ha.tcb_m, hb.tcb_m},
+                        {ha.kb_m, hb.kb_m},
+                        {ha.waterplane_area_m2, hb.waterplane_area_m2},
+                        {ha.lcf_m, hb.lcf_m},
+                        {ha.bmt_m, hb.bmt_m},
+                        {ha.bml_m, hb.bml_m},
+                        {ha.wetted_area_m2, hb.wetted_area_m2},
                         {ha.midship_area_m2, hb.midship_area_m2}})
       EXPECT_NEAR(x, y, 1e-9 * std::max(1.0, std::abs(x))) << f.name << " heel " << deg;
   }

@@ -20,10 +20,14 @@ struct Errors {
 Errors errors(int stations, int waterlines) {
   const fh::Hull hull = ft::wigley(stations, waterlines);
   const fh::Hydrostatics h = fh::hydrostatics(hull, {T, 0.0, 0.0}, {});
-  return {std::abs(h.volume_m3 - 4.0 / 9.0 * L * B * T),   std::abs(h.waterplane_area_m2 - 2.0 / 3.0 * L * B),
-          std::abs(h.kb_m - 5.0 * T / 8.0),                std::abs(h.bmt_m - 3.0 / 35.0 * B * B / T),
-          std::abs(h.bml_m - 3.0 / 40.0 * L * L / T),      std::abs(h.lcb_m - L / 2),
-          std::abs(h.lcf_m - L / 2),                       std::abs(h.cm - 2.0 / 3.0)};
+  return {std::abs(h.volume_m3 - 4.0 / 9.0 * L * B * T),
+          std::abs(h.waterplane_area_m2 - 2.0 / 3.0 * L * B),
+          std::abs(h.kb_m - 5.0 * T / 8.0),
+          std::abs(h.bmt_m - 3.0 / 35.0 * B * B / T),
+          std::abs(h.bml_m - 3.0 / 40.0 * L * L / T),
+          std::abs(h.lcb_m - L / 2),
+          std::abs(h.lcf_m - L / 2),
+          std::abs(h.cm - 2.0 / 3.0)};
 }
 }  // namespace
 

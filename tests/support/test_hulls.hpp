@@ -43,7 +43,7 @@ inline std::vector<hull::Station> transom_stations() {
       const double z = keel + (deck - keel) * f;
       double y = 8.0 * full * aft * std::sqrt(std::sin(0.5 * 3.14159265358979 * std::min(1.0, f * 1.6)));
       if (k == 0) y = i == n - 1 ? 0.0 : 0.5 * full;  // flat of bottom narrowing to the stem
-      if (i == n - 1) y = 0.0;                         // stem
+      if (i == n - 1) y = 0.0;                        // stem
       s.z_m.push_back(z);
       s.half_breadth_m.push_back(y);
     }
@@ -72,7 +72,8 @@ inline hull::TriangleMesh refined(const hull::TriangleMesh& m) {
     auto it = mid.find(key);
     if (it != mid.end()) return it->second;
     const int idx = static_cast<int>(r.vertices.size());
-    r.vertices.push_back(0.5 * (m.vertices[static_cast<std::size_t>(a)] + m.vertices[static_cast<std::size_t>(b)]));
+    r.vertices.push_back(0.5 *
+                         (m.vertices[static_cast<std::size_t>(a)] + m.vertices[static_cast<std::size_t>(b)]));
     mid[key] = idx;
     return idx;
   };

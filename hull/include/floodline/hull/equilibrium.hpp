@@ -31,11 +31,11 @@ const char* to_string(EquilibriumStatus s);
 struct Equilibrium {
   EquilibriumStatus status = EquilibriumStatus::no_equilibrium;
   std::string message;
-  Attitude attitude;            // the plane itself, valid at any heel
-  Waterplane waterplane;        // draft amidships, heel, trim (draft/trim 0 where heel is ±90°)
+  Attitude attitude;      // the plane itself, valid at any heel
+  Waterplane waterplane;  // draft amidships, heel, trim (draft/trim 0 where heel is ±90°)
   double draft_aft_m = 0.0, draft_fwd_m = 0.0;
-  double gm_m = 0.0;            // transverse GM: slope of the free-trim GZ curve at the equilibrium heel
-  double gml_m = 0.0;           // longitudinal GM: KB + BMl - KG at the equilibrium
+  double gm_m = 0.0;   // transverse GM: slope of the free-trim GZ curve at the equilibrium heel
+  double gml_m = 0.0;  // longitudinal GM: KB + BMl - KG at the equilibrium
   Eigen::Vector3d centre_of_buoyancy_m = Eigen::Vector3d::Zero();
   int iterations = 0;
 };
@@ -65,8 +65,8 @@ GzPoint gz_at_heel(const Hull& hull, const MassProperties& mass, double heel_rad
 struct GzCurve {
   EquilibriumStatus status = EquilibriumStatus::no_equilibrium;  // worst status over the points
   std::string message;
-  std::vector<GzPoint> points;     // in the order of the requested heels
-  double gz_max_m = 0.0;           // largest GZ on the requested heels (interpolated maximum not assumed)
+  std::vector<GzPoint> points;  // in the order of the requested heels
+  double gz_max_m = 0.0;        // largest GZ on the requested heels (interpolated maximum not assumed)
   double heel_at_gz_max_rad = 0.0;
   double vanishing_angle_rad = 0.0;  // first heel past `from_heel_rad` where GZ turns negative
   bool vanishing_found = false;      // false: GZ stays positive to the last computed heel

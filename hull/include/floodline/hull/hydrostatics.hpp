@@ -42,8 +42,8 @@ struct ImmersedIntegrals {
   double volume_m3 = 0.0;
   Eigen::Vector3d volume_moment_m4 = Eigen::Vector3d::Zero();  // ∫ p dV
   double waterplane_area_m2 = 0.0;
-  Eigen::Vector3d waterplane_moment_m3 = Eigen::Vector3d::Zero();   // ∫cap p dA
-  Eigen::Matrix3d waterplane_second_m4 = Eigen::Matrix3d::Zero();   // ∫cap p pᵀ dA
+  Eigen::Vector3d waterplane_moment_m3 = Eigen::Vector3d::Zero();  // ∫cap p dA
+  Eigen::Matrix3d waterplane_second_m4 = Eigen::Matrix3d::Zero();  // ∫cap p pᵀ dA
   double wetted_area_m2 = 0.0;
 };
 
@@ -61,15 +61,15 @@ struct Hydrostatics {
   HydrostaticsStatus status = HydrostaticsStatus::dry;
   Waterplane waterplane;
   double volume_m3 = 0, displacement_t = 0;
-  double lcb_m = 0, tcb_m = 0, kb_m = 0;       // centre of buoyancy (0 when dry)
+  double lcb_m = 0, tcb_m = 0, kb_m = 0;  // centre of buoyancy (0 when dry)
   double waterplane_area_m2 = 0, lcf_m = 0, tcf_m = 0;
-  double it_m4 = 0, il_m4 = 0;                 // waterplane inertia about its centroid: transverse, longitudinal
+  double it_m4 = 0, il_m4 = 0;  // waterplane inertia about its centroid: transverse, longitudinal
   double bmt_m = 0, bml_m = 0, kmt_m = 0, kml_m = 0;
   double tpc_t_per_cm = 0;
   double mct_tm_per_cm = 0;  // Δ·BMl/(100 Lpp): the table value (KG unknown); see mct_tm_per_cm() with KG
-  double cb = 0, cp = 0, cm = 0, cwp = 0;      // with Lpp, B and the draft amidships
+  double cb = 0, cp = 0, cm = 0, cwp = 0;  // with Lpp, B and the draft amidships
   double wetted_area_m2 = 0;
-  double midship_area_m2 = 0;                  // immersed section at x_reference
+  double midship_area_m2 = 0;  // immersed section at x_reference
 };
 
 Hydrostatics hydrostatics(const Hull& hull, const Waterplane& wp, const Environment& env);

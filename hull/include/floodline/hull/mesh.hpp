@@ -35,9 +35,9 @@ TriangleMesh loft_stations(const std::vector<Station>& stations, const std::stri
 // Exact box [0, L] x [-B/2, B/2] x [0, D]: 12 triangles, exact hydrostatics to round-off.
 TriangleMesh make_box_mesh(double length_m, double breadth_m, double depth_m);
 
-// Wigley hull y = (B/2)(1 - (2 xi)^2)(1 - (zeta/T)^2) below the design waterline T, vertical sides above it up
-// to the deck at D; xi = x/L - 1/2, zeta = T - z. Stations equally spaced in x, waterlines equally spaced in
-// z from keel to T, plus the deck line (verification.md §2).
+// Wigley hull y = (B/2)(1 - (2 xi)^2)(1 - (zeta/T)^2) below the design waterline T, vertical sides above it
+// up to the deck at D; xi = x/L - 1/2, zeta = T - z. Stations equally spaced in x, waterlines equally spaced
+// in z from keel to T, plus the deck line (verification.md §2).
 struct WigleyParameters {
   double length_m = 100.0, breadth_m = 10.0, draft_m = 6.25, depth_m = 10.0;
   int stations = 81, waterlines = 41;

@@ -34,7 +34,8 @@ struct CompartmentSpec {
   std::string name;
   std::array<double, 2> x_m{}, y_m{}, z_m{};
   std::optional<double> permeability;
-  std::optional<std::string> space_type;  // void|stores|accommodation|machinery|dry_cargo|container|ro_ro|liquid
+  std::optional<std::string>
+      space_type;  // void|stores|accommodation|machinery|dry_cargo|container|ro_ro|liquid
 };
 
 struct DamageCaseSpec {

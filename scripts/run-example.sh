@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# The main job on the bundled example ship, from a fresh Debian machine: installs what is missing,
+# builds, and prints the hydrostatic table and the intact GZ curve of the box barge and the Wigley hull.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install-deps.sh
+scripts/build.sh
+fl=build/src/floodline
+for ship in examples/box-barge/ship.yaml examples/wigley/ship.yaml; do
+  echo "=== $ship"
+  $fl hydrostatics "$ship" --drafts 1:1:9
+  echo
+  $fl gz "$ship" --loadcase LC --heel 0:5:80
+  echo
+done
