@@ -41,19 +41,40 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kMaxAngleStep_rad = 0.15;
 
 struct System {
-  const Hull& hull;
-  double target_volume_m3;
-  Eigen::Vector3d g;  // centre of gravity
+  const FloatingBody& body;
+  double rho;                     // sea water density
+  double target_volume_m3;        // ∇ = Δ/ρ
+  double displacement_t;          // Δ, liquids included
+  Eigen::Vector3d fixed_moment;   // Δ_fixed · G_fixed
   double length_m;
+  mutable std::vector<double> liquid_offsets;  // warm starts for the liquids' levels (sized once per solve)
 };
 
 struct Evaluation {
   double volume = 0;
-  Eigen::Vector3d f = Eigen::Vector3d::Zero();    // f1, f2, f3
-  Eigen::Matrix3d jac = Eigen::Matrix3d::Zero();  // columns: d/dc, d/dt, d/dh
+  Eigen::Vector3d f = Eigen::Vector3d::Zero();        // f1, f2, f3
+  Eigen::Matrix3d jac = Eigen::Matrix3d::Zero();      // columns: d/dc, d/dt, d/dh (liquids moving)
+  Eigen::Matrix3d jac_solid = Eigen::Matrix3d::Zero();  // same with the liquids frozen
   double waterplane_area = 0;
   Eigen::Vector3d waterplane_centroid = Eigen::Vector3d::Zero();
+  Eigen::Vector3d g = Eigen::Vector3d::Zero();        // centre of gravity at this attitude
+  double free_surface_moment_tm = 0;
 };
+
+// Buoyancy of the body: the hull less the flooded spaces (each times its permeability).
+ImmersedIntegrals buoyancy(const FloatingBody& b, const Eigen::Vector3d& n, double c) {
+  ImmersedIntegrals in = integrate_immersed(*b.hull, n, c);
+  for (const FloodedSpace& f : b.flooded) {
+    if (f.permeability == 0.0) continue;
+    const ImmersedIntegrals sp = integrate_immersed(*f.space, n, c);
+    in.volume_m3 -= f.permeability * sp.volume_m3;
+    in.volume_moment_m4 -= f.permeability * sp.volume_moment_m4;
+    in.waterplane_area_m2 -= f.permeability * sp.waterplane_area_m2;
+    in.waterplane_moment_m3 -= f.permeability * sp.waterplane_moment_m3;
+    in.waterplane_second_m4 -= f.permeability * sp.waterplane_second_m4;
+  }
+  return in;
+}
 
 Evaluation evaluate(const System& s, double c, double t, double h) {
   const double st = std::sin(t), ct = std::cos(t), sh = std::sin(h), ch = std::cos(h);
@@ -61,30 +82,57 @@ Evaluation evaluate(const System& s, double c, double t, double h) {
   const Eigen::Vector3d el(ct, -st * sh, -st * ch);
   const Eigen::Vector3d et(0.0, ch, -sh);
   const Eigen::Vector3d et_h(0.0, -sh, -ch);
-  const ImmersedIntegrals in = integrate_immersed(s.hull, n, c);
+  const ImmersedIntegrals in = buoyancy(s.body, n, c);
   const double v = in.volume_m3;
-  const Eigen::Vector3d d = in.volume_moment_m4 - v * s.g;
   const Eigen::Vector3d& m = in.waterplane_moment_m3;
   const Eigen::Matrix3d& cap = in.waterplane_second_m4;
   const double a = in.waterplane_area_m2;
 
+  // Moving liquids: G depends on the attitude. Keeping each liquid's volume, its first moment changes by
+  // -Cc·dn with Cc the central second moment of its free surface (the free-surface effect).
+  Eigen::Vector3d mass_moment = s.fixed_moment;
+  Eigen::Matrix3d free_surface = Eigen::Matrix3d::Zero();  // Σ ρ_l Cc_l
+  for (std::size_t i = 0; i < s.body.liquids.size(); ++i) {
+    const LiquidLoad& l = s.body.liquids[i];
+    const LiquidState ls = level_liquid(l, n, s.liquid_offsets[i]);
+    s.liquid_offsets[i] = ls.offset_m;
+    mass_moment += l.density_t_per_m3 * ls.integrals.volume_moment_m4;
+    const double al = ls.integrals.waterplane_area_m2;
+    if (al > 0) {
+      const Eigen::Vector3d ml = ls.integrals.waterplane_moment_m3;
+      free_surface += l.density_t_per_m3 * (ls.integrals.waterplane_second_m4 - ml * ml.transpose() / al);
+    }
+  }
+  const Eigen::Vector3d g = mass_moment / s.displacement_t;
+  const Eigen::Vector3d dg_dt = -(free_surface * el) / s.displacement_t;
+  const Eigen::Vector3d dg_dh = -ct * (free_surface * et) / s.displacement_t;
+  const Eigen::Vector3d d = in.volume_moment_m4 - v * g;
+
   const double dv_dc = a, dv_dt = -el.dot(m), dv_dh = -ct * et.dot(m);
-  const Eigen::Vector3d dd_dc = m - dv_dc * s.g;
-  const Eigen::Vector3d dd_dt = -(cap * el) - dv_dt * s.g;
-  const Eigen::Vector3d dd_dh = -ct * (cap * et) - dv_dh * s.g;
+  const Eigen::Vector3d dd_dc = m - dv_dc * g;
+  const Eigen::Vector3d dd_dt_solid = -(cap * el) - dv_dt * g;
+  const Eigen::Vector3d dd_dh_solid = -ct * (cap * et) - dv_dh * g;
+  const Eigen::Vector3d dd_dt = dd_dt_solid - v * dg_dt;
+  const Eigen::Vector3d dd_dh = dd_dh_solid - v * dg_dh;
 
   Evaluation e;
   e.volume = v;
   e.waterplane_area = a;
   if (a > 0) e.waterplane_centroid = m / a;
+  e.g = g;
+  e.free_surface_moment_tm = et.dot(free_surface * et);
   e.f << v - s.target_volume_m3, d.dot(el), d.dot(et);
-  e.jac << dv_dc, dv_dt, dv_dh,                                                 //
-      dd_dc.dot(el), dd_dt.dot(el) - d.dot(n), dd_dh.dot(el) - st * d.dot(et),  //
-      dd_dc.dot(et), dd_dt.dot(et), dd_dh.dot(et) + d.dot(et_h);
+  auto fill = [&](Eigen::Matrix3d& j, const Eigen::Vector3d& ddt, const Eigen::Vector3d& ddh) {
+    j << dv_dc, dv_dt, dv_dh,                                                 //
+        dd_dc.dot(el), ddt.dot(el) - d.dot(n), ddh.dot(el) - st * d.dot(et),  //
+        dd_dc.dot(et), ddt.dot(et), ddh.dot(et) + d.dot(et_h);
+  };
+  fill(e.jac, dd_dt, dd_dh);
+  fill(e.jac_solid, dd_dt_solid, dd_dh_solid);
   return e;
 }
 
-// Range of plane offsets over which the immersed volume goes from 0 to the whole hull.
+// Range of plane offsets over which the immersed volume goes from 0 to the whole closed volume.
 void offset_bracket(const Hull& hull, const Eigen::Vector3d& n, double* lo, double* hi) {
   *lo = std::numeric_limits<double>::infinity();
   *hi = -*lo;
@@ -97,23 +145,20 @@ void offset_bracket(const Hull& hull, const Eigen::Vector3d& n, double* lo, doub
   }
 }
 
-// The offset giving the target volume at fixed angles: Newton on c (dV/dc = waterplane area),
-// safeguarded by bisection inside the bracket where V goes from 0 to the hull's volume.
+// The offset giving the body's target buoyancy at fixed angles: Newton on c (dV/dc = waterplane area),
+// safeguarded by bisection inside the bracket where the buoyancy goes from 0 to its maximum.
 double solve_offset(const System& s, double t, double h, double guess, int* evaluations) {
   const Eigen::Vector3d n = attitude_normal(h, t);
   double lo, hi;
-  offset_bracket(s.hull, n, &lo, &hi);
+  offset_bracket(*s.body.hull, n, &lo, &hi);
   double c = std::isfinite(guess) && guess > lo && guess < hi ? guess : 0.5 * (lo + hi);
   const double tol = 1e-13 * s.target_volume_m3;
   for (int it = 0; it < 200; ++it) {
-    const ImmersedIntegrals in = integrate_immersed(s.hull, n, c);
+    const ImmersedIntegrals in = buoyancy(s.body, n, c);
     ++*evaluations;
     const double f = in.volume_m3 - s.target_volume_m3;
     if (std::abs(f) <= tol) return c;
-    if (f < 0)
-      lo = c;
-    else
-      hi = c;
+    if (f < 0) lo = c; else hi = c;
     double next = in.waterplane_area_m2 > 0 ? c - f / in.waterplane_area_m2 : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     if (hi - lo <= 1e-15 * (std::abs(hi) + std::abs(lo) + s.length_m)) return next;
@@ -251,8 +296,7 @@ double wrap_angle(double a) {
 }
 
 // Free-trim dGZ/dh at a point where f1 = f2 = 0: GZ = -f3/V, with c and t following h.
-double gz_slope(const Evaluation& e, double volume) {
-  const Eigen::Matrix3d& j = e.jac;
+double gz_slope(const Eigen::Matrix3d& j, double volume) {
   const Eigen::Matrix2d a = j.topLeftCorner<2, 2>();
   const Eigen::Vector2d b = j.block<2, 1>(0, 2);
   const Eigen::RowVector2d cr = j.block<1, 2>(2, 0);
@@ -261,14 +305,47 @@ double gz_slope(const Evaluation& e, double volume) {
   return dx.allFinite() ? -df3 / volume : 0.0;
 }
 
-System make_system(const Hull& hull, const MassProperties& mass, const Environment& env) {
+System make_system(const FloatingBody& body, const Environment& env) {
   env.validate();
-  if (!(mass.displacement_t > 0) || !std::isfinite(mass.displacement_t))
+  if (!body.hull) throw InputError("floating body", "has no hull", "set FloatingBody::hull");
+  const MassProperties& mass = body.fixed;
+  if (!(mass.displacement_t >= 0) || !std::isfinite(mass.displacement_t))
     throw InputError("displacement_t", "must be a positive number", "give the displacement in tonnes");
   if (!mass.centre_of_gravity_m.allFinite())
     throw InputError("centre of gravity", "LCG, TCG and VCG must be finite numbers", "give them in metres");
-  return {hull, mass.displacement_t / env.water_density_t_per_m3, mass.centre_of_gravity_m,
-          hull.particulars().length_m};
+  for (const LiquidLoad& l : body.liquids)
+    if (!l.tank || !(l.density_t_per_m3 > 0) || !(l.volume_m3 >= 0) || l.volume_m3 > l.tank->total_volume_m3() * (1 + 1e-9))
+      throw InputError("liquid load", "needs a tank, a positive density and a volume within the tank's",
+                       "check the tank fill and density");
+  for (const FloodedSpace& f : body.flooded)
+    if (!f.space || !(f.permeability >= 0 && f.permeability <= 1))
+      throw InputError("flooded space", "needs a geometry and a permeability in [0, 1]", "check the damage case");
+  const double displacement = body.displacement_t();
+  if (!(displacement > 0))
+    throw InputError("displacement_t", "must be a positive number", "give the displacement in tonnes");
+  return {body,
+          env.water_density_t_per_m3,
+          displacement / env.water_density_t_per_m3,
+          displacement,
+          mass.displacement_t * mass.centre_of_gravity_m,
+          body.hull->particulars().length_m,
+          std::vector<double>(body.liquids.size(), std::numeric_limits<double>::quiet_NaN())};
+}
+
+// Largest buoyancy the body can give: the whole hull less its flooded spaces.
+double max_buoyancy_m3(const FloatingBody& b) {
+  double v = b.hull->total_volume_m3();
+  for (const FloodedSpace& f : b.flooded) v -= f.permeability * f.space->total_volume_m3();
+  return v;
+}
+
+bool sinks(const System& s) { return s.target_volume_m3 >= max_buoyancy_m3(s.body) * (1.0 - 1e-12); }
+
+std::string sinks_message(const System& s) {
+  std::ostringstream m;
+  m << "displacement " << s.displacement_t << " t needs " << s.target_volume_m3
+    << " m³ of buoyancy; the hull (less any flooded spaces) gives at most " << max_buoyancy_m3(s.body) << " m³";
+  return m.str();
 }
 
 Equilibrium make_result(const System& s, const Solution& sol) {
@@ -276,15 +353,19 @@ Equilibrium make_result(const System& s, const Solution& sol) {
   r.status = sol.ok ? EquilibriumStatus::converged : EquilibriumStatus::no_equilibrium;
   r.iterations = sol.iterations;
   r.attitude = {wrap_angle(sol.h), sol.t, sol.c};
-  to_waterplane(r.attitude, s.hull.particulars(), &r.waterplane);
-  const HullParticulars& hp = s.hull.particulars();
+  const HullParticulars& hp = s.body.hull->particulars();
+  to_waterplane(r.attitude, hp, &r.waterplane);
   const double slope = r.waterplane.trim_m / hp.length_m;
   r.draft_aft_m = r.waterplane.draft_m + slope * hp.x_reference_m;
   r.draft_fwd_m = r.waterplane.draft_m - slope * (hp.length_m - hp.x_reference_m);
   const Eigen::Vector3d n = attitude_normal(sol.h, sol.t);
-  const ImmersedIntegrals in = integrate_immersed(s.hull, n, sol.c);
+  const ImmersedIntegrals in = buoyancy(s.body, n, sol.c);
   r.centre_of_buoyancy_m = in.volume_moment_m4 / in.volume_m3;
-  r.gm_m = gz_slope(sol.eval, in.volume_m3);
+  r.gm_m = gz_slope(sol.eval.jac, in.volume_m3);
+  r.gm_solid_m = gz_slope(sol.eval.jac_solid, in.volume_m3);
+  r.free_surface_moment_tm = sol.eval.free_surface_moment_tm;
+  r.displacement_t = s.displacement_t;
+  r.centre_of_gravity_m = sol.eval.g;
   // Longitudinal: -d(f2)/dt / V at fixed heel with c following = KB + BMl - KG in the trimmed frame.
   const Eigen::Matrix3d& j = sol.eval.jac;
   r.gml_m = j(0, 0) > 0 ? -(j(1, 1) - j(1, 0) * j(0, 1) / j(0, 0)) / in.volume_m3 : 0.0;
@@ -297,19 +378,76 @@ Equilibrium make_result(const System& s, const Solution& sol) {
   return r;
 }
 
+FloatingBody simple_body(const Hull& hull, const MassProperties& mass) {
+  FloatingBody b;
+  b.hull = &hull;
+  b.fixed = mass;
+  return b;
+}
+
 }  // namespace
+
+double FloatingBody::displacement_t() const {
+  double d = fixed.displacement_t;
+  for (const LiquidLoad& l : liquids) d += l.density_t_per_m3 * l.volume_m3;
+  return d;
+}
+
+Eigen::Vector3d FloatingBody::centre_of_gravity_m(const Eigen::Vector3d& normal) const {
+  Eigen::Vector3d moment = fixed.displacement_t * fixed.centre_of_gravity_m;
+  for (const LiquidLoad& l : liquids)
+    moment += l.density_t_per_m3 * level_liquid(l, normal, std::numeric_limits<double>::quiet_NaN())
+                                       .integrals.volume_moment_m4;
+  return moment / displacement_t();
+}
+
+double offset_for_volume(const Hull& hull, const Eigen::Vector3d& n, double volume_m3, double guess) {
+  double lo, hi;
+  offset_bracket(hull, n, &lo, &hi);
+  double c = std::isfinite(guess) && guess > lo && guess < hi ? guess : 0.5 * (lo + hi);
+  const double tol = 1e-13 * hull.total_volume_m3();
+  for (int it = 0; it < 200; ++it) {
+    const ImmersedIntegrals in = integrate_immersed(hull, n, c);
+    const double f = in.volume_m3 - volume_m3;
+    if (std::abs(f) <= tol) return c;
+    if (f < 0) lo = c; else hi = c;
+    double next = in.waterplane_area_m2 > 0 ? c - f / in.waterplane_area_m2 : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (hi - lo <= 1e-15 * (std::abs(hi) + std::abs(lo) + 1.0)) return next;
+    c = next;
+  }
+  return c;
+}
+
+LiquidState level_liquid(const LiquidLoad& l, const Eigen::Vector3d& n, double guess) {
+  LiquidState st;
+  const double full = l.tank->total_volume_m3();
+  if (l.volume_m3 <= 0.0) return st;
+  double lo, hi;
+  offset_bracket(*l.tank, n, &lo, &hi);
+  if (l.volume_m3 >= full * (1.0 - 1e-12)) {  // pressed full: no free surface, moves with the ship
+    st.offset_m = hi + 1.0;
+    st.integrals = integrate_immersed(*l.tank, n, st.offset_m);
+    return st;
+  }
+  st.offset_m = offset_for_volume(*l.tank, n, l.volume_m3, guess);
+  st.integrals = integrate_immersed(*l.tank, n, st.offset_m);
+  return st;
+}
 
 Equilibrium solve_equilibrium(const Hull& hull, const MassProperties& mass, const Environment& env,
                               const EquilibriumOptions& options) {
+  return solve_equilibrium(simple_body(hull, mass), env, options);
+}
+
+Equilibrium solve_equilibrium(const FloatingBody& body, const Environment& env, const EquilibriumOptions& options) {
   options.validate();
-  const System s = make_system(hull, mass, env);
-  if (s.target_volume_m3 >= hull.total_volume_m3() * (1.0 - 1e-12)) {
+  const System s = make_system(body, env);
+  if (sinks(s)) {
     Equilibrium r;
     r.status = EquilibriumStatus::sinks;
-    std::ostringstream m;
-    m << "displacement " << mass.displacement_t << " t needs " << s.target_volume_m3
-      << " m³ of buoyancy; the whole closed hull gives " << hull.total_volume_m3() << " m³";
-    r.message = m.str();
+    r.message = sinks_message(s);
+    r.displacement_t = s.displacement_t;
     return r;
   }
   int evals = 0;
@@ -353,11 +491,16 @@ Equilibrium solve_equilibrium(const Hull& hull, const MassProperties& mass, cons
 
 GzPoint gz_at_heel(const Hull& hull, const MassProperties& mass, double heel_rad, const Environment& env,
                    const EquilibriumOptions& options, const Attitude* guess) {
+  return gz_at_heel(simple_body(hull, mass), heel_rad, env, options, guess);
+}
+
+GzPoint gz_at_heel(const FloatingBody& body, double heel_rad, const Environment& env,
+                   const EquilibriumOptions& options, const Attitude* guess) {
   options.validate();
-  const System s = make_system(hull, mass, env);
+  const System s = make_system(body, env);
   GzPoint p;
   p.heel_rad = heel_rad;
-  if (s.target_volume_m3 >= hull.total_volume_m3() * (1.0 - 1e-12)) {
+  if (sinks(s)) {
     p.status = EquilibriumStatus::sinks;
     return p;
   }
@@ -371,13 +514,18 @@ GzPoint gz_at_heel(const Hull& hull, const MassProperties& mass, double heel_rad
   p.status = sol.ok ? EquilibriumStatus::converged : EquilibriumStatus::no_equilibrium;
   p.gz_m = -sol.eval.f[2] / sol.eval.volume;
   p.attitude = {heel_rad, sol.t, sol.c};
-  p.waterplane_defined = to_waterplane(p.attitude, hull.particulars(), &p.waterplane);
+  p.waterplane_defined = to_waterplane(p.attitude, body.hull->particulars(), &p.waterplane);
   p.waterplane_centroid_m = sol.eval.waterplane_centroid;
   return p;
 }
 
 GzCurve gz_curve(const Hull& hull, const MassProperties& mass, const std::vector<double>& heels_rad,
                  const Environment& env, const EquilibriumOptions& options, double from_heel_rad) {
+  return gz_curve(simple_body(hull, mass), heels_rad, env, options, from_heel_rad);
+}
+
+GzCurve gz_curve(const FloatingBody& body, const std::vector<double>& heels_rad, const Environment& env,
+                 const EquilibriumOptions& options, double from_heel_rad) {
   GzCurve curve;
   curve.status = EquilibriumStatus::converged;
   curve.points.reserve(heels_rad.size());
@@ -391,7 +539,7 @@ GzCurve gz_curve(const Hull& hull, const MassProperties& mass, const std::vector
       guess.trim_angle_rad = prev->attitude.trim_angle_rad;
       guess.offset_m = attitude_normal(heel, guess.trim_angle_rad).dot(prev->waterplane_centroid_m);
     }
-    GzPoint p = gz_at_heel(hull, mass, heel, env, options, warm ? &guess : nullptr);
+    GzPoint p = gz_at_heel(body, heel, env, options, warm ? &guess : nullptr);
     if (p.status != EquilibriumStatus::converged && curve.status == EquilibriumStatus::converged) {
       curve.status = p.status;
       curve.message = std::string("GZ not found at heel ") + std::to_string(heel * 180.0 / kPi) + "°";
@@ -430,7 +578,7 @@ GzCurve gz_curve(const Hull& hull, const MassProperties& mass, const std::vector
 std::vector<GzPoint> kn_curve(const Hull& hull, double displacement_t, double lcg_m,
                               const std::vector<double>& heels_rad, const Environment& env,
                               const EquilibriumOptions& options) {
-  MassProperties m{displacement_t, Eigen::Vector3d(lcg_m, 0.0, 0.0)};
+  const MassProperties m{displacement_t, Eigen::Vector3d(lcg_m, 0.0, 0.0)};
   return gz_curve(hull, m, heels_rad, env, options).points;
 }
 

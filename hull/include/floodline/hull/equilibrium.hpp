@@ -14,6 +14,33 @@ struct MassProperties {
   Eigen::Vector3d centre_of_gravity_m = Eigen::Vector3d::Zero();
 };
 
+// A liquid in a closed tank: its surface stays parallel to the sea, so its centre moves with heel and trim
+// (the free-surface effect comes from the actual free surface, not from a constant).
+struct LiquidLoad {
+  const Hull* tank = nullptr;  // the tank's closed geometry
+  double volume_m3 = 0.0;      // liquid volume, 0..tank volume
+  double density_t_per_m3 = 1.025;
+};
+
+// A space open to the sea (lost buoyancy, SOLAS II-1/7-2.1): sea water fills it up to the outside waterplane
+// times its permeability, so it takes `permeability` × its immersed volume away from the buoyancy.
+struct FloodedSpace {
+  const Hull* space = nullptr;  // the space's closed geometry (inside the hull)
+  double permeability = 1.0;
+};
+
+// What floats: the hull, the spaces open to the sea, the moving liquids, and every other mass.
+struct FloatingBody {
+  const Hull* hull = nullptr;
+  std::vector<FloodedSpace> flooded;
+  std::vector<LiquidLoad> liquids;
+  MassProperties fixed;  // lightship, deadweight and solid loads (liquids excluded)
+
+  double displacement_t() const;  // fixed + liquids
+  // Centre of gravity with the liquids levelled for the given upward normal (ship axes).
+  Eigen::Vector3d centre_of_gravity_m(const Eigen::Vector3d& normal) const;
+};
+
 struct EquilibriumOptions {
   int max_iterations = 60;
   double volume_tolerance = 1e-12;   // |V - ∇| / ∇
@@ -34,7 +61,11 @@ struct Equilibrium {
   Attitude attitude;      // the plane itself, valid at any heel
   Waterplane waterplane;  // draft amidships, heel, trim (draft/trim 0 where heel is ±90°)
   double draft_aft_m = 0.0, draft_fwd_m = 0.0;
-  double gm_m = 0.0;   // transverse GM: slope of the free-trim GZ curve at the equilibrium heel
+  double gm_m = 0.0;   // transverse GM: slope of the free-trim GZ curve at the equilibrium heel (fluid)
+  double gm_solid_m = 0.0;              // the same with the liquids frozen (no free-surface effect)
+  double free_surface_moment_tm = 0.0;  // Σ ρ·i of the liquids' free surfaces about their transverse axes
+  double displacement_t = 0.0;          // liquids included
+  Eigen::Vector3d centre_of_gravity_m = Eigen::Vector3d::Zero();  // liquids levelled at this attitude
   double gml_m = 0.0;  // longitudinal GM: KB + BMl - KG at the equilibrium
   Eigen::Vector3d centre_of_buoyancy_m = Eigen::Vector3d::Zero();
   int iterations = 0;
@@ -45,6 +76,7 @@ struct Equilibrium {
 // (bracketed sinkage plus damped angle steps) when Newton stalls.
 Equilibrium solve_equilibrium(const Hull& hull, const MassProperties& mass, const Environment& env,
                               const EquilibriumOptions& options = {});
+Equilibrium solve_equilibrium(const FloatingBody& body, const Environment& env, const EquilibriumOptions& options = {});
 
 // One point of a GZ curve: the ship held at `heel_rad`, free to sink and trim at constant displacement.
 struct GzPoint {
@@ -60,6 +92,8 @@ struct GzPoint {
 // GZ at one heel. `guess` (offset and trim angle; e.g. the previous point's plane turned to this heel about
 // its waterplane centroid) is where Newton starts; nullptr starts from the level plane of the right volume.
 GzPoint gz_at_heel(const Hull& hull, const MassProperties& mass, double heel_rad, const Environment& env,
+                   const EquilibriumOptions& options = {}, const Attitude* guess = nullptr);
+GzPoint gz_at_heel(const FloatingBody& body, double heel_rad, const Environment& env,
                    const EquilibriumOptions& options = {}, const Attitude* guess = nullptr);
 
 struct GzCurve {
@@ -77,6 +111,18 @@ struct GzCurve {
 // vanishing angle) is taken on the side of increasing heel starting at `from_heel_rad` (the equilibrium).
 GzCurve gz_curve(const Hull& hull, const MassProperties& mass, const std::vector<double>& heels_rad,
                  const Environment& env, const EquilibriumOptions& options = {}, double from_heel_rad = 0.0);
+GzCurve gz_curve(const FloatingBody& body, const std::vector<double>& heels_rad, const Environment& env,
+                 const EquilibriumOptions& options = {}, double from_heel_rad = 0.0);
+
+// The liquid's levelled state in its tank for an upward normal: the surface offset and its integrals.
+struct LiquidState {
+  double offset_m = 0.0;
+  ImmersedIntegrals integrals;  // of the liquid body; the "waterplane" is its free surface
+};
+LiquidState level_liquid(const LiquidLoad& liquid, const Eigen::Vector3d& normal, double guess_offset_m);
+
+// The offset at which `hull` has `volume_m3` below a plane of the given normal (bracketed Newton).
+double offset_for_volume(const Hull& hull, const Eigen::Vector3d& normal, double volume_m3, double guess_offset_m);
 
 // KN cross curve at one displacement: GZ with G on the baseline at the centreline, at `lcg_m` (free trim).
 std::vector<GzPoint> kn_curve(const Hull& hull, double displacement_t, double lcg_m,
