@@ -52,7 +52,8 @@ std::vector<hull::Hydrostatics> hydrostatic_table(const Ship& ship, const std::v
 IntactStability intact_stability(const Ship& ship, const LoadCase& lc, const std::vector<double>& heels_deg) {
   IntactStability r;
   r.loadcase = lc.name;
-  r.equilibrium = hull::solve_equilibrium(ship.hull, lc.mass(), ship.environment);
+  const hull::FloatingBody body = compartments::intact_body(ship.hull, ship.compartments, lc.condition);
+  r.equilibrium = hull::solve_equilibrium(body, ship.environment);
   std::vector<double> heels;
   heels.reserve(heels_deg.size());
   for (double h : heels_deg) heels.push_back(h * kRadPerDeg);
@@ -63,8 +64,17 @@ IntactStability intact_stability(const Ship& ship, const LoadCase& lc, const std
     r.gz.message = r.equilibrium.message;
     return r;
   }
-  r.gz = hull::gz_curve(ship.hull, lc.mass(), heels, ship.environment, {}, from);
+  r.gz = hull::gz_curve(body, heels, ship.environment, {}, from);
   return r;
+}
+
+compartments::LoadingSummary loading_summary(const Ship& ship, const LoadCase& lc) {
+  return compartments::summarize_loading(ship.hull, ship.compartments, lc.condition, ship.environment);
+}
+
+compartments::DamageResult damage_stability(const Ship& ship, const LoadCase& lc, const compartments::DamageCase& dc,
+                                            const compartments::FloodingOptions& options) {
+  return compartments::flood(ship.hull, ship.compartments, lc.condition, dc, ship.openings, ship.environment, options);
 }
 
 }  // namespace floodline::engine

@@ -20,6 +20,7 @@ using floodline::engine::kDegPerRad;
 using json = nlohmann::ordered_json;
 namespace hull = floodline::hull;
 namespace engine = floodline::engine;
+namespace compartments = floodline::compartments;
 
 constexpr int kExitOk = 0, kExitBadInput = 2, kExitNoAnswer = 3;
 
@@ -152,12 +153,157 @@ json equilibrium_json(const hull::Equilibrium& e) {
   return j;
 }
 
+json gz_points_json(const std::vector<hull::GzPoint>& points, double sign) {
+  json pts = json::array();
+  for (const auto& p : points) {
+    json j;
+    j["heel_deg"] = p.heel_rad * kDegPerRad;
+    j["status"] = hull::to_string(p.status);
+    j["gz_m"] = sign * p.gz_m;
+    j["draft_m"] = p.waterplane_defined ? json(p.waterplane.draft_m) : json(nullptr);
+    j["trim_m"] = p.waterplane_defined ? json(p.waterplane.trim_m) : json(nullptr);
+    pts.push_back(j);
+  }
+  return pts;
+}
+
+void print_gz_table(const std::vector<hull::GzPoint>& points, double sign) {
+  fmt::print("\n{:>10} {:>10} {:>10} {:>10}  {}\n", "heel °", "GZ m", "draft m", "trim m", "status");
+  for (const auto& p : points)
+    fmt::print("{:10.2f} {:10.4f} {:>10} {:>10}  {}\n", shown(p.heel_rad * kDegPerRad, 2), shown(sign * p.gz_m, 4),
+               p.waterplane_defined ? fmt::format("{:.4f}", shown(p.waterplane.draft_m, 4)) : "-",
+               p.waterplane_defined ? fmt::format("{:.4f}", shown(p.waterplane.trim_m, 4)) : "-",
+               hull::to_string(p.status));
+}
+
+json damage_json(const compartments::DamageResult& r) {
+  const auto& e = r.equilibrium;
+  json j;
+  j["name"] = r.name;
+  j["compartments"] = r.compartments;
+  j["status"] = compartments::to_string(r.status);
+  if (!r.message.empty()) j["message"] = r.message;
+  j["method"] = r.method == compartments::FloodingMethod::lost_buoyancy ? "lost_buoyancy" : "added_weight";
+  j["draft_m"] = e.waterplane.draft_m;
+  j["draft_aft_m"] = e.draft_aft_m;
+  j["draft_fwd_m"] = e.draft_fwd_m;
+  j["heel_deg"] = e.attitude.heel_rad * kDegPerRad;
+  j["trim_m"] = e.waterplane.trim_m;
+  j["gm_m"] = r.method == compartments::FloodingMethod::added_weight ? r.gm_added_weight_m : e.gm_m;
+  j["gm_lost_buoyancy_m"] = e.gm_m;
+  j["gm_added_weight_m"] = r.gm_added_weight_m;
+  j["flood_water_t"] = r.flood_water_t;
+  j["gz_max_m"] = r.gz_max_m;
+  j["heel_at_gz_max_deg"] = r.heel_at_gz_max_rad * kDegPerRad;
+  j["theta_v_deg"] = r.theta_v_rad * kDegPerRad;
+  j["theta_v_by"] = r.theta_v_by_opening ? "opening " + r.theta_v_opening
+                                         : (r.vanishing_found ? "gz" : "end of computed range");
+  j["range_deg"] = r.range_rad * kDegPerRad;
+  json ops = json::array();
+  for (const auto& o : r.openings) {
+    json oj;
+    oj["name"] = o.name;
+    oj["kind"] = compartments::to_string(o.kind);
+    oj["height_above_waterline_m"] = o.height_above_waterline_m;
+    oj["immersed"] = o.immersed;
+    oj["immersion_heel_deg"] = o.immerses_in_range ? json(o.immersion_heel_rad * kDegPerRad) : json(nullptr);
+    ops.push_back(oj);
+  }
+  j["openings"] = ops;
+  j["gz"] = gz_points_json(r.gz, r.heel_direction);
+  return j;
+}
+
+bool has_answer(const compartments::DamageResult& r) {
+  return r.status != compartments::DamageStatus::sinks && r.status != compartments::DamageStatus::no_equilibrium;
+}
+
+compartments::FloodingOptions flooding_options(const std::string& method, const std::string& draught,
+                                               const std::string& tanks) {
+  compartments::FloodingOptions o;
+  if (method == "lost-buoyancy") o.method = compartments::FloodingMethod::lost_buoyancy;
+  else if (method == "added-weight") o.method = compartments::FloodingMethod::added_weight;
+  else throw InputError("--method " + method, "unknown method", "use lost-buoyancy or added-weight");
+  if (draught == "ds") o.draught = compartments::Draught::ds;
+  else if (draught == "dp") o.draught = compartments::Draught::dp;
+  else if (draught == "dl") o.draught = compartments::Draught::dl;
+  else throw InputError("--draught " + draught, "unknown draught", "use ds, dp or dl (SOLAS permeabilities)");
+  if (tanks == "lose") o.breached_tanks_keep_liquid = false;
+  else if (tanks == "keep") o.breached_tanks_keep_liquid = true;
+  else throw InputError("--tanks " + tanks, "unknown choice", "use lose or keep");
+  return o;
+}
+
+void print_damage(const compartments::DamageResult& r) {
+  const auto& e = r.equilibrium;
+  std::string names;
+  for (const auto& c : r.compartments) names += (names.empty() ? "" : ", ") + c;
+  fmt::print("damage {} ({}): {}\n", r.name, names, compartments::to_string(r.status));
+  if (!r.message.empty()) fmt::print("  {}\n", r.message);
+  if (!has_answer(r)) return;
+  fmt::print("  draft {:.4f} m (aft {:.4f}, fwd {:.4f}), heel {:.3f}°, trim {:.4f} m\n", e.waterplane.draft_m,
+             e.draft_aft_m, e.draft_fwd_m, shown(e.attitude.heel_rad * kDegPerRad, 3), shown(e.waterplane.trim_m, 4));
+  fmt::print("  GM {:.4f} m (lost buoyancy), {:.4f} m (added weight); flood water {:.1f} t\n", e.gm_m,
+             r.gm_added_weight_m, r.flood_water_t);
+  fmt::print("  GZmax {:.4f} m at {:.1f}°, θv {:.2f}° ({}), range {:.2f}°\n", r.gz_max_m,
+             r.heel_at_gz_max_rad * kDegPerRad, r.theta_v_rad * kDegPerRad,
+             r.theta_v_by_opening ? "opening " + r.theta_v_opening
+                                  : (r.vanishing_found ? std::string("GZ vanishes") : std::string("end of range")),
+             r.range_rad * kDegPerRad);
+  for (const auto& o : r.openings)
+    if (o.immersed) fmt::print("  opening {} ({}) is under water at equilibrium\n", o.name, compartments::to_string(o.kind));
+}
+
 int run_gz(const std::string& ship_path, const std::string& loadcase, const std::string& heels,
-           const OutputFlags& out) {
+           const std::string& damage, const compartments::FloodingOptions& fo, const OutputFlags& out) {
   const engine::Ship ship = engine::load_ship(ship_path);
   print_warnings(ship);
   const engine::LoadCase& lc = ship.loadcase(loadcase);
   const std::vector<double> hs = engine::parse_range(heels, "--heel");
+  if (!damage.empty()) {
+    // Damaged: the curve starts at θe and runs in the direction of the heel; --heel gives 0:STEP:EXTENT.
+    if (hs.size() < 2 || hs.front() != 0.0)
+      throw InputError("--heel " + heels, "with --damage the heels are measured from the damaged equilibrium",
+                       "give 0:STEP:EXTENT, e.g. 0:1:60");
+    compartments::FloodingOptions o = fo;
+    o.gz_step_deg = hs[1] - hs[0];
+    o.gz_extent_deg = hs.back();
+    const auto r = engine::damage_stability(ship, lc, ship.damage_case(damage), o);
+    if (out.json) {
+      json doc;
+      doc["ship"] = ship.info.name;
+      doc["loadcase"] = lc.name;
+      doc["damage"] = damage_json(r);
+      json eq;
+      eq["status"] = compartments::to_string(r.status);
+      eq["draft_m"] = r.equilibrium.waterplane.draft_m;
+      eq["heel_deg"] = r.equilibrium.attitude.heel_rad * kDegPerRad;
+      eq["trim_m"] = r.equilibrium.waterplane.trim_m;
+      eq["gm_m"] = r.equilibrium.gm_m;
+      doc["equilibrium"] = eq;
+      doc["gz"] = gz_points_json(r.gz, r.heel_direction);
+      doc["gz_max_m"] = r.gz_max_m;
+      doc["heel_at_gz_max_deg"] = r.heel_at_gz_max_rad * kDegPerRad;
+      doc["range_deg"] = r.range_rad * kDegPerRad;
+      std::cout << doc.dump(2) << "\n";
+    } else if (out.csv) {
+      std::cout << "heel_deg,gz_m,draft_m,trim_m,status\n";
+      for (const auto& p : r.gz)
+        std::cout << fmt::format("{:.10g},{:.10g},{},{},{}\n", p.heel_rad * kDegPerRad, r.heel_direction * p.gz_m,
+                                 p.waterplane_defined ? fmt::format("{:.10g}", p.waterplane.draft_m) : "",
+                                 p.waterplane_defined ? fmt::format("{:.10g}", p.waterplane.trim_m) : "",
+                                 hull::to_string(p.status));
+    } else {
+      fmt::print("{} — load case {}\n", ship.info.name, lc.name);
+      print_damage(r);
+      if (has_answer(r)) print_gz_table(r.gz, r.heel_direction);
+    }
+    if (!has_answer(r)) {
+      std::cerr << "floodline: " << r.message << "\n";
+      return kExitNoAnswer;
+    }
+    return kExitOk;
+  }
   const engine::IntactStability r = engine::intact_stability(ship, lc, hs);
   const bool answered = r.equilibrium.status == hull::EquilibriumStatus::converged &&
                         r.gz.status == hull::EquilibriumStatus::converged;
@@ -166,23 +312,12 @@ int run_gz(const std::string& ship_path, const std::string& loadcase, const std:
     doc["ship"] = ship.info.name;
     doc["loadcase"] = lc.name;
     doc["equilibrium"] = equilibrium_json(r.equilibrium);
-    json pts = json::array();
-    for (const auto& p : r.gz.points) {
-      json j;
-      j["heel_deg"] = p.heel_rad * kDegPerRad;
-      j["status"] = hull::to_string(p.status);
-      j["gz_m"] = p.gz_m;
-      j["draft_m"] = p.waterplane_defined ? json(p.waterplane.draft_m) : json(nullptr);
-      j["trim_m"] = p.waterplane_defined ? json(p.waterplane.trim_m) : json(nullptr);
-      pts.push_back(j);
-    }
-    doc["gz"] = pts;
+    doc["gz"] = gz_points_json(r.gz.points, 1.0);
     doc["gz_status"] = hull::to_string(r.gz.status);
     doc["gz_max_m"] = r.gz.gz_max_m;
     doc["heel_at_gz_max_deg"] = r.gz.heel_at_gz_max_rad * kDegPerRad;
     doc["range_deg"] = r.gz.range_rad * kDegPerRad;
-    doc["vanishing_angle_deg"] =
-        r.gz.vanishing_found ? json(r.gz.vanishing_angle_rad * kDegPerRad) : json(nullptr);
+    doc["vanishing_angle_deg"] = r.gz.vanishing_found ? json(r.gz.vanishing_angle_rad * kDegPerRad) : json(nullptr);
     std::cout << doc.dump(2) << "\n";
   } else if (out.csv) {
     std::cout << "heel_deg,gz_m,draft_m,trim_m,status\n";
@@ -193,31 +328,143 @@ int run_gz(const std::string& ship_path, const std::string& loadcase, const std:
                                hull::to_string(p.status));
   } else {
     const auto& e = r.equilibrium;
-    fmt::print("{} — load case {}: Δ = {} t, G = ({}, {}, {}) m\n", ship.info.name, lc.name,
-               lc.displacement_t, lc.lcg_m, lc.tcg_m, lc.vcg_m);
-    fmt::print(
-        "equilibrium: {}  draft {:.4f} m (aft {:.4f}, fwd {:.4f}), heel {:.3f}°, trim {:.4f} m, GM {:.4f} m, "
-        "GMl {:.3f} m\n",
-        hull::to_string(e.status), e.waterplane.draft_m, e.draft_aft_m, e.draft_fwd_m,
-        shown(e.attitude.heel_rad * kDegPerRad, 3), shown(e.waterplane.trim_m, 4), e.gm_m, e.gml_m);
+    fmt::print("{} — load case {}: Δ = {:.2f} t, G = ({:.3f}, {:.3f}, {:.3f}) m\n", ship.info.name, lc.name,
+               e.displacement_t, e.centre_of_gravity_m[0], shown(e.centre_of_gravity_m[1], 3), e.centre_of_gravity_m[2]);
+    fmt::print("equilibrium: {}  draft {:.4f} m (aft {:.4f}, fwd {:.4f}), heel {:.3f}°, trim {:.4f} m, GM {:.4f} m "
+               "(solid {:.4f}), GMl {:.3f} m\n",
+               hull::to_string(e.status), e.waterplane.draft_m, e.draft_aft_m, e.draft_fwd_m,
+               shown(e.attitude.heel_rad * kDegPerRad, 3), shown(e.waterplane.trim_m, 4), e.gm_m, e.gm_solid_m, e.gml_m);
     if (!e.message.empty()) fmt::print("  {}\n", e.message);
-    fmt::print("\n{:>10} {:>10} {:>10} {:>10}  {}\n", "heel °", "GZ m", "draft m", "trim m", "status");
-    for (const auto& p : r.gz.points)
-      fmt::print("{:10.2f} {:10.4f} {:>10} {:>10}  {}\n", shown(p.heel_rad * kDegPerRad, 2), shown(p.gz_m, 4),
-                 p.waterplane_defined ? fmt::format("{:.4f}", shown(p.waterplane.draft_m, 4)) : "-",
-                 p.waterplane_defined ? fmt::format("{:.4f}", shown(p.waterplane.trim_m, 4)) : "-",
-                 hull::to_string(p.status));
-    fmt::print("\nGZmax {:.4f} m at {:.1f}°, range {:.2f}° {}\n", r.gz.gz_max_m,
-               r.gz.heel_at_gz_max_rad * kDegPerRad, r.gz.range_rad * kDegPerRad,
-               r.gz.vanishing_found
-                   ? fmt::format("(vanishing at {:.2f}°)", r.gz.vanishing_angle_rad * kDegPerRad)
-                   : std::string("(GZ positive to the last heel computed)"));
+    print_gz_table(r.gz.points, 1.0);
+    fmt::print("\nGZmax {:.4f} m at {:.1f}°, range {:.2f}° {}\n", r.gz.gz_max_m, r.gz.heel_at_gz_max_rad * kDegPerRad,
+               r.gz.range_rad * kDegPerRad,
+               r.gz.vanishing_found ? fmt::format("(vanishing at {:.2f}°)", r.gz.vanishing_angle_rad * kDegPerRad)
+                                    : std::string("(GZ positive to the last heel computed)"));
   }
   if (!answered) {
-    std::cerr << "floodline: " << (r.equilibrium.message.empty() ? r.gz.message : r.equilibrium.message)
-              << "\n";
+    std::cerr << "floodline: " << (r.equilibrium.message.empty() ? r.gz.message : r.equilibrium.message) << "\n";
     return kExitNoAnswer;
   }
+  return kExitOk;
+}
+
+int run_loadcase(const std::string& ship_path, const std::string& loadcase, const OutputFlags& out) {
+  const engine::Ship ship = engine::load_ship(ship_path);
+  print_warnings(ship);
+  const engine::LoadCase& lc = ship.loadcase(loadcase);
+  const compartments::LoadingSummary s = engine::loading_summary(ship, lc);
+  const bool answered = s.equilibrium.status == hull::EquilibriumStatus::converged;
+  if (out.json || out.csv) {
+    json doc;
+    doc["ship"] = ship.info.name;
+    json l;
+    l["name"] = lc.name;
+    l["displacement_t"] = s.displacement_t;
+    l["lcg_m"] = s.centre_of_gravity_m[0];
+    l["tcg_m"] = s.centre_of_gravity_m[1];
+    l["vcg_m"] = s.centre_of_gravity_m[2];
+    l["free_surface_moment_tm"] = s.free_surface_moment_tm;
+    json items = json::array();
+    for (const auto& it : lc.condition.items)
+      items.push_back({{"name", it.name}, {"mass_t", it.mass_t}, {"lcg_m", it.centre_m[0]}, {"tcg_m", it.centre_m[1]},
+                       {"vcg_m", it.centre_m[2]}});
+    l["items"] = items;
+    json tanks = json::array();
+    for (const auto& t : lc.condition.tanks) {
+      const auto& c = ship.compartments[t.tank];
+      tanks.push_back({{"name", c.name}, {"volume_m3", t.volume_m3}, {"fill", t.volume_m3 / c.volume_m3},
+                       {"density_t_per_m3", t.density_t_per_m3}, {"mass_t", t.volume_m3 * t.density_t_per_m3}});
+    }
+    l["tanks"] = tanks;
+    doc["loadcase"] = l;
+    json eq = equilibrium_json(s.equilibrium);
+    eq["gm_solid_m"] = s.equilibrium.gm_solid_m;
+    doc["equilibrium"] = eq;
+    std::cout << doc.dump(2) << "\n";
+  } else {
+    const auto& e = s.equilibrium;
+    fmt::print("{} — load case {}\n", ship.info.name, lc.name);
+    fmt::print("{:<28} {:>10} {:>9} {:>9} {:>9}\n", "item", "mass t", "LCG m", "TCG m", "VCG m");
+    for (const auto& it : lc.condition.items)
+      fmt::print("{:<28} {:10.2f} {:9.3f} {:9.3f} {:9.3f}\n", it.name, it.mass_t, it.centre_m[0], shown(it.centre_m[1], 3),
+                 it.centre_m[2]);
+    for (const auto& t : lc.condition.tanks) {
+      const auto& c = ship.compartments[t.tank];
+      fmt::print("{:<28} {:10.2f}   (fill {:.1f} %, ρ {} t/m³)\n", "tank " + c.name, t.volume_m3 * t.density_t_per_m3,
+                 100.0 * t.volume_m3 / c.volume_m3, t.density_t_per_m3);
+    }
+    fmt::print("{:<28} {:10.2f} {:9.3f} {:9.3f} {:9.3f}\n", "total (liquids level)", s.displacement_t,
+               s.centre_of_gravity_m[0], shown(s.centre_of_gravity_m[1], 3), s.centre_of_gravity_m[2]);
+    fmt::print("free-surface moment {:.1f} t·m\n", s.free_surface_moment_tm);
+    fmt::print("equilibrium: {}  draft {:.4f} m (aft {:.4f}, fwd {:.4f}), heel {:.3f}°, trim {:.4f} m\n",
+               hull::to_string(e.status), e.waterplane.draft_m, e.draft_aft_m, e.draft_fwd_m,
+               shown(e.attitude.heel_rad * kDegPerRad, 3), shown(e.waterplane.trim_m, 4));
+    fmt::print("GM fluid {:.4f} m, GM solid {:.4f} m, GMl {:.3f} m\n", e.gm_m, e.gm_solid_m, e.gml_m);
+    if (!e.message.empty()) fmt::print("  {}\n", e.message);
+  }
+  if (!answered) {
+    std::cerr << "floodline: " << s.equilibrium.message << "\n";
+    return kExitNoAnswer;
+  }
+  return kExitOk;
+}
+
+int run_damage(const std::string& ship_path, const std::string& loadcase, const std::string& case_name, bool all,
+               const compartments::FloodingOptions& fo, const OutputFlags& out) {
+  if (all == !case_name.empty()) throw InputError("--case/--all", "give exactly one", "--case D or --all");
+  const engine::Ship ship = engine::load_ship(ship_path);
+  print_warnings(ship);
+  const engine::LoadCase& lc = ship.loadcase(loadcase);
+  std::vector<const compartments::DamageCase*> cases;
+  if (all) {
+    if (ship.damage_cases.empty())
+      throw InputError(ship_path, "--all: the ship file lists no damage cases", "add them under `damage_cases:`");
+    for (const auto& d : ship.damage_cases) cases.push_back(&d);
+  } else {
+    cases.push_back(&ship.damage_case(case_name));
+  }
+  std::vector<compartments::DamageResult> results;
+  for (const auto* d : cases) results.push_back(engine::damage_stability(ship, lc, *d, fo));
+  if (out.json) {
+    json doc;
+    doc["ship"] = ship.info.name;
+    doc["loadcase"] = lc.name;
+    json arr = json::array();
+    for (const auto& r : results) arr.push_back(damage_json(r));
+    doc["cases"] = arr;
+    std::cout << doc.dump(2) << "\n";
+  } else if (out.csv) {
+    std::cout << "name,compartments,status,draft_m,heel_deg,trim_m,gm_m,gz_max_m,theta_v_deg,range_deg\n";
+    for (const auto& r : results) {
+      std::string names;
+      for (const auto& c : r.compartments) names += (names.empty() ? "" : ";") + c;
+      std::cout << fmt::format("{},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", r.name, names,
+                               compartments::to_string(r.status), r.equilibrium.waterplane.draft_m,
+                               r.equilibrium.attitude.heel_rad * kDegPerRad, r.equilibrium.waterplane.trim_m,
+                               r.equilibrium.gm_m, r.gz_max_m, r.theta_v_rad * kDegPerRad, r.range_rad * kDegPerRad);
+    }
+  } else {
+    fmt::print("{} — load case {}\n\n", ship.info.name, lc.name);
+    fmt::print("{:<10} {:<22} {:>22} {:>9} {:>8} {:>8} {:>8} {:>8} {:>7} {:>7}\n", "case", "compartments", "status",
+               "draft m", "heel °", "trim m", "GM m", "GZmax m", "θv °", "range °");
+    for (const auto& r : results) {
+      std::string names;
+      for (const auto& c : r.compartments) names += (names.empty() ? "" : ",") + c;
+      if (!has_answer(r)) {
+        fmt::print("{:<10} {:<22} {:>22}\n", r.name, names, compartments::to_string(r.status));
+        continue;
+      }
+      fmt::print("{:<10} {:<22} {:>22} {:9.4f} {:8.3f} {:8.4f} {:8.4f} {:8.4f} {:7.2f} {:7.2f}\n", r.name, names,
+                 compartments::to_string(r.status), r.equilibrium.waterplane.draft_m,
+                 shown(r.equilibrium.attitude.heel_rad * kDegPerRad, 3), shown(r.equilibrium.waterplane.trim_m, 4),
+                 r.equilibrium.gm_m, r.gz_max_m, r.theta_v_rad * kDegPerRad, r.range_rad * kDegPerRad);
+    }
+  }
+  for (const auto& r : results)
+    if (!has_answer(r)) {
+      std::cerr << "floodline: damage " << r.name << ": " << r.message << "\n";
+      return kExitNoAnswer;
+    }
   return kExitOk;
 }
 
@@ -242,13 +489,39 @@ int main(int argc, char** argv) {
   hydro->add_flag("--json", out.json, "one JSON document on stdout");
   hydro->add_flag("--csv", out.csv, "CSV on stdout");
 
+  std::string method = "lost-buoyancy", draught = "ds", tanks = "lose";
+  auto flooding_flags = [&](CLI::App* cmd) {
+    cmd->add_option("--method", method, "lost-buoyancy (SOLAS) or added-weight")->capture_default_str();
+    cmd->add_option("--draught", draught, "ds, dp or dl: which SOLAS permeabilities")->capture_default_str();
+    cmd->add_option("--tanks", tanks, "a breached tank's liquid: lose (it floods) or keep")->capture_default_str();
+  };
+
   auto* gz = app.add_subcommand("gz", "equilibrium and GZ curve (free trim, constant displacement)");
-  std::string loadcase, heels = "0:5:60";
+  std::string loadcase, heels = "0:5:60", damage;
   gz->add_option("ship", ship_path, "ship file (YAML)")->required();
   gz->add_option("--loadcase", loadcase, "load case name")->required();
-  gz->add_option("--heel", heels, "heels A:STEP:B, degrees")->capture_default_str();
+  gz->add_option("--heel", heels, "heels A:STEP:B, degrees (with --damage: from θe, 0:STEP:EXTENT)")
+      ->capture_default_str();
+  gz->add_option("--damage", damage, "damage case: GZ of the flooded ship from its equilibrium");
+  flooding_flags(gz);
   gz->add_flag("--json", out.json, "one JSON document on stdout");
   gz->add_flag("--csv", out.csv, "CSV on stdout");
+
+  auto* lcmd = app.add_subcommand("loadcase", "the intact condition of a load case: masses, tanks, GM");
+  lcmd->add_option("ship", ship_path, "ship file (YAML)")->required();
+  lcmd->add_option("--loadcase", loadcase, "load case name")->required();
+  lcmd->add_flag("--json", out.json, "one JSON document on stdout");
+
+  auto* dmg = app.add_subcommand("damage", "flooded equilibrium and GZ per damage case");
+  std::string case_name;
+  bool all = false;
+  dmg->add_option("ship", ship_path, "ship file (YAML)")->required();
+  dmg->add_option("--loadcase", loadcase, "load case name")->required();
+  dmg->add_option("--case", case_name, "damage case name");
+  dmg->add_flag("--all", all, "every damage case of the ship file");
+  flooding_flags(dmg);
+  dmg->add_flag("--json", out.json, "one JSON document on stdout");
+  dmg->add_flag("--csv", out.csv, "CSV on stdout");
 
   try {
     app.parse(argc, argv);
@@ -261,7 +534,10 @@ int main(int argc, char** argv) {
   try {
     if (out.json && out.csv) throw InputError("--json/--csv", "both given", "choose one output format");
     if (hydro->parsed()) return run_hydrostatics(ship_path, draft, drafts, heel_deg, trim_m, vcg, out);
-    if (gz->parsed()) return run_gz(ship_path, loadcase, heels, out);
+    if (gz->parsed())
+      return run_gz(ship_path, loadcase, heels, damage, flooding_options(method, draught, tanks), out);
+    if (lcmd->parsed()) return run_loadcase(ship_path, loadcase, out);
+    if (dmg->parsed()) return run_damage(ship_path, loadcase, case_name, all, flooding_options(method, draught, tanks), out);
   } catch (const InputError& e) {
     std::cerr << "floodline: error: " << e.what() << "\n";
     return kExitBadInput;

@@ -1,5 +1,6 @@
 // Reading ship files (YAML, interfaces.md "Ship file"): the one I/O place that turns a file into structs.
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -112,6 +113,193 @@ const LoadCase& Ship::loadcase(const std::string& name) const {
                    known.empty() ? "add a load case under `loadcases:`" : "use one of: " + known);
 }
 
+const compartments::DamageCase& Ship::damage_case(const std::string& name) const {
+  for (const auto& d : damage_cases)
+    if (d.name == name) return d;
+  std::string known;
+  for (const auto& d : damage_cases) known += (known.empty() ? "" : ", ") + d.name;
+  throw InputError("--damage " + name, "no damage case named '" + name + "' in " + source_path,
+                   known.empty() ? "add one under `damage_cases:`" : "use one of: " + known);
+}
+
+namespace {
+
+std::size_t compartment_index(const std::vector<compartments::Compartment>& cs, const std::string& name,
+                              const std::string& where, const std::string& what) {
+  for (std::size_t i = 0; i < cs.size(); ++i)
+    if (cs[i].name == name) return i;
+  throw InputError(where, what + " names unknown compartment '" + name + "'",
+                   "name a compartment defined under `compartments:`");
+}
+
+Eigen::Vector3d centre(MapReader& r) { return {r.number("lcg_m"), r.number("tcg_m"), r.number("vcg_m")}; }
+
+void read_compartments(MapReader& top, const std::string& path, Ship& ship) {
+  YAML::Node cs = top.child("compartments", false);
+  if (!cs) return;
+  if (!cs.IsSequence())
+    throw InputError(io::where(path, cs, "compartments"), "expected a list of compartments", "write `- name: ...`");
+  std::vector<compartments::CompartmentDefinition> defs;
+  for (std::size_t i = 0; i < cs.size(); ++i) {
+    MapReader c(cs[i], path, "compartments[" + std::to_string(i) + "]");
+    compartments::CompartmentDefinition d;
+    d.name = c.text("name");
+    d.where = c.where_key("name");
+    MapReader b(c.child("box"), path, c.key_path("box"));
+    d.region.x_m = range2(b, "x_m");
+    d.region.y_m = range2(b, "y_m");
+    d.region.z_m = range2(b, "z_m");
+    b.finish();
+    d.permeability = c.optional_number("permeability");
+    if (d.permeability && (*d.permeability < 0.0 || *d.permeability > 1.0))
+      throw InputError(c.where_key("permeability"), "permeability must lie in [0, 1]",
+                       "give the fraction of the volume that water can fill");
+    if (auto t = c.optional_text("type")) d.type = compartments::parse_space_type(*t, c.where_key("type"));
+    c.finish();
+    defs.push_back(d);
+  }
+  ship.compartments = compartments::build_compartments(ship.hull, defs);
+}
+
+void read_loadcases(MapReader& top, const std::string& path, Ship& ship) {
+  YAML::Node lcs = top.child("loadcases", false);
+  if (!lcs) return;
+  if (!lcs.IsSequence())
+    throw InputError(io::where(path, lcs, "loadcases"), "expected a list of load cases", "write `- name: ...`");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < lcs.size(); ++i) {
+    MapReader l(lcs[i], path, "loadcases[" + std::to_string(i) + "]");
+    LoadCase lc;
+    lc.name = l.text("name");
+    lc.condition.name = lc.name;
+    if (!names.insert(lc.name).second)
+      throw InputError(l.where_key("name"), "load case '" + lc.name + "' is defined twice", "rename one");
+    // Tanks first: the simple form's displacement and centre include them.
+    double liquid_mass = 0.0;
+    Eigen::Vector3d liquid_moment = Eigen::Vector3d::Zero();
+    if (YAML::Node tanks = l.child("tanks", false)) {
+      if (!tanks.IsSequence())
+        throw InputError(l.where_key("tanks"), "expected a list of tank fills", "write `- {name: T1, fill: 0.5}`");
+      for (std::size_t k = 0; k < tanks.size(); ++k) {
+        MapReader t(tanks[k], path, l.key_path("tanks[" + std::to_string(k) + "]"));
+        const std::string tank_name = t.text("name");
+        compartments::TankFill fill;
+        fill.tank = compartment_index(ship.compartments, tank_name, t.where_key("name"), "tank fill");
+        const auto fraction = t.optional_number("fill");
+        const auto volume = t.optional_number("volume_m3");
+        const auto sounding = t.optional_number("sounding_m");
+        if (int(fraction.has_value()) + int(volume.has_value()) + int(sounding.has_value()) != 1)
+          throw InputError(t.where_key("name"), "tank '" + tank_name + "' needs exactly one of fill, volume_m3, sounding_m",
+                           "give the content as a fraction, a volume or a sounding");
+        const compartments::Compartment& tank = ship.compartments[fill.tank];
+        const std::string key = fraction ? "fill" : volume ? "volume_m3" : "sounding_m";
+        fill.volume_m3 = compartments::tank_fill_volume_m3(
+            tank, fraction ? compartments::FillKind::fraction : volume ? compartments::FillKind::volume_m3
+                                                                       : compartments::FillKind::sounding_m,
+            fraction ? *fraction : volume ? *volume : *sounding, t.where_key(key));
+        if (auto rho = t.optional_number("density_t_per_m3")) {
+          if (!(*rho > 0))
+            throw InputError(t.where_key("density_t_per_m3"), "density must be positive, got " + fixed(*rho),
+                             "sea water is 1.025 t/m³, fresh water 1.0, fuel oil about 0.9");
+          fill.density_t_per_m3 = *rho;
+        }
+        t.finish();
+        lc.condition.tanks.push_back(fill);
+        const hull::LiquidLoad liquid{&tank.geometry, fill.volume_m3, fill.density_t_per_m3};
+        liquid_mass += fill.density_t_per_m3 * fill.volume_m3;
+        liquid_moment += fill.density_t_per_m3 *
+                         hull::level_liquid(liquid, Eigen::Vector3d(0, 0, 1), std::numeric_limits<double>::quiet_NaN())
+                             .integrals.volume_moment_m4;
+      }
+    }
+    const bool simple = l.has("displacement_t");
+    if (simple && (l.has("lightship") || l.has("items")))
+      throw InputError(l.where_key("displacement_t"), "give either displacement_t with the centre, or lightship/items",
+                       "use one form per load case");
+    if (simple) {
+      // Displacement and centre of the whole condition, the listed tanks' contents included.
+      const double total = l.positive("displacement_t");
+      const Eigen::Vector3d g = centre(l);
+      const double fixed_mass = total - liquid_mass;
+      if (!(fixed_mass > 0))
+        throw InputError(l.where_key("displacement_t"),
+                         "the tanks' contents (" + fixed(liquid_mass) + " t) are not less than the displacement",
+                         "the displacement includes the tank contents");
+      lc.condition.items.push_back({"ship (less tank contents)", fixed_mass, (total * g - liquid_moment) / fixed_mass});
+    } else {
+      if (YAML::Node ls = l.child("lightship", false)) {
+        MapReader r(ls, path, l.key_path("lightship"));
+        lc.condition.items.push_back({"lightship", r.positive("mass_t"), centre(r)});
+        r.finish();
+      }
+      if (YAML::Node items = l.child("items", false)) {
+        if (!items.IsSequence())
+          throw InputError(l.where_key("items"), "expected a list of masses", "write `- {name, mass_t, lcg_m, ...}`");
+        for (std::size_t k = 0; k < items.size(); ++k) {
+          MapReader r(items[k], path, l.key_path("items[" + std::to_string(k) + "]"));
+          const std::string n = r.text("name");
+          const double m = r.number("mass_t");
+          if (m < 0) throw InputError(r.where_key("mass_t"), "mass must not be negative", "give tonnes >= 0");
+          lc.condition.items.push_back({n, m, centre(r)});
+          r.finish();
+        }
+      }
+      if (lc.condition.items.empty())
+        throw InputError(l.where_key("name"), "load case '" + lc.name + "' has no mass",
+                         "give displacement_t with lcg_m, tcg_m, vcg_m, or a lightship and items");
+    }
+    l.finish();
+    ship.loadcases.push_back(lc);
+  }
+}
+
+void read_damage_cases(MapReader& top, const std::string& path, Ship& ship) {
+  YAML::Node ds = top.child("damage_cases", false);
+  if (!ds) return;
+  if (!ds.IsSequence())
+    throw InputError(io::where(path, ds, "damage_cases"), "expected a list of damage cases", "write `- name: ...`");
+  for (std::size_t i = 0; i < ds.size(); ++i) {
+    MapReader d(ds[i], path, "damage_cases[" + std::to_string(i) + "]");
+    compartments::DamageCase dc;
+    dc.name = d.text("name");
+    YAML::Node list = d.child("compartments");
+    if (!list.IsSequence() || list.size() == 0)
+      throw InputError(d.where_key("compartments"), "expected a non-empty list of compartment names", "write [C1, C2]");
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const std::string n = d.to_text(list[k], d.key_path("compartments"));
+      dc.compartments.push_back(compartment_index(ship.compartments, n, io::where(path, list[k], d.key_path("compartments")),
+                                                  "damage case '" + dc.name + "'"));
+    }
+    d.finish();
+    ship.damage_cases.push_back(dc);
+  }
+}
+
+void read_openings(MapReader& top, const std::string& path, Ship& ship) {
+  YAML::Node os = top.child("openings", false);
+  if (!os) return;
+  if (!os.IsSequence())
+    throw InputError(io::where(path, os, "openings"), "expected a list of openings", "write `- name: ...`");
+  for (std::size_t i = 0; i < os.size(); ++i) {
+    MapReader o(os[i], path, "openings[" + std::to_string(i) + "]");
+    compartments::Opening op;
+    op.name = o.text("name");
+    const auto p = o.numbers("position_m", 3);
+    op.position_m = {p[0], p[1], p[2]};
+    const std::string kind = o.text("kind");
+    if (kind == "unprotected") op.kind = compartments::OpeningKind::unprotected;
+    else if (kind == "weathertight") op.kind = compartments::OpeningKind::weathertight;
+    else if (kind == "watertight") op.kind = compartments::OpeningKind::watertight;
+    else throw InputError(o.where_key("kind"), "unknown opening kind '" + kind + "'", "use unprotected, weathertight or watertight");
+    if (auto to = o.optional_text("leads_to"))
+      op.leads_to = static_cast<int>(compartment_index(ship.compartments, *to, o.where_key("leads_to"), "opening"));
+    o.finish();
+    ship.openings.push_back(op);
+  }
+}
+
+}  // namespace
+
 Ship load_ship(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path, "ship file does not exist", "check the path");
@@ -124,8 +312,7 @@ Ship load_ship(const std::string& path) {
     throw InputError(path + ":" + std::to_string(e.mark.line + 1), "malformed YAML: " + e.msg,
                      "fix the YAML syntax on that line (indentation, colons, brackets)");
   }
-  if (!root || root.IsNull())
-    throw InputError(path, "the ship file is empty", "see examples/box-barge/ship.yaml");
+  if (!root || root.IsNull()) throw InputError(path, "the ship file is empty", "see examples/box-barge/ship.yaml");
   MapReader top(root, path, "");
   const fs::path dir = fs::path(path).parent_path();
 
@@ -133,12 +320,9 @@ Ship load_ship(const std::string& path) {
   ShipInfo info;
   info.name = s.text("name");
   const std::string type = s.text("type");
-  if (type == "cargo")
-    info.type = ShipType::cargo;
-  else if (type == "passenger")
-    info.type = ShipType::passenger;
-  else
-    throw InputError(s.where_key("type"), "unknown ship type '" + type + "'", "use cargo or passenger");
+  if (type == "cargo") info.type = ShipType::cargo;
+  else if (type == "passenger") info.type = ShipType::passenger;
+  else throw InputError(s.where_key("type"), "unknown ship type '" + type + "'", "use cargo or passenger");
   info.subdivision_length_m = s.positive("subdivision_length_m");
   info.breadth_m = s.positive("breadth_m");
   hull::Environment env;
@@ -149,86 +333,13 @@ Ship load_ship(const std::string& path) {
   std::vector<std::string> warnings;
   hull::Hull hull = hull::make_hull(std::move(hs.mesh), hs.particulars, hs.source, &warnings);
 
-  Ship ship{path, info, env, std::move(hull), hs.description, {}, {}, {}, std::nullopt, std::move(warnings)};
-
+  Ship ship{path, info, env, std::move(hull), hs.description, {}, {}, {}, {}, std::nullopt, std::move(warnings)};
+  read_compartments(top, path, ship);
+  read_loadcases(top, path, ship);
+  read_damage_cases(top, path, ship);
+  read_openings(top, path, ship);
   std::set<std::string> names;
-  if (YAML::Node lcs = top.child("loadcases", false)) {
-    if (!lcs.IsSequence())
-      throw InputError(io::where(path, lcs, "loadcases"), "expected a list of load cases",
-                       "write `- name: ...`");
-    for (std::size_t i = 0; i < lcs.size(); ++i) {
-      MapReader l(lcs[i], path, "loadcases[" + std::to_string(i) + "]");
-      LoadCase lc;
-      lc.name = l.text("name");
-      if (!names.insert(lc.name).second)
-        throw InputError(l.where_key("name"), "load case '" + lc.name + "' is defined twice", "rename one");
-      lc.displacement_t = l.positive("displacement_t");
-      lc.lcg_m = l.number("lcg_m");
-      lc.tcg_m = l.number("tcg_m");
-      lc.vcg_m = l.number("vcg_m");
-      l.finish();
-      ship.loadcases.push_back(lc);
-    }
-  }
-
-  std::set<std::string> compartment_names;
-  if (YAML::Node cs = top.child("compartments", false)) {
-    if (!cs.IsSequence())
-      throw InputError(io::where(path, cs, "compartments"), "expected a list of compartments",
-                       "write `- name: ...`");
-    static const std::set<std::string> kTypes = {"void",      "stores",    "accommodation",
-                                                 "machinery", "dry_cargo", "container",
-                                                 "ro_ro",     "liquid",    "cargo_liquid"};
-    for (std::size_t i = 0; i < cs.size(); ++i) {
-      MapReader c(cs[i], path, "compartments[" + std::to_string(i) + "]");
-      CompartmentSpec spec;
-      spec.name = c.text("name");
-      if (!compartment_names.insert(spec.name).second)
-        throw InputError(c.where_key("name"), "compartment '" + spec.name + "' is defined twice",
-                         "rename one");
-      MapReader b(c.child("box"), path, c.key_path("box"));
-      spec.x_m = range2(b, "x_m");
-      spec.y_m = range2(b, "y_m");
-      spec.z_m = range2(b, "z_m");
-      b.finish();
-      spec.permeability = c.optional_number("permeability");
-      if (spec.permeability && (*spec.permeability < 0.0 || *spec.permeability > 1.0))
-        throw InputError(c.where_key("permeability"), "permeability must lie in [0, 1]",
-                         "give the fraction of the volume that water can fill");
-      spec.space_type = c.optional_text("type");
-      if (spec.space_type && !kTypes.count(*spec.space_type))
-        throw InputError(c.where_key("type"), "unknown space type '" + *spec.space_type + "'",
-                         "use void, stores, accommodation, machinery, dry_cargo, container, ro_ro, liquid or "
-                         "cargo_liquid");
-      c.finish();
-      ship.compartments.push_back(spec);
-    }
-  }
-
-  if (YAML::Node ds = top.child("damage_cases", false)) {
-    if (!ds.IsSequence())
-      throw InputError(io::where(path, ds, "damage_cases"), "expected a list of damage cases",
-                       "write `- name: ...`");
-    for (std::size_t i = 0; i < ds.size(); ++i) {
-      MapReader d(ds[i], path, "damage_cases[" + std::to_string(i) + "]");
-      DamageCaseSpec spec;
-      spec.name = d.text("name");
-      YAML::Node list = d.child("compartments");
-      if (!list.IsSequence() || list.size() == 0)
-        throw InputError(d.where_key("compartments"), "expected a non-empty list of compartment names",
-                         "write [C1, C2]");
-      for (std::size_t k = 0; k < list.size(); ++k) {
-        const std::string n = d.to_text(list[k], d.key_path("compartments"));
-        if (!compartment_names.count(n))
-          throw InputError(io::where(path, list[k], d.key_path("compartments")),
-                           "unknown compartment '" + n + "'",
-                           "name a compartment defined under `compartments:`");
-        spec.compartments.push_back(n);
-      }
-      d.finish();
-      ship.damage_cases.push_back(spec);
-    }
-  }
+  for (const auto& lc : ship.loadcases) names.insert(lc.name);
 
   if (YAML::Node sub = top.child("subdivision", false)) {
     MapReader r(sub, path, "subdivision");

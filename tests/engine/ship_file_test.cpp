@@ -74,7 +74,7 @@ TEST(ShipFile, MinimumLoads) {
   EXPECT_EQ(s.info.name, "box barge");
   EXPECT_EQ(s.loadcases.size(), 1u);
   EXPECT_EQ(s.compartments.size(), 1u);
-  EXPECT_EQ(s.damage_cases[0].compartments[0], "C1");
+  EXPECT_EQ(s.compartments[s.damage_cases[0].compartments[0]].name, "C1");
   ASSERT_TRUE(s.subdivision.has_value());
   EXPECT_EQ(s.subdivision->zones_x_m.size(), 6u);
   EXPECT_NEAR(s.hull.total_volume_m3(), 20000.0, 1e-9);

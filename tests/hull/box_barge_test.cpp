@@ -7,6 +7,7 @@
 
 #include "floodline/hull/equilibrium.hpp"
 #include "floodline/hull/hydrostatics.hpp"
+#include "section2d.hpp"
 #include "test_hulls.hpp"
 
 namespace fh = floodline::hull;
@@ -20,49 +21,11 @@ void expect_rel(double actual, double expected, double rel, const char* what) {
   EXPECT_NEAR(actual, expected, rel * std::max(1.0, std::abs(expected))) << what;
 }
 
-// Independent 2-D reference for a prismatic box: clip the section rectangle by the heeled waterline,
-// find the waterline giving the area ∇/L by bisection, take GZ from the clipped polygon's centroid.
-struct Pt {
-  double y, z;
-};
+// Independent 2-D reference (tests/support/section2d.hpp): the box section below the heeled waterline that
+// holds ∇/L, and the lever of its centroid about G.
 double section_gz(double heel_rad) {
-  const double sh = std::sin(heel_rad), ch = std::cos(heel_rad);
-  const std::vector<Pt> rect = {{-B / 2, 0}, {B / 2, 0}, {B / 2, D}, {-B / 2, D}};
-  auto clip = [&](double c) {
-    std::vector<Pt> out;
-    for (std::size_t i = 0; i < rect.size(); ++i) {
-      const Pt a = rect[i], b = rect[(i + 1) % rect.size()];
-      const double ha = sh * a.y + ch * a.z - c, hb = sh * b.y + ch * b.z - c;
-      if (ha < 0) out.push_back(a);
-      if ((ha < 0) != (hb < 0)) {
-        const double s = ha / (ha - hb);
-        out.push_back({a.y + s * (b.y - a.y), a.z + s * (b.z - a.z)});
-      }
-    }
-    return out;
-  };
-  auto props = [](const std::vector<Pt>& p, double* area, double* cy, double* cz) {
-    double a = 0, sy = 0, sz = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const Pt u = p[i], v = p[(i + 1) % p.size()];
-      const double cr = u.y * v.z - v.y * u.z;
-      a += cr;
-      sy += (u.y + v.y) * cr;
-      sz += (u.z + v.z) * cr;
-    }
-    *area = 0.5 * a;
-    *cy = sy / (3 * a);
-    *cz = sz / (3 * a);
-  };
-  double lo = -30, hi = 30, area = 0, cy = 0, cz = 0;
-  for (int it = 0; it < 200; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    props(clip(mid), &area, &cy, &cz);
-    (area < B * T ? lo : hi) = mid;
-  }
-  props(clip(0.5 * (lo + hi)), &area, &cy, &cz);
-  // GZ = -(B - G)·e_T with e_T = (cos h, -sin h) in (y, z).
-  return -((cy - 0.0) * ch - (cz - KG) * sh);
+  const ft::Pt b = ft::heeled_centroid(-B / 2, B / 2, 0, D, heel_rad, B * T);
+  return ft::lever(b, {0.0, KG}, heel_rad);
 }
 
 }  // namespace

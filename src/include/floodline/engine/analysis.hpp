@@ -24,6 +24,13 @@ struct IntactStability {
 };
 IntactStability intact_stability(const Ship& ship, const LoadCase& lc, const std::vector<double>& heels_deg);
 
+// The intact condition of a load case: displacement, centre of gravity, free-surface moment, equilibrium.
+compartments::LoadingSummary loading_summary(const Ship& ship, const LoadCase& lc);
+
+// A damage case of the ship file, flooded from a load case.
+compartments::DamageResult damage_stability(const Ship& ship, const LoadCase& lc, const compartments::DamageCase& dc,
+                                            const compartments::FloodingOptions& options = {});
+
 constexpr double kDegPerRad = 57.295779513082320876798;
 constexpr double kRadPerDeg = 1.0 / kDegPerRad;
 

@@ -6,6 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "floodline/compartments/compartment.hpp"
+#include "floodline/compartments/flooding.hpp"
+#include "floodline/compartments/loading.hpp"
 #include "floodline/hull/equilibrium.hpp"
 #include "floodline/hull/hull.hpp"
 #include "floodline/hull/hydrostatics.hpp"
@@ -21,26 +24,10 @@ struct ShipInfo {
   double breadth_m = 0.0;             // B
 };
 
-// Simple load case: displacement and centre of gravity (tank fills come with the compartments layer).
+// A load case as the ship file gives it, resolved into masses and tank contents.
 struct LoadCase {
   std::string name;
-  double displacement_t = 0.0;
-  double lcg_m = 0.0, tcg_m = 0.0, vcg_m = 0.0;
-  hull::MassProperties mass() const { return {displacement_t, Eigen::Vector3d(lcg_m, tcg_m, vcg_m)}; }
-};
-
-// A compartment as given in the ship file (a box clipped by the hull), kept for the compartments layer.
-struct CompartmentSpec {
-  std::string name;
-  std::array<double, 2> x_m{}, y_m{}, z_m{};
-  std::optional<double> permeability;
-  std::optional<std::string>
-      space_type;  // void|stores|accommodation|machinery|dry_cargo|container|ro_ro|liquid
-};
-
-struct DamageCaseSpec {
-  std::string name;
-  std::vector<std::string> compartments;
+  compartments::LoadingCondition condition;
 };
 
 struct SubdivisionSpec {
@@ -54,13 +41,15 @@ struct Ship {
   hull::Environment environment;
   hull::Hull hull;
   std::string hull_description;  // "box 100 x 20 x 10 m", "offsets hull.csv (41 stations)", ...
+  std::vector<compartments::Compartment> compartments;
   std::vector<LoadCase> loadcases;
-  std::vector<CompartmentSpec> compartments;
-  std::vector<DamageCaseSpec> damage_cases;
+  std::vector<compartments::DamageCase> damage_cases;
+  std::vector<compartments::Opening> openings;
   std::optional<SubdivisionSpec> subdivision;
   std::vector<std::string> warnings;
 
   const LoadCase& loadcase(const std::string& name) const;  // throws InputError listing the known names
+  const compartments::DamageCase& damage_case(const std::string& name) const;  // likewise
 };
 
 // Reads and validates a ship file (YAML, interfaces.md). Throws InputError naming the file, the line and

@@ -1,0 +1,100 @@
+#pragma once
+// Flooding of damaged compartments: lost buoyancy at constant displacement (SOLAS II-1/7-2), the added-weight
+// method for comparison, and flooding stages (each breached compartment with its own filling).
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "floodline/compartments/compartment.hpp"
+#include "floodline/compartments/loading.hpp"
+#include "floodline/hull/equilibrium.hpp"
+
+namespace floodline::compartments {
+
+enum class OpeningKind { unprotected, weathertight, watertight };
+const char* to_string(OpeningKind k);
+
+struct Opening {
+  std::string name;
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  OpeningKind kind = OpeningKind::unprotected;
+  int leads_to = -1;  // compartment index, -1 if none given
+};
+
+struct DamageCase {
+  std::string name;
+  std::vector<std::size_t> compartments;  // indices into the compartments
+};
+
+enum class FloodingMethod { lost_buoyancy, added_weight };
+
+// A flooding stage: each breached compartment either open to the sea (its water level with the sea: lost
+// buoyancy), or holding a given amount of sea water with its own free surface (an intermediate stage, or
+// the added-weight method). An intermediate stage with filling fraction f holds f × the final water.
+struct StageFilling {
+  std::size_t compartment = 0;
+  bool open_to_sea = true;
+  double water_m3 = 0.0;  // when not open to the sea: the sea water inside (already times permeability)
+};
+
+struct FloodingOptions {
+  Draught draught = Draught::ds;  // picks the SOLAS permeability of cargo spaces
+  FloodingMethod method = FloodingMethod::lost_buoyancy;
+  bool breached_tanks_keep_liquid = false;  // false: a breached tank loses its liquid and floods with sea water
+  double gz_step_deg = 1.0;                 // GZ from the damaged equilibrium in the direction of the heel
+  double gz_extent_deg = 60.0;
+  hull::EquilibriumOptions equilibrium;
+  void validate() const;
+};
+
+enum class DamageStatus {
+  survives,               // stable equilibrium with a positive range
+  no_positive_stability,  // equilibrium, but GZ does not rise above zero beyond it
+  capsizes,               // no stable floating position (heel beyond 90° or negative GM everywhere found)
+  sinks,                  // the remaining buoyancy cannot carry the displacement
+  no_equilibrium,         // the solver did not converge (reported, never NaN)
+};
+const char* to_string(DamageStatus s);
+
+struct OpeningState {
+  std::string name;
+  OpeningKind kind = OpeningKind::unprotected;
+  double height_above_waterline_m = 0.0;  // at the equilibrium, along the vertical
+  bool immersed = false;                  // at the equilibrium
+  bool immerses_in_range = false;         // along the GZ curve before the vanishing angle
+  double immersion_heel_rad = 0.0;        // where it first goes under, if it does
+};
+
+struct DamageResult {
+  std::string name;
+  std::vector<std::string> compartments;
+  DamageStatus status = DamageStatus::no_equilibrium;
+  std::string message;
+  FloodingMethod method = FloodingMethod::lost_buoyancy;
+  hull::Equilibrium equilibrium;  // drafts aft/fwd/amidships, heel θe, trim, GM (fluid, lost buoyancy)
+  double gm_added_weight_m = 0.0; // GM by the added-weight method (flood water as weight, its free surface in)
+  double flood_water_t = 0.0;     // sea water in the breached compartments at equilibrium
+  // GZ from θe in the direction of the heel: heel values are absolute, GZ positive = righting against it.
+  double heel_direction = 1.0;
+  std::vector<hull::GzPoint> gz;
+  double gz_max_m = 0.0, heel_at_gz_max_rad = 0.0;
+  double theta_v_rad = 0.0;  // first of GZ < 0 or an unprotected opening immersed (SOLAS II-1/7-2.3.1)
+  bool theta_v_by_opening = false;
+  std::string theta_v_opening;
+  bool vanishing_found = false;  // false: GZ positive to the end of the computed range
+  double range_rad = 0.0;        // θv - θe
+  std::vector<OpeningState> openings;
+};
+
+// The floating body of a stage: the intact body less the breached tanks' liquid, with the stage's spaces open
+// to the sea and its water held inside.
+hull::FloatingBody stage_body(const hull::Hull& hull, const std::vector<Compartment>& compartments,
+                              const LoadingCondition& lc, const std::vector<StageFilling>& stage,
+                              const hull::Environment& env, const FloodingOptions& options);
+
+// Final flooded equilibrium of a damage case and its GZ curve, with θv, range and the openings.
+DamageResult flood(const hull::Hull& hull, const std::vector<Compartment>& compartments, const LoadingCondition& lc,
+                   const DamageCase& damage, const std::vector<Opening>& openings, const hull::Environment& env,
+                   const FloodingOptions& options = {});
+
+}  // namespace floodline::compartments

@@ -1,0 +1,48 @@
+// The compartments layer's one CGAL translation unit: hull ∩ box by corefinement (built once per compartment).
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/Surface_mesh.h>
+
+#include "carve.hpp"
+
+namespace floodline::compartments::detail {
+namespace {
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+SurfaceMesh to_surface_mesh(const hull::TriangleMesh& m) {
+  SurfaceMesh sm;
+  std::vector<SurfaceMesh::Vertex_index> v;
+  v.reserve(m.vertices.size());
+  for (const auto& p : m.vertices) v.push_back(sm.add_vertex(Kernel::Point_3(p[0], p[1], p[2])));
+  for (const auto& t : m.triangles)
+    sm.add_face(v[static_cast<std::size_t>(t[0])], v[static_cast<std::size_t>(t[1])], v[static_cast<std::size_t>(t[2])]);
+  return sm;
+}
+}  // namespace
+
+bool intersect_closed_meshes(const hull::TriangleMesh& a, const hull::TriangleMesh& b, hull::TriangleMesh* out) {
+  SurfaceMesh ma = to_surface_mesh(a), mb = to_surface_mesh(b), result;
+  if (!PMP::corefine_and_compute_intersection(ma, mb, result)) return false;
+  out->vertices.clear();
+  out->triangles.clear();
+  std::vector<std::int32_t> index(result.number_of_vertices() + result.number_of_removed_vertices(), -1);
+  for (auto vi : result.vertices()) {
+    const auto& p = result.point(vi);
+    index[static_cast<std::size_t>(vi)] = static_cast<std::int32_t>(out->vertices.size());
+    out->vertices.emplace_back(p.x(), p.y(), p.z());
+  }
+  for (auto f : result.faces()) {
+    std::array<std::int32_t, 3> t{};
+    int k = 0;
+    for (auto h : CGAL::halfedges_around_face(result.halfedge(f), result)) {
+      if (k < 3) t[static_cast<std::size_t>(k)] = index[static_cast<std::size_t>(result.target(h))];
+      ++k;
+    }
+    if (k == 3) out->triangles.push_back(t);
+  }
+  return true;
+}
+
+}  // namespace floodline::compartments::detail

@@ -1,0 +1,246 @@
+#include "floodline/compartments/flooding.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "floodline/hull/error.hpp"
+
+namespace floodline::compartments {
+
+const char* to_string(OpeningKind k) {
+  switch (k) {
+    case OpeningKind::unprotected: return "unprotected";
+    case OpeningKind::weathertight: return "weathertight";
+    case OpeningKind::watertight: return "watertight";
+  }
+  return "unknown";
+}
+
+const char* to_string(DamageStatus s) {
+  switch (s) {
+    case DamageStatus::survives: return "survives";
+    case DamageStatus::no_positive_stability: return "no_positive_stability";
+    case DamageStatus::capsizes: return "capsizes";
+    case DamageStatus::sinks: return "sinks";
+    case DamageStatus::no_equilibrium: return "no_equilibrium";
+  }
+  return "unknown";
+}
+
+void FloodingOptions::validate() const {
+  if (!(gz_step_deg > 0) || !(gz_extent_deg > 0) || gz_extent_deg / gz_step_deg > 10000)
+    throw InputError("GZ heels", "step and extent must be positive (at most 10 000 points)", "e.g. 1° to 60°");
+  equilibrium.validate();
+}
+
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+bool breached(const DamageCase& d, std::size_t i) {
+  return std::find(d.compartments.begin(), d.compartments.end(), i) != d.compartments.end();
+}
+
+// Immersed volume of a compartment below the sea plane (geometry, before permeability).
+double immersed_m3(const Compartment& c, const hull::Attitude& a) {
+  return hull::integrate_immersed(c.geometry, hull::attitude_normal(a.heel_rad, a.trim_angle_rad), a.offset_m)
+      .volume_m3;
+}
+
+double height_above(const hull::Attitude& a, const Eigen::Vector3d& p) {
+  return hull::attitude_normal(a.heel_rad, a.trim_angle_rad).dot(p) - a.offset_m;
+}
+
+}  // namespace
+
+hull::FloatingBody stage_body(const hull::Hull& hull, const std::vector<Compartment>& compartments,
+                              const LoadingCondition& lc, const std::vector<StageFilling>& stage,
+                              const hull::Environment& env, const FloodingOptions& options) {
+  hull::FloatingBody b;
+  b.hull = &hull;
+  b.fixed = fixed_mass(lc);
+  auto in_stage = [&](std::size_t i) {
+    for (const auto& s : stage)
+      if (s.compartment == i) return true;
+    return false;
+  };
+  for (const TankFill& f : lc.tanks) {
+    const bool lose = in_stage(f.tank) && !options.breached_tanks_keep_liquid;
+    if (f.volume_m3 > 0 && !lose)
+      b.liquids.push_back({&compartments.at(f.tank).geometry, f.volume_m3, f.density_t_per_m3});
+  }
+  for (std::size_t k = 0; k < stage.size(); ++k) {
+    const Compartment& c = compartments.at(stage[k].compartment);
+    bool holds_liquid = false;
+    for (const TankFill& f : lc.tanks) holds_liquid |= f.tank == stage[k].compartment && f.volume_m3 > 0;
+    if (holds_liquid && options.breached_tanks_keep_liquid) continue;  // the tank is taken as intact (μ = 0)
+    const double mu = c.permeability.at(options.draught);
+    if (mu <= 0.0) continue;
+    if (stage[k].open_to_sea) {
+      b.flooded.push_back({&c.geometry, mu});
+    } else if (stage[k].water_m3 > 0.0) {
+      // Water held inside: geometry volume V/μ of a "liquid" of density ρμ has mass ρV and μ × the moments.
+      b.liquids.push_back({&c.geometry, std::min(stage[k].water_m3 / mu, c.volume_m3), env.water_density_t_per_m3 * mu});
+    }
+  }
+  return b;
+}
+
+DamageResult flood(const hull::Hull& hull, const std::vector<Compartment>& compartments, const LoadingCondition& lc,
+                   const DamageCase& damage, const std::vector<Opening>& openings, const hull::Environment& env,
+                   const FloodingOptions& options) {
+  options.validate();
+  DamageResult r;
+  r.name = damage.name;
+  r.method = options.method;
+  for (std::size_t i : damage.compartments) r.compartments.push_back(compartments.at(i).name);
+
+  std::vector<StageFilling> final_stage;
+  for (std::size_t i : damage.compartments) final_stage.push_back({i, true, 0.0});
+  const hull::FloatingBody body = stage_body(hull, compartments, lc, final_stage, env, options);
+  r.equilibrium = hull::solve_equilibrium(body, env, options.equilibrium);
+  const hull::Equilibrium& e = r.equilibrium;
+  if (e.status == hull::EquilibriumStatus::sinks) {
+    r.status = DamageStatus::sinks;
+    r.message = e.message;
+    return r;
+  }
+  if (e.status != hull::EquilibriumStatus::converged) {
+    r.status = DamageStatus::no_equilibrium;
+    r.message = e.message;
+    return r;
+  }
+
+  // Flood water at the final equilibrium, and the GM of the added-weight method.
+  std::vector<double> water(damage.compartments.size(), 0.0);
+  for (std::size_t k = 0; k < body.flooded.size(); ++k) {
+    for (std::size_t j = 0; j < damage.compartments.size(); ++j)
+      if (&compartments[damage.compartments[j]].geometry == body.flooded[k].space)
+        water[j] = body.flooded[k].permeability * immersed_m3(compartments[damage.compartments[j]], e.attitude);
+  }
+  double water_m3 = 0.0;
+  for (double w : water) water_m3 += w;
+  r.flood_water_t = water_m3 * env.water_density_t_per_m3;
+  const double displacement = body.displacement_t();
+  if (options.method == FloodingMethod::added_weight) {
+    // Independent formulation: the flood water is a weight held inside with its own free surface; its amount
+    // follows the sea level by fixed-point iteration until the inside and outside levels agree.
+    std::vector<double> w = water;
+    hull::Equilibrium aw;
+    for (int it = 0; it < 200; ++it) {
+      std::vector<StageFilling> inside;
+      for (std::size_t j = 0; j < damage.compartments.size(); ++j) inside.push_back({damage.compartments[j], false, w[j]});
+      const hull::FloatingBody awb = stage_body(hull, compartments, lc, inside, env, options);
+      aw = hull::solve_equilibrium(awb, env, options.equilibrium);
+      if (aw.status != hull::EquilibriumStatus::converged) break;
+      double change = 0.0;
+      for (std::size_t j = 0; j < damage.compartments.size(); ++j) {
+        const Compartment& c = compartments[damage.compartments[j]];
+        const double next = c.permeability.at(options.draught) * immersed_m3(c, aw.attitude);
+        change = std::max(change, std::abs(next - w[j]));
+        w[j] = next;
+      }
+      if (change <= 1e-11 * std::max(1.0, water_m3)) break;
+    }
+    r.gm_added_weight_m = aw.gm_m;
+  } else {
+    // Same righting moment by both methods: Δ·GM_lb = (Δ + w)·GM_aw (verification.md §1).
+    r.gm_added_weight_m = e.gm_m * displacement / (displacement + r.flood_water_t);
+  }
+
+  // Openings at the equilibrium.
+  for (const Opening& o : openings) {
+    OpeningState s;
+    s.name = o.name;
+    s.kind = o.kind;
+    s.height_above_waterline_m = height_above(e.attitude, o.position_m);
+    s.immersed = s.height_above_waterline_m < 0.0;
+    r.openings.push_back(s);
+  }
+
+  if (e.gm_m <= 0.0 || std::abs(e.attitude.heel_rad) >= 90 * kDeg) {
+    r.status = DamageStatus::capsizes;
+    r.message = "no stable floating position after flooding";
+    return r;
+  }
+
+  // GZ from θe in the direction of the heel (SOLAS II-1/7-2.3).
+  const double theta_e = e.attitude.heel_rad;
+  r.heel_direction = theta_e < -1e-12 ? -1.0 : 1.0;
+  const int steps = static_cast<int>(std::floor(options.gz_extent_deg / options.gz_step_deg + 1e-9));
+  std::vector<double> heels;
+  for (int k = 0; k <= steps; ++k) heels.push_back(theta_e + r.heel_direction * k * options.gz_step_deg * kDeg);
+  const hull::GzCurve curve = hull::gz_curve(body, heels, env, options.equilibrium);
+  r.gz = curve.points;
+  const double d = r.heel_direction;
+  auto lever = [&](std::size_t k) { return d * r.gz[k].gz_m; };
+  auto along = [&](std::size_t k) { return d * (r.gz[k].heel_rad - theta_e); };  // ≥ 0, increasing
+
+  double end = along(r.gz.size() - 1);
+  for (std::size_t k = 1; k < r.gz.size(); ++k) {
+    if (r.gz[k].status != hull::EquilibriumStatus::converged) {
+      end = along(k - 1);
+      break;
+    }
+    if (lever(k) < 0.0 && lever(k - 1) >= 0.0) {
+      end = along(k - 1) + (along(k) - along(k - 1)) * lever(k - 1) / (lever(k - 1) - lever(k));
+      r.vanishing_found = true;
+      break;
+    }
+  }
+  // Openings along the curve; an unprotected one leading into a space already flooded does not count.
+  double theta_v = end;
+  for (std::size_t j = 0; j < openings.size(); ++j) {
+    const Opening& o = openings[j];
+    if (o.kind == OpeningKind::watertight) continue;
+    for (std::size_t k = 0; k < r.gz.size(); ++k) {
+      const double h = height_above(r.gz[k].attitude, o.position_m);
+      if (h >= 0.0) continue;
+      double at = along(k);
+      if (k > 0) {
+        const double h0 = height_above(r.gz[k - 1].attitude, o.position_m);
+        at = along(k - 1) + (along(k) - along(k - 1)) * h0 / (h0 - h);
+      }
+      if (at <= end) {
+        r.openings[j].immerses_in_range = true;
+        r.openings[j].immersion_heel_rad = theta_e + d * at;
+        const bool counts = o.kind == OpeningKind::unprotected &&
+                            !(o.leads_to >= 0 && breached(damage, static_cast<std::size_t>(o.leads_to)));
+        if (counts && at < theta_v) {
+          theta_v = at;
+          r.theta_v_by_opening = true;
+          r.theta_v_opening = o.name;
+        }
+      }
+      break;
+    }
+  }
+  // GZmax on [θe, θv], including the interpolated lever at θv when an opening cuts the curve short.
+  r.gz_max_m = 0.0;
+  r.heel_at_gz_max_rad = theta_e;
+  for (std::size_t k = 0; k < r.gz.size() && along(k) <= theta_v + 1e-12; ++k)
+    if (r.gz[k].status == hull::EquilibriumStatus::converged && lever(k) > r.gz_max_m) {
+      r.gz_max_m = lever(k);
+      r.heel_at_gz_max_rad = r.gz[k].heel_rad;
+    }
+  if (r.theta_v_by_opening) {
+    for (std::size_t k = 1; k < r.gz.size(); ++k)
+      if (along(k) >= theta_v) {
+        const double f = (theta_v - along(k - 1)) / (along(k) - along(k - 1));
+        const double g = lever(k - 1) + f * (lever(k) - lever(k - 1));
+        if (g > r.gz_max_m) {
+          r.gz_max_m = g;
+          r.heel_at_gz_max_rad = theta_e + d * theta_v;
+        }
+        break;
+      }
+  }
+  r.theta_v_rad = theta_e + d * theta_v;
+  r.range_rad = theta_v;
+  r.status = (r.range_rad > 0.0 && r.gz_max_m > 0.0) ? DamageStatus::survives : DamageStatus::no_positive_stability;
+  if (r.status == DamageStatus::no_positive_stability) r.message = "GZ does not rise above zero beyond θe";
+  return r;
+}
+
+}  // namespace floodline::compartments

@@ -1,0 +1,269 @@
+// Flooding references, verification.md §1 (box barge L 100, B 20, D 10 m, T 5 m, KG 6 m), and the
+// properties a flooded equilibrium must have.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "floodline/compartments/flooding.hpp"
+#include "floodline/hull/error.hpp"
+#include "section2d.hpp"
+#include "test_hulls.hpp"
+
+namespace fc = floodline::compartments;
+namespace fh = floodline::hull;
+namespace ft = floodline::testing;
+
+namespace {
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+const double L = 100, B = 20, D = 10, T = 5, KG = 6, V = L * B * T;
+
+fc::CompartmentDefinition box(const std::string& name, std::array<double, 2> x, std::array<double, 2> y,
+                              std::array<double, 2> z, double mu = 1.0) {
+  fc::CompartmentDefinition d;
+  d.name = name;
+  d.region = {x, y, z};
+  d.permeability = mu;
+  d.where = "test " + name;
+  return d;
+}
+
+fc::LoadingCondition barge_load() {
+  fc::LoadingCondition lc;
+  lc.name = "LC";
+  lc.items.push_back({"barge", 10250.0, {50.0, 0.0, KG}});
+  return lc;
+}
+
+struct Barge {
+  fh::Hull hull = ft::box_barge();
+  std::vector<fc::Compartment> comps;
+  fc::DamageResult flood(const std::vector<fc::CompartmentDefinition>& defs, const std::vector<std::size_t>& breached,
+                         fc::FloodingOptions o = {}, const std::vector<fc::Opening>& openings = {}) {
+    comps = fc::build_compartments(hull, defs);
+    return fc::flood(hull, comps, barge_load(), {"D", breached}, openings, {}, o);
+  }
+};
+
+}  // namespace
+
+TEST(LostBuoyancy, MidshipCompartmentSinkageAndGm) {
+  Barge b;
+  const fc::DamageResult r = b.flood({box("C1", {40, 60}, {-10, 10}, {0, 10})}, {0});
+  ASSERT_EQ(r.status, fc::DamageStatus::survives) << r.message;
+  const double t1 = T * L / (L - 20);  // 6.25
+  EXPECT_NEAR(r.equilibrium.waterplane.draft_m, t1, 1e-9);
+  EXPECT_NEAR(r.equilibrium.attitude.heel_rad, 0.0, 1e-12);
+  EXPECT_NEAR(r.equilibrium.waterplane.trim_m, 0.0, 1e-9);
+  const double gm = t1 / 2 + (L - 20) * B * B * B / (12 * V) - KG;  // 2.4583
+  EXPECT_NEAR(r.equilibrium.gm_m, gm, 1e-9);
+  EXPECT_NEAR(gm, 2.4583, 1e-4);
+  EXPECT_NEAR(r.flood_water_t, 1.025 * 20 * B * t1, 1e-6);
+}
+
+TEST(AddedWeight, MidshipCompartmentSameRightingMoment) {
+  Barge b;
+  fc::FloodingOptions o;
+  o.method = fc::FloodingMethod::added_weight;
+  const fc::DamageResult r = b.flood({box("C1", {40, 60}, {-10, 10}, {0, 10})}, {0}, o);
+  ASSERT_EQ(r.status, fc::DamageStatus::survives) << r.message;
+  // verification.md §1: 1.9667 m with the flood water's free surface; ∇·2.4583 = (∇ + 2500)·1.9667.
+  const double t1 = 6.25, gm_lb = t1 / 2 + 80 * B * B * B / (12 * V) - KG;
+  const double gm_aw = V * gm_lb / (V + 2500);
+  EXPECT_NEAR(r.gm_added_weight_m, gm_aw, 1e-8);
+  EXPECT_NEAR(r.gm_added_weight_m, 1.9667, 1e-4);
+  EXPECT_NEAR(r.equilibrium.waterplane.draft_m, t1, 1e-9);
+}
+
+TEST(LostBuoyancy, BowCompartmentTrimsByTheBow) {
+  Barge b;
+  const fc::DamageResult r = b.flood({box("BOW", {90, 100}, {-10, 10}, {0, 10})}, {0});
+  ASSERT_EQ(r.status, fc::DamageStatus::survives) << r.message;
+  const double trim_angle = std::atan(r.equilibrium.waterplane.trim_m / L);
+  EXPECT_NEAR(trim_angle / kDeg, -2.4184, 1e-4);  // negative trim = by the bow
+  EXPECT_LT(r.equilibrium.draft_fwd_m, D);       // bow still below the deck at the FP? (deck at 10 m)
+}
+
+TEST(LostBuoyancy, WingCompartmentHeelsToItsSideAndItsMirrorTheOtherWay) {
+  Barge a, b;
+  const fc::DamageResult port = a.flood({box("WP", {40, 60}, {6, 10}, {0, 10})}, {0});
+  const fc::DamageResult stbd = b.flood({box("WS", {40, 60}, {-10, -6}, {0, 10})}, {0});
+  ASSERT_EQ(port.status, fc::DamageStatus::survives);
+  ASSERT_EQ(stbd.status, fc::DamageStatus::survives);
+  EXPECT_LT(port.equilibrium.attitude.heel_rad, -0.01);  // port down: negative heel
+  EXPECT_GT(stbd.equilibrium.attitude.heel_rad, 0.01);
+  EXPECT_NEAR(port.equilibrium.attitude.heel_rad, -stbd.equilibrium.attitude.heel_rad, 1e-10);
+  EXPECT_NEAR(port.gz_max_m, stbd.gz_max_m, 1e-9);
+  EXPECT_NEAR(port.range_rad, stbd.range_rad, 1e-9);
+  EXPECT_EQ(port.heel_direction, -1.0);
+  // GZ starts at zero at θe and rises, positive = against the heel.
+  EXPECT_NEAR(port.gz.front().gz_m, 0.0, 1e-9);
+  EXPECT_GT(port.heel_direction * port.gz[5].gz_m, 0.0);
+}
+
+TEST(LostBuoyancy, ZeroPermeabilityOrAboveTheWaterlineChangesNothing) {
+  Barge a, b;
+  const fc::DamageResult none = a.flood({box("C1", {40, 60}, {-10, 10}, {0, 10}, 0.0)}, {0});
+  const fc::DamageResult high = b.flood({box("HIGH", {40, 60}, {-10, 10}, {6, 10})}, {0});
+  for (const auto* r : {&none, &high}) {
+    ASSERT_EQ(r->status, fc::DamageStatus::survives);
+    EXPECT_NEAR(r->equilibrium.waterplane.draft_m, T, 1e-9);
+    EXPECT_NEAR(r->equilibrium.gm_m, 3.0 + 1.0 / 6.0, 1e-9);
+    EXPECT_NEAR(r->flood_water_t, 0.0, 1e-9);
+  }
+}
+
+TEST(LostBuoyancy, UnprotectedOpeningLimitsTheRange) {
+  Barge b;
+  // An air pipe on the starboard deck edge amidships, 1 m above the deck: with the wall-sided deck edge
+  // immersing at 26.57° the pipe end goes under a little later.
+  const fc::Opening pipe{"air pipe", {50.0, -9.0, 11.0}, fc::OpeningKind::unprotected, -1};
+  const fc::DamageResult r = b.flood({box("C1", {40, 60}, {-10, 10}, {0, 2}, 1.0)}, {0}, {}, {pipe});
+  ASSERT_EQ(r.status, fc::DamageStatus::survives);
+  ASSERT_TRUE(r.theta_v_by_opening);
+  EXPECT_EQ(r.theta_v_opening, "air pipe");
+  // Where it immerses, its height above the waterplane changes sign between the GZ points around θv.
+  const double h = r.theta_v_rad;
+  for (std::size_t k = 1; k < r.gz.size(); ++k)
+    if (r.gz[k - 1].heel_rad <= h && r.gz[k].heel_rad >= h) {
+      const auto height = [&](const fh::Attitude& a) {
+        return fh::attitude_normal(a.heel_rad, a.trim_angle_rad).dot(pipe.position_m) - a.offset_m;
+      };
+      EXPECT_GE(height(r.gz[k - 1].attitude), 0.0);
+      EXPECT_LT(height(r.gz[k].attitude), 0.0);
+    }
+  EXPECT_GT(h, 20 * kDeg);
+  EXPECT_LT(h, 40 * kDeg);
+  EXPECT_NEAR(r.range_rad, r.theta_v_rad - r.equilibrium.attitude.heel_rad, 1e-12);
+  // GZmax only up to θv.
+  for (const auto& p : r.gz)
+    if (p.heel_rad <= r.theta_v_rad) EXPECT_LE(p.gz_m, r.gz_max_m + 1e-12);
+}
+
+TEST(LostBuoyancy, TooMuchFloodingSinks) {
+  Barge b;
+  // Everything but 1 m at each end floods: 2 × 1 m × 20 m × 10 m = 400 m³ left for 10 000 m³ of displacement.
+  const fc::DamageResult r = b.flood({box("ALL", {1, 99}, {-10, 10}, {0, 10})}, {0});
+  EXPECT_EQ(r.status, fc::DamageStatus::sinks);
+  EXPECT_FALSE(r.message.empty());
+}
+
+TEST(Tanks, FreeSurfaceMomentOfARectangularTankIsRhoLB3Over12) {
+  Barge b;
+  b.comps = fc::build_compartments(b.hull, {box("TANK", {40, 60}, {-5, 5}, {1, 4})});
+  fc::LoadingCondition lc;
+  lc.items.push_back({"barge", 10250.0 - 300.0, {50.0, 0.0, KG}});
+  lc.tanks.push_back({0, 300.0, 1.0});  // half full: 1.5 m of fresh water
+  const fc::LoadingSummary s = fc::summarize_loading(b.hull, b.comps, lc, {});
+  ASSERT_EQ(s.equilibrium.status, fh::EquilibriumStatus::converged);
+  const double fsm = 1.0 * 20 * 10 * 10 * 10 / 12.0;  // ρ l b³ / 12
+  EXPECT_NEAR(s.free_surface_moment_tm, fsm, 1e-9 * fsm);
+  EXPECT_NEAR(s.equilibrium.gm_solid_m - s.equilibrium.gm_m, fsm / 10250.0, 1e-9);
+  EXPECT_NEAR(s.displacement_t, 10250.0, 1e-9);
+}
+
+TEST(Tanks, GzWithMovingLiquidEqualsExactClippingAt30Degrees) {
+  Barge b;
+  b.comps = fc::build_compartments(b.hull, {box("TANK", {40, 60}, {-5, 5}, {1, 4})});
+  fc::LoadingCondition lc;
+  lc.items.push_back({"barge", 10250.0 - 300.0, {50.0, 0.0, KG}});
+  lc.tanks.push_back({0, 300.0, 1.0});
+  const fh::FloatingBody body = fc::intact_body(b.hull, b.comps, lc);
+  for (double deg : {10.0, 30.0, 50.0}) {
+    const double h = deg * kDeg;
+    const fh::GzPoint p = fh::gz_at_heel(body, h, {});
+    ASSERT_EQ(p.status, fh::EquilibriumStatus::converged);
+    // Reference: prismatic ship and tank, 2-D clipping of both sections.
+    const ft::Pt buoy = ft::heeled_centroid(-B / 2, B / 2, 0, D, h, B * T);
+    const ft::Pt liquid = ft::heeled_centroid(-5, 5, 1, 4, h, 15.0);
+    const ft::Pt g{(300.0 * liquid.y) / 10250.0, ((10250.0 - 300.0) * KG + 300.0 * liquid.z) / 10250.0};
+    EXPECT_NEAR(p.gz_m, ft::lever(buoy, g, h), 1e-9) << deg << "°";
+  }
+}
+
+TEST(Tanks, FillsAndErrors) {
+  Barge b;
+  b.comps = fc::build_compartments(b.hull, {box("TANK", {40, 60}, {-5, 5}, {1, 4})});
+  const fc::Compartment& t = b.comps[0];
+  EXPECT_NEAR(t.volume_m3, 600.0, 1e-9);
+  EXPECT_NEAR(fc::tank_fill_volume_m3(t, fc::FillKind::fraction, 0.25, "w"), 150.0, 1e-9);
+  EXPECT_NEAR(fc::tank_fill_volume_m3(t, fc::FillKind::sounding_m, 1.5, "w"), 300.0, 1e-9);
+  EXPECT_THROW(fc::tank_fill_volume_m3(t, fc::FillKind::fraction, 1.2, "w"), floodline::InputError);
+  EXPECT_THROW(fc::tank_fill_volume_m3(t, fc::FillKind::volume_m3, 601.0, "w"), floodline::InputError);
+  EXPECT_THROW(fc::tank_fill_volume_m3(t, fc::FillKind::sounding_m, 3.5, "w"), floodline::InputError);
+  fc::LoadingCondition lc;
+  lc.items.push_back({"barge", 9950.0, {50.0, 0.0, KG}});
+  lc.tanks.push_back({0, 300.0, 0.0});
+  EXPECT_THROW(fh::solve_equilibrium(fc::intact_body(b.hull, b.comps, lc), {}), floodline::InputError);
+}
+
+TEST(Tanks, BreachedTankLosesItsLiquidOrKeepsIt) {
+  Barge b;
+  b.comps = fc::build_compartments(b.hull, {box("TANK", {40, 60}, {-5, 5}, {0, 4})});
+  fc::LoadingCondition lc;
+  lc.items.push_back({"barge", 10250.0 - 1.025 * 800.0, {50.0, 0.0, KG}});
+  lc.tanks.push_back({0, 800.0, 1.025});  // full of sea water
+  // Full of sea water and wholly below the waterline: breaching it changes nothing (water for water).
+  const fc::DamageResult lose = fc::flood(b.hull, b.comps, lc, {"D", {0}}, {}, {}, {});
+  fc::FloodingOptions keep;
+  keep.breached_tanks_keep_liquid = true;
+  const fc::DamageResult kept = fc::flood(b.hull, b.comps, lc, {"D", {0}}, {}, {}, keep);
+  ASSERT_EQ(lose.status, fc::DamageStatus::survives);
+  EXPECT_NEAR(lose.equilibrium.waterplane.draft_m, T, 1e-9);
+  EXPECT_NEAR(kept.equilibrium.waterplane.draft_m, T, 1e-9);
+  // Lost buoyancy refers GM to the ship without the tank's water (Δ − 820 t); keeping it, to Δ: the righting
+  // moments agree.
+  EXPECT_NEAR((10250.0 - 820.0) * lose.equilibrium.gm_m, 10250.0 * kept.equilibrium.gm_m, 1e-7);
+}
+
+TEST(Compartments, BadGeometryIsAnInputError) {
+  const fh::Hull hull = ft::box_barge();
+  EXPECT_THROW(fc::build_compartments(hull, {box("OUT", {120, 130}, {-5, 5}, {0, 5})}), floodline::InputError);
+  try {
+    fc::build_compartments(hull, {box("A", {40, 60}, {-10, 10}, {0, 10}), box("B", {55, 70}, {-10, 10}, {0, 10})});
+    FAIL() << "overlap accepted";
+  } catch (const floodline::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("'A' and 'B' overlap by 1000"), std::string::npos) << m;
+  }
+  // Sharing a face is not an overlap.
+  EXPECT_NO_THROW(fc::build_compartments(hull, {box("A", {40, 60}, {-10, 10}, {0, 10}), box("B", {60, 70}, {-10, 10}, {0, 10})}));
+  EXPECT_THROW(fc::build_compartments(hull, {box("P", {40, 60}, {-10, 10}, {0, 10}, 1.5)}), floodline::InputError);
+}
+
+TEST(Compartments, CarvedFromACurvedHull) {
+  // A slab of the Wigley hull: its volume is the hull's volume between two waterplanes' worth of x.
+  const fh::Hull hull = ft::wigley();
+  const std::vector<fc::Compartment> c = fc::build_compartments(hull, {box("MID", {40, 60}, {-20, 20}, {-1, 20})});
+  const std::vector<fc::Compartment> aft = fc::build_compartments(hull, {box("AFT", {-1, 40}, {-20, 20}, {-1, 20})});
+  const std::vector<fc::Compartment> fwd = fc::build_compartments(hull, {box("FWD", {60, 101}, {-20, 20}, {-1, 20})});
+  EXPECT_NEAR(c[0].volume_m3 + aft[0].volume_m3 + fwd[0].volume_m3, hull.total_volume_m3(), 1e-6 * hull.total_volume_m3());
+  EXPECT_NEAR(aft[0].volume_m3, fwd[0].volume_m3, 1e-6 * aft[0].volume_m3);  // fore-and-aft symmetric
+}
+
+TEST(Compartments, PlacementFromGeometry) {
+  const fh::Hull hull = ft::box_barge();
+  const auto c = fc::build_compartments(hull, {box("W", {40, 60}, {6, 10}, {2, 10}), box("C", {20, 45}, {-10, 10}, {0, 2})});
+  const std::vector<double> zones = {0, 20, 40, 60, 80, 100};
+  const fc::Placement w = fc::place(c[0], hull, zones, 5.0);
+  EXPECT_EQ(w.side, fc::Side::port);
+  EXPECT_EQ(w.first_zone, 3);
+  EXPECT_EQ(w.last_zone, 3);
+  EXPECT_NEAR(w.b_m, 4.0, 1e-9);  // shell at 10 m, inboard boundary at 6 m
+  const fc::Placement dbl = fc::place(c[1], hull, zones, 5.0);
+  EXPECT_EQ(dbl.side, fc::Side::centre);
+  EXPECT_EQ(dbl.first_zone, 2);
+  EXPECT_EQ(dbl.last_zone, 3);
+  EXPECT_NEAR(dbl.b_m, 10.0, 1e-12);
+  EXPECT_NEAR(dbl.z_top_m, 2.0, 1e-12);
+  EXPECT_THROW(fc::place(c[0], hull, {0, 20, 40}, 5.0), floodline::InputError);
+}
+
+TEST(Permeability, SolasTable) {
+  EXPECT_EQ(fc::solas_permeability(fc::SpaceType::stores).ds, 0.60);
+  EXPECT_EQ(fc::solas_permeability(fc::SpaceType::machinery).dl, 0.85);
+  EXPECT_EQ(fc::solas_permeability(fc::SpaceType::dry_cargo).ds, 0.70);
+  EXPECT_EQ(fc::solas_permeability(fc::SpaceType::dry_cargo).dp, 0.80);
+  EXPECT_EQ(fc::solas_permeability(fc::SpaceType::ro_ro).dp, 0.90);
+  EXPECT_EQ(fc::solas_permeability(fc::SpaceType::ro_ro).dl, 0.95);
+  EXPECT_THROW(fc::parse_space_type("garage", "w"), floodline::InputError);
+}
