@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job on the bundled example ship, from a fresh Debian machine: installs what is missing,
-# builds, and prints the hydrostatic table and the intact GZ curve of the box barge and the Wigley hull.
+# builds, and prints for the box barge and the Wigley hull: the hydrostatic table, the intact condition and
+# GZ curve, and every damage case of the ship file (flooded equilibrium, GZ summary).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
@@ -10,6 +11,12 @@ for ship in examples/box-barge/ship.yaml examples/wigley/ship.yaml; do
   echo "=== $ship"
   $fl hydrostatics "$ship" --drafts 1:1:9
   echo
+  $fl loadcase "$ship" --loadcase LC
+  echo
   $fl gz "$ship" --loadcase LC --heel 0:5:80
   echo
+  if grep -q '^damage_cases:' "$ship"; then
+    $fl damage "$ship" --loadcase LC --all
+    echo
+  fi
 done

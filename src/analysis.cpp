@@ -72,9 +72,11 @@ compartments::LoadingSummary loading_summary(const Ship& ship, const LoadCase& l
   return compartments::summarize_loading(ship.hull, ship.compartments, lc.condition, ship.environment);
 }
 
-compartments::DamageResult damage_stability(const Ship& ship, const LoadCase& lc, const compartments::DamageCase& dc,
+compartments::DamageResult damage_stability(const Ship& ship, const LoadCase& lc,
+                                            const compartments::DamageCase& dc,
                                             const compartments::FloodingOptions& options) {
-  return compartments::flood(ship.hull, ship.compartments, lc.condition, dc, ship.openings, ship.environment, options);
+  return compartments::flood(ship.hull, ship.compartments, lc.condition, dc, ship.openings, ship.environment,
+                             options);
 }
 
 }  // namespace floodline::engine

@@ -1,4 +1,5 @@
-// The compartments layer's one CGAL translation unit: hull ∩ box by corefinement (built once per compartment).
+// The compartments layer's one CGAL translation unit: hull ∩ box by corefinement (built once per
+// compartment).
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Surface_mesh.h>
@@ -17,12 +18,14 @@ SurfaceMesh to_surface_mesh(const hull::TriangleMesh& m) {
   v.reserve(m.vertices.size());
   for (const auto& p : m.vertices) v.push_back(sm.add_vertex(Kernel::Point_3(p[0], p[1], p[2])));
   for (const auto& t : m.triangles)
-    sm.add_face(v[static_cast<std::size_t>(t[0])], v[static_cast<std::size_t>(t[1])], v[static_cast<std::size_t>(t[2])]);
+    sm.add_face(v[static_cast<std::size_t>(t[0])], v[static_cast<std::size_t>(t[1])],
+                v[static_cast<std::size_t>(t[2])]);
   return sm;
 }
 }  // namespace
 
-bool intersect_closed_meshes(const hull::TriangleMesh& a, const hull::TriangleMesh& b, hull::TriangleMesh* out) {
+bool intersect_closed_meshes(const hull::TriangleMesh& a, const hull::TriangleMesh& b,
+                             hull::TriangleMesh* out) {
   SurfaceMesh ma = to_surface_mesh(a), mb = to_surface_mesh(b), result;
   if (!PMP::corefine_and_compute_intersection(ma, mb, result)) return false;
   out->vertices.clear();

@@ -11,33 +11,46 @@ namespace floodline::compartments {
 
 const char* to_string(SpaceType t) {
   switch (t) {
-    case SpaceType::void_space: return "void";
-    case SpaceType::stores: return "stores";
-    case SpaceType::accommodation: return "accommodation";
-    case SpaceType::machinery: return "machinery";
-    case SpaceType::dry_cargo: return "dry_cargo";
-    case SpaceType::container: return "container";
-    case SpaceType::ro_ro: return "ro_ro";
-    case SpaceType::liquid: return "liquid";
-    case SpaceType::cargo_liquid: return "cargo_liquid";
+    case SpaceType::void_space:
+      return "void";
+    case SpaceType::stores:
+      return "stores";
+    case SpaceType::accommodation:
+      return "accommodation";
+    case SpaceType::machinery:
+      return "machinery";
+    case SpaceType::dry_cargo:
+      return "dry_cargo";
+    case SpaceType::container:
+      return "container";
+    case SpaceType::ro_ro:
+      return "ro_ro";
+    case SpaceType::liquid:
+      return "liquid";
+    case SpaceType::cargo_liquid:
+      return "cargo_liquid";
   }
   return "unknown";
 }
 
 SpaceType parse_space_type(const std::string& name, const std::string& where) {
-  for (SpaceType t : {SpaceType::void_space, SpaceType::stores, SpaceType::accommodation, SpaceType::machinery,
-                      SpaceType::dry_cargo, SpaceType::container, SpaceType::ro_ro, SpaceType::liquid,
-                      SpaceType::cargo_liquid})
+  for (SpaceType t : {SpaceType::void_space, SpaceType::stores, SpaceType::accommodation,
+                      SpaceType::machinery, SpaceType::dry_cargo, SpaceType::container, SpaceType::ro_ro,
+                      SpaceType::liquid, SpaceType::cargo_liquid})
     if (name == to_string(t)) return t;
-  throw InputError(where, "unknown space type '" + name + "'",
-                   "use void, stores, accommodation, machinery, dry_cargo, container, ro_ro, liquid or cargo_liquid");
+  throw InputError(
+      where, "unknown space type '" + name + "'",
+      "use void, stores, accommodation, machinery, dry_cargo, container, ro_ro, liquid or cargo_liquid");
 }
 
 const char* to_string(Side s) {
   switch (s) {
-    case Side::port: return "port";
-    case Side::starboard: return "starboard";
-    case Side::centre: return "centre";
+    case Side::port:
+      return "port";
+    case Side::starboard:
+      return "starboard";
+    case Side::centre:
+      return "centre";
   }
   return "unknown";
 }
@@ -45,15 +58,24 @@ const char* to_string(Side s) {
 // SOLAS II-1/7-3.1 (general spaces) and 7-3.2 (cargo spaces, by draught).
 Permeability solas_permeability(SpaceType t) {
   switch (t) {
-    case SpaceType::stores: return {0.60, 0.60, 0.60};
-    case SpaceType::accommodation: return {0.95, 0.95, 0.95};
-    case SpaceType::machinery: return {0.85, 0.85, 0.85};
-    case SpaceType::void_space: return {0.95, 0.95, 0.95};
-    case SpaceType::liquid: return {0.95, 0.95, 0.95};  // the other reading, μ = 0, is the intact tank
-    case SpaceType::dry_cargo: return {0.70, 0.80, 0.95};
-    case SpaceType::container: return {0.70, 0.80, 0.95};
-    case SpaceType::ro_ro: return {0.90, 0.90, 0.95};
-    case SpaceType::cargo_liquid: return {0.70, 0.80, 0.95};
+    case SpaceType::stores:
+      return {0.60, 0.60, 0.60};
+    case SpaceType::accommodation:
+      return {0.95, 0.95, 0.95};
+    case SpaceType::machinery:
+      return {0.85, 0.85, 0.85};
+    case SpaceType::void_space:
+      return {0.95, 0.95, 0.95};
+    case SpaceType::liquid:
+      return {0.95, 0.95, 0.95};  // the other reading, μ = 0, is the intact tank
+    case SpaceType::dry_cargo:
+      return {0.70, 0.80, 0.95};
+    case SpaceType::container:
+      return {0.70, 0.80, 0.95};
+    case SpaceType::ro_ro:
+      return {0.90, 0.90, 0.95};
+    case SpaceType::cargo_liquid:
+      return {0.70, 0.80, 0.95};
   }
   return {};
 }
@@ -86,7 +108,8 @@ hull::TriangleMesh carve(const hull::Hull& hull, const Box& b) {
     return {};
   hull::TriangleMesh out;
   if (!detail::intersect_closed_meshes(hull.mesh(), box_mesh(b), &out))
-    throw InputError("compartment box", "CGAL could not intersect the box with the hull", "check the hull mesh");
+    throw InputError("compartment box", "CGAL could not intersect the box with the hull",
+                     "check the hull mesh");
   return out;
 }
 
@@ -104,9 +127,15 @@ Compartment carve_compartment(const hull::Hull& hull, const CompartmentDefinitio
   hull::TriangleMesh mesh = carve(hull, r);
   const double volume = mesh.triangles.empty() ? 0.0 : hull::enclosed_volume_m3(mesh);
   if (!(volume > 1e-9 * hull.total_volume_m3()))
-    throw InputError(def.where, "compartment '" + def.name + "' lies outside the hull (its box holds no hull volume)",
-                     "check its x, y and z ranges against the hull (x from the AP, y to port, z from the baseline)");
-  Compartment c{def.name, def.type, solas_permeability(def.type), r, {}, volume,
+    throw InputError(
+        def.where, "compartment '" + def.name + "' lies outside the hull (its box holds no hull volume)",
+        "check its x, y and z ranges against the hull (x from the AP, y to port, z from the baseline)");
+  Compartment c{def.name,
+                def.type,
+                solas_permeability(def.type),
+                r,
+                {},
+                volume,
                 hull::Hull(std::move(mesh), hull.particulars())};
   if (def.permeability) c.permeability = {*def.permeability, *def.permeability, *def.permeability};
   c.bounds.x_m = {c.geometry.box_min()[0], c.geometry.box_max()[0]};
@@ -126,7 +155,8 @@ double overlap_volume_m3(const hull::Hull& hull, const Box& a, const Box& b) {
   return m.triangles.empty() ? 0.0 : hull::enclosed_volume_m3(m);
 }
 
-std::vector<Compartment> build_compartments(const hull::Hull& hull, const std::vector<CompartmentDefinition>& defs,
+std::vector<Compartment> build_compartments(const hull::Hull& hull,
+                                            const std::vector<CompartmentDefinition>& defs,
                                             double overlap_tolerance_m3) {
   for (std::size_t i = 0; i < defs.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
@@ -143,14 +173,15 @@ std::vector<Compartment> build_compartments(const hull::Hull& hull, const std::v
     for (std::size_t j = 0; j < i; ++j) {
       const double v = overlap_volume_m3(hull, defs[i].region, defs[j].region);
       if (v > overlap_tolerance_m3)
-        throw InputError(defs[i].where,
-                         "compartments '" + defs[j].name + "' and '" + defs[i].name + "' overlap by " + fmt(v) + " m³",
-                         "make their boxes meet at a face instead of overlapping");
+        throw InputError(
+            defs[i].where,
+            "compartments '" + defs[j].name + "' and '" + defs[i].name + "' overlap by " + fmt(v) + " m³",
+            "make their boxes meet at a face instead of overlapping");
     }
   if (total > hull.total_volume_m3() * (1.0 + 1e-9))
     throw InputError(defs.empty() ? "compartments" : defs.back().where,
-                     "the compartments hold " + fmt(total) + " m³, more than the hull's " + fmt(hull.total_volume_m3()) +
-                         " m³",
+                     "the compartments hold " + fmt(total) + " m³, more than the hull's " +
+                         fmt(hull.total_volume_m3()) + " m³",
                      "check for overlapping compartments");
   return out;
 }

@@ -10,27 +10,36 @@ namespace floodline::compartments {
 
 const char* to_string(OpeningKind k) {
   switch (k) {
-    case OpeningKind::unprotected: return "unprotected";
-    case OpeningKind::weathertight: return "weathertight";
-    case OpeningKind::watertight: return "watertight";
+    case OpeningKind::unprotected:
+      return "unprotected";
+    case OpeningKind::weathertight:
+      return "weathertight";
+    case OpeningKind::watertight:
+      return "watertight";
   }
   return "unknown";
 }
 
 const char* to_string(DamageStatus s) {
   switch (s) {
-    case DamageStatus::survives: return "survives";
-    case DamageStatus::no_positive_stability: return "no_positive_stability";
-    case DamageStatus::capsizes: return "capsizes";
-    case DamageStatus::sinks: return "sinks";
-    case DamageStatus::no_equilibrium: return "no_equilibrium";
+    case DamageStatus::survives:
+      return "survives";
+    case DamageStatus::no_positive_stability:
+      return "no_positive_stability";
+    case DamageStatus::capsizes:
+      return "capsizes";
+    case DamageStatus::sinks:
+      return "sinks";
+    case DamageStatus::no_equilibrium:
+      return "no_equilibrium";
   }
   return "unknown";
 }
 
 void FloodingOptions::validate() const {
   if (!(gz_step_deg > 0) || !(gz_extent_deg > 0) || gz_extent_deg / gz_step_deg > 10000)
-    throw InputError("GZ heels", "step and extent must be positive (at most 10 000 points)", "e.g. 1° to 60°");
+    throw InputError("GZ heels", "step and extent must be positive (at most 10 000 points)",
+                     "e.g. 1° to 60°");
   equilibrium.validate();
 }
 
@@ -81,15 +90,16 @@ hull::FloatingBody stage_body(const hull::Hull& hull, const std::vector<Compartm
       b.flooded.push_back({&c.geometry, mu});
     } else if (stage[k].water_m3 > 0.0) {
       // Water held inside: geometry volume V/μ of a "liquid" of density ρμ has mass ρV and μ × the moments.
-      b.liquids.push_back({&c.geometry, std::min(stage[k].water_m3 / mu, c.volume_m3), env.water_density_t_per_m3 * mu});
+      b.liquids.push_back(
+          {&c.geometry, std::min(stage[k].water_m3 / mu, c.volume_m3), env.water_density_t_per_m3 * mu});
     }
   }
   return b;
 }
 
-DamageResult flood(const hull::Hull& hull, const std::vector<Compartment>& compartments, const LoadingCondition& lc,
-                   const DamageCase& damage, const std::vector<Opening>& openings, const hull::Environment& env,
-                   const FloodingOptions& options) {
+DamageResult flood(const hull::Hull& hull, const std::vector<Compartment>& compartments,
+                   const LoadingCondition& lc, const DamageCase& damage, const std::vector<Opening>& openings,
+                   const hull::Environment& env, const FloodingOptions& options) {
   options.validate();
   DamageResult r;
   r.name = damage.name;
@@ -117,7 +127,8 @@ DamageResult flood(const hull::Hull& hull, const std::vector<Compartment>& compa
   for (std::size_t k = 0; k < body.flooded.size(); ++k) {
     for (std::size_t j = 0; j < damage.compartments.size(); ++j)
       if (&compartments[damage.compartments[j]].geometry == body.flooded[k].space)
-        water[j] = body.flooded[k].permeability * immersed_m3(compartments[damage.compartments[j]], e.attitude);
+        water[j] =
+            body.flooded[k].permeability * immersed_m3(compartments[damage.compartments[j]], e.attitude);
   }
   double water_m3 = 0.0;
   for (double w : water) water_m3 += w;
@@ -130,7 +141,8 @@ DamageResult flood(const hull::Hull& hull, const std::vector<Compartment>& compa
     hull::Equilibrium aw;
     for (int it = 0; it < 200; ++it) {
       std::vector<StageFilling> inside;
-      for (std::size_t j = 0; j < damage.compartments.size(); ++j) inside.push_back({damage.compartments[j], false, w[j]});
+      for (std::size_t j = 0; j < damage.compartments.size(); ++j)
+        inside.push_back({damage.compartments[j], false, w[j]});
       const hull::FloatingBody awb = stage_body(hull, compartments, lc, inside, env, options);
       aw = hull::solve_equilibrium(awb, env, options.equilibrium);
       if (aw.status != hull::EquilibriumStatus::converged) break;
@@ -170,7 +182,8 @@ DamageResult flood(const hull::Hull& hull, const std::vector<Compartment>& compa
   r.heel_direction = theta_e < -1e-12 ? -1.0 : 1.0;
   const int steps = static_cast<int>(std::floor(options.gz_extent_deg / options.gz_step_deg + 1e-9));
   std::vector<double> heels;
-  for (int k = 0; k <= steps; ++k) heels.push_back(theta_e + r.heel_direction * k * options.gz_step_deg * kDeg);
+  for (int k = 0; k <= steps; ++k)
+    heels.push_back(theta_e + r.heel_direction * k * options.gz_step_deg * kDeg);
   const hull::GzCurve curve = hull::gz_curve(body, heels, env, options.equilibrium);
   r.gz = curve.points;
   const double d = r.heel_direction;
@@ -238,7 +251,8 @@ DamageResult flood(const hull::Hull& hull, const std::vector<Compartment>& compa
   }
   r.theta_v_rad = theta_e + d * theta_v;
   r.range_rad = theta_v;
-  r.status = (r.range_rad > 0.0 && r.gz_max_m > 0.0) ? DamageStatus::survives : DamageStatus::no_positive_stability;
+  r.status =
+      (r.range_rad > 0.0 && r.gz_max_m > 0.0) ? DamageStatus::survives : DamageStatus::no_positive_stability;
   if (r.status == DamageStatus::no_positive_stability) r.message = "GZ does not rise above zero beyond θe";
   return r;
 }

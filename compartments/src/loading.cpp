@@ -14,7 +14,8 @@ double tank_fill_volume_m3(const Compartment& tank, FillKind kind, double value,
   switch (kind) {
     case FillKind::fraction:
       if (value > 1.0 + 1e-12)
-        throw InputError(where, "tank '" + tank.name + "' is overfilled: fraction " + std::to_string(value) + " > 1",
+        throw InputError(where,
+                         "tank '" + tank.name + "' is overfilled: fraction " + std::to_string(value) + " > 1",
                          "give a fill fraction between 0 and 1");
       v = value * tank.volume_m3;
       break;
@@ -26,7 +27,8 @@ double tank_fill_volume_m3(const Compartment& tank, FillKind kind, double value,
       if (z > tank.bounds.z_m[1] + 1e-9)
         throw InputError(where,
                          "tank '" + tank.name + "' is overfilled: sounding " + std::to_string(value) +
-                             " m is above its top (" + std::to_string(tank.bounds.z_m[1] - tank.bounds.z_m[0]) + " m)",
+                             " m is above its top (" +
+                             std::to_string(tank.bounds.z_m[1] - tank.bounds.z_m[0]) + " m)",
                          "give a sounding within the tank's height");
       v = hull::integrate_immersed(tank.geometry, Eigen::Vector3d(0, 0, 1), z).volume_m3;
       break;
@@ -56,7 +58,8 @@ hull::FloatingBody intact_body(const hull::Hull& hull, const std::vector<Compart
   b.hull = &hull;
   b.fixed = fixed_mass(lc);
   for (const TankFill& f : lc.tanks)
-    if (f.volume_m3 > 0) b.liquids.push_back({&compartments.at(f.tank).geometry, f.volume_m3, f.density_t_per_m3});
+    if (f.volume_m3 > 0)
+      b.liquids.push_back({&compartments.at(f.tank).geometry, f.volume_m3, f.density_t_per_m3});
   return b;
 }
 

@@ -42,22 +42,22 @@ constexpr double kMaxAngleStep_rad = 0.15;
 
 struct System {
   const FloatingBody& body;
-  double rho;                     // sea water density
-  double target_volume_m3;        // ∇ = Δ/ρ
-  double displacement_t;          // Δ, liquids included
-  Eigen::Vector3d fixed_moment;   // Δ_fixed · G_fixed
+  double rho;                    // sea water density
+  double target_volume_m3;       // ∇ = Δ/ρ
+  double displacement_t;         // Δ, liquids included
+  Eigen::Vector3d fixed_moment;  // Δ_fixed · G_fixed
   double length_m;
   mutable std::vector<double> liquid_offsets;  // warm starts for the liquids' levels (sized once per solve)
 };
 
 struct Evaluation {
   double volume = 0;
-  Eigen::Vector3d f = Eigen::Vector3d::Zero();        // f1, f2, f3
-  Eigen::Matrix3d jac = Eigen::Matrix3d::Zero();      // columns: d/dc, d/dt, d/dh (liquids moving)
+  Eigen::Vector3d f = Eigen::Vector3d::Zero();          // f1, f2, f3
+  Eigen::Matrix3d jac = Eigen::Matrix3d::Zero();        // columns: d/dc, d/dt, d/dh (liquids moving)
   Eigen::Matrix3d jac_solid = Eigen::Matrix3d::Zero();  // same with the liquids frozen
   double waterplane_area = 0;
   Eigen::Vector3d waterplane_centroid = Eigen::Vector3d::Zero();
-  Eigen::Vector3d g = Eigen::Vector3d::Zero();        // centre of gravity at this attitude
+  Eigen::Vector3d g = Eigen::Vector3d::Zero();  // centre of gravity at this attitude
   double free_surface_moment_tm = 0;
 };
 
@@ -158,7 +158,10 @@ double solve_offset(const System& s, double t, double h, double guess, int* eval
     ++*evaluations;
     const double f = in.volume_m3 - s.target_volume_m3;
     if (std::abs(f) <= tol) return c;
-    if (f < 0) lo = c; else hi = c;
+    if (f < 0)
+      lo = c;
+    else
+      hi = c;
     double next = in.waterplane_area_m2 > 0 ? c - f / in.waterplane_area_m2 : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     if (hi - lo <= 1e-15 * (std::abs(hi) + std::abs(lo) + s.length_m)) return next;
@@ -314,12 +317,14 @@ System make_system(const FloatingBody& body, const Environment& env) {
   if (!mass.centre_of_gravity_m.allFinite())
     throw InputError("centre of gravity", "LCG, TCG and VCG must be finite numbers", "give them in metres");
   for (const LiquidLoad& l : body.liquids)
-    if (!l.tank || !(l.density_t_per_m3 > 0) || !(l.volume_m3 >= 0) || l.volume_m3 > l.tank->total_volume_m3() * (1 + 1e-9))
+    if (!l.tank || !(l.density_t_per_m3 > 0) || !(l.volume_m3 >= 0) ||
+        l.volume_m3 > l.tank->total_volume_m3() * (1 + 1e-9))
       throw InputError("liquid load", "needs a tank, a positive density and a volume within the tank's",
                        "check the tank fill and density");
   for (const FloodedSpace& f : body.flooded)
     if (!f.space || !(f.permeability >= 0 && f.permeability <= 1))
-      throw InputError("flooded space", "needs a geometry and a permeability in [0, 1]", "check the damage case");
+      throw InputError("flooded space", "needs a geometry and a permeability in [0, 1]",
+                       "check the damage case");
   const double displacement = body.displacement_t();
   if (!(displacement > 0))
     throw InputError("displacement_t", "must be a positive number", "give the displacement in tonnes");
@@ -339,12 +344,15 @@ double max_buoyancy_m3(const FloatingBody& b) {
   return v;
 }
 
-bool sinks(const System& s) { return s.target_volume_m3 >= max_buoyancy_m3(s.body) * (1.0 - 1e-12); }
+bool sinks(const System& s) {
+  return s.target_volume_m3 >= max_buoyancy_m3(s.body) * (1.0 - 1e-12);
+}
 
 std::string sinks_message(const System& s) {
   std::ostringstream m;
   m << "displacement " << s.displacement_t << " t needs " << s.target_volume_m3
-    << " m³ of buoyancy; the hull (less any flooded spaces) gives at most " << max_buoyancy_m3(s.body) << " m³";
+    << " m³ of buoyancy; the hull (less any flooded spaces) gives at most " << max_buoyancy_m3(s.body)
+    << " m³";
   return m.str();
 }
 
@@ -396,8 +404,8 @@ double FloatingBody::displacement_t() const {
 Eigen::Vector3d FloatingBody::centre_of_gravity_m(const Eigen::Vector3d& normal) const {
   Eigen::Vector3d moment = fixed.displacement_t * fixed.centre_of_gravity_m;
   for (const LiquidLoad& l : liquids)
-    moment += l.density_t_per_m3 * level_liquid(l, normal, std::numeric_limits<double>::quiet_NaN())
-                                       .integrals.volume_moment_m4;
+    moment += l.density_t_per_m3 *
+              level_liquid(l, normal, std::numeric_limits<double>::quiet_NaN()).integrals.volume_moment_m4;
   return moment / displacement_t();
 }
 
@@ -410,7 +418,10 @@ double offset_for_volume(const Hull& hull, const Eigen::Vector3d& n, double volu
     const ImmersedIntegrals in = integrate_immersed(hull, n, c);
     const double f = in.volume_m3 - volume_m3;
     if (std::abs(f) <= tol) return c;
-    if (f < 0) lo = c; else hi = c;
+    if (f < 0)
+      lo = c;
+    else
+      hi = c;
     double next = in.waterplane_area_m2 > 0 ? c - f / in.waterplane_area_m2 : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     if (hi - lo <= 1e-15 * (std::abs(hi) + std::abs(lo) + 1.0)) return next;
@@ -440,7 +451,8 @@ Equilibrium solve_equilibrium(const Hull& hull, const MassProperties& mass, cons
   return solve_equilibrium(simple_body(hull, mass), env, options);
 }
 
-Equilibrium solve_equilibrium(const FloatingBody& body, const Environment& env, const EquilibriumOptions& options) {
+Equilibrium solve_equilibrium(const FloatingBody& body, const Environment& env,
+                              const EquilibriumOptions& options) {
   options.validate();
   const System s = make_system(body, env);
   if (sinks(s)) {

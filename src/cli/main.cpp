@@ -170,7 +170,8 @@ json gz_points_json(const std::vector<hull::GzPoint>& points, double sign) {
 void print_gz_table(const std::vector<hull::GzPoint>& points, double sign) {
   fmt::print("\n{:>10} {:>10} {:>10} {:>10}  {}\n", "heel °", "GZ m", "draft m", "trim m", "status");
   for (const auto& p : points)
-    fmt::print("{:10.2f} {:10.4f} {:>10} {:>10}  {}\n", shown(p.heel_rad * kDegPerRad, 2), shown(sign * p.gz_m, 4),
+    fmt::print("{:10.2f} {:10.4f} {:>10} {:>10}  {}\n", shown(p.heel_rad * kDegPerRad, 2),
+               shown(sign * p.gz_m, 4),
                p.waterplane_defined ? fmt::format("{:.4f}", shown(p.waterplane.draft_m, 4)) : "-",
                p.waterplane_defined ? fmt::format("{:.4f}", shown(p.waterplane.trim_m, 4)) : "-",
                hull::to_string(p.status));
@@ -215,22 +216,33 @@ json damage_json(const compartments::DamageResult& r) {
 }
 
 bool has_answer(const compartments::DamageResult& r) {
-  return r.status != compartments::DamageStatus::sinks && r.status != compartments::DamageStatus::no_equilibrium;
+  return r.status != compartments::DamageStatus::sinks &&
+         r.status != compartments::DamageStatus::no_equilibrium;
 }
 
 compartments::FloodingOptions flooding_options(const std::string& method, const std::string& draught,
                                                const std::string& tanks) {
   compartments::FloodingOptions o;
-  if (method == "lost-buoyancy") o.method = compartments::FloodingMethod::lost_buoyancy;
-  else if (method == "added-weight") o.method = compartments::FloodingMethod::added_weight;
-  else throw InputError("--method " + method, "unknown method", "use lost-buoyancy or added-weight");
-  if (draught == "ds") o.draught = compartments::Draught::ds;
-  else if (draught == "dp") o.draught = compartments::Draught::dp;
-  else if (draught == "dl") o.draught = compartments::Draught::dl;
-  else throw InputError("--draught " + draught, "unknown draught", "use ds, dp or dl (SOLAS permeabilities)");
-  if (tanks == "lose") o.breached_tanks_keep_liquid = false;
-  else if (tanks == "keep") o.breached_tanks_keep_liquid = true;
-  else throw InputError("--tanks " + tanks, "unknown choice", "use lose or keep");
+  if (method == "lost-buoyancy")
+    o.method = compartments::FloodingMethod::lost_buoyancy;
+  else if (method == "added-weight")
+    o.method = compartments::FloodingMethod::added_weight;
+  else
+    throw InputError("--method " + method, "unknown method", "use lost-buoyancy or added-weight");
+  if (draught == "ds")
+    o.draught = compartments::Draught::ds;
+  else if (draught == "dp")
+    o.draught = compartments::Draught::dp;
+  else if (draught == "dl")
+    o.draught = compartments::Draught::dl;
+  else
+    throw InputError("--draught " + draught, "unknown draught", "use ds, dp or dl (SOLAS permeabilities)");
+  if (tanks == "lose")
+    o.breached_tanks_keep_liquid = false;
+  else if (tanks == "keep")
+    o.breached_tanks_keep_liquid = true;
+  else
+    throw InputError("--tanks " + tanks, "unknown choice", "use lose or keep");
   return o;
 }
 
@@ -242,16 +254,20 @@ void print_damage(const compartments::DamageResult& r) {
   if (!r.message.empty()) fmt::print("  {}\n", r.message);
   if (!has_answer(r)) return;
   fmt::print("  draft {:.4f} m (aft {:.4f}, fwd {:.4f}), heel {:.3f}°, trim {:.4f} m\n", e.waterplane.draft_m,
-             e.draft_aft_m, e.draft_fwd_m, shown(e.attitude.heel_rad * kDegPerRad, 3), shown(e.waterplane.trim_m, 4));
+             e.draft_aft_m, e.draft_fwd_m, shown(e.attitude.heel_rad * kDegPerRad, 3),
+             shown(e.waterplane.trim_m, 4));
   fmt::print("  GM {:.4f} m (lost buoyancy), {:.4f} m (added weight); flood water {:.1f} t\n", e.gm_m,
              r.gm_added_weight_m, r.flood_water_t);
   fmt::print("  GZmax {:.4f} m at {:.1f}°, θv {:.2f}° ({}), range {:.2f}°\n", r.gz_max_m,
              r.heel_at_gz_max_rad * kDegPerRad, r.theta_v_rad * kDegPerRad,
-             r.theta_v_by_opening ? "opening " + r.theta_v_opening
-                                  : (r.vanishing_found ? std::string("GZ vanishes") : std::string("end of range")),
+             r.theta_v_by_opening
+                 ? "opening " + r.theta_v_opening
+                 : (r.vanishing_found ? std::string("GZ vanishes") : std::string("end of range")),
              r.range_rad * kDegPerRad);
   for (const auto& o : r.openings)
-    if (o.immersed) fmt::print("  opening {} ({}) is under water at equilibrium\n", o.name, compartments::to_string(o.kind));
+    if (o.immersed)
+      fmt::print("  opening {} ({}) is under water at equilibrium\n", o.name,
+                 compartments::to_string(o.kind));
 }
 
 int run_gz(const std::string& ship_path, const std::string& loadcase, const std::string& heels,
@@ -289,7 +305,8 @@ int run_gz(const std::string& ship_path, const std::string& loadcase, const std:
     } else if (out.csv) {
       std::cout << "heel_deg,gz_m,draft_m,trim_m,status\n";
       for (const auto& p : r.gz)
-        std::cout << fmt::format("{:.10g},{:.10g},{},{},{}\n", p.heel_rad * kDegPerRad, r.heel_direction * p.gz_m,
+        std::cout << fmt::format("{:.10g},{:.10g},{},{},{}\n", p.heel_rad * kDegPerRad,
+                                 r.heel_direction * p.gz_m,
                                  p.waterplane_defined ? fmt::format("{:.10g}", p.waterplane.draft_m) : "",
                                  p.waterplane_defined ? fmt::format("{:.10g}", p.waterplane.trim_m) : "",
                                  hull::to_string(p.status));
@@ -317,7 +334,8 @@ int run_gz(const std::string& ship_path, const std::string& loadcase, const std:
     doc["gz_max_m"] = r.gz.gz_max_m;
     doc["heel_at_gz_max_deg"] = r.gz.heel_at_gz_max_rad * kDegPerRad;
     doc["range_deg"] = r.gz.range_rad * kDegPerRad;
-    doc["vanishing_angle_deg"] = r.gz.vanishing_found ? json(r.gz.vanishing_angle_rad * kDegPerRad) : json(nullptr);
+    doc["vanishing_angle_deg"] =
+        r.gz.vanishing_found ? json(r.gz.vanishing_angle_rad * kDegPerRad) : json(nullptr);
     std::cout << doc.dump(2) << "\n";
   } else if (out.csv) {
     std::cout << "heel_deg,gz_m,draft_m,trim_m,status\n";
@@ -329,20 +347,25 @@ int run_gz(const std::string& ship_path, const std::string& loadcase, const std:
   } else {
     const auto& e = r.equilibrium;
     fmt::print("{} — load case {}: Δ = {:.2f} t, G = ({:.3f}, {:.3f}, {:.3f}) m\n", ship.info.name, lc.name,
-               e.displacement_t, e.centre_of_gravity_m[0], shown(e.centre_of_gravity_m[1], 3), e.centre_of_gravity_m[2]);
-    fmt::print("equilibrium: {}  draft {:.4f} m (aft {:.4f}, fwd {:.4f}), heel {:.3f}°, trim {:.4f} m, GM {:.4f} m "
-               "(solid {:.4f}), GMl {:.3f} m\n",
-               hull::to_string(e.status), e.waterplane.draft_m, e.draft_aft_m, e.draft_fwd_m,
-               shown(e.attitude.heel_rad * kDegPerRad, 3), shown(e.waterplane.trim_m, 4), e.gm_m, e.gm_solid_m, e.gml_m);
+               e.displacement_t, e.centre_of_gravity_m[0], shown(e.centre_of_gravity_m[1], 3),
+               e.centre_of_gravity_m[2]);
+    fmt::print(
+        "equilibrium: {}  draft {:.4f} m (aft {:.4f}, fwd {:.4f}), heel {:.3f}°, trim {:.4f} m, GM {:.4f} m "
+        "(solid {:.4f}), GMl {:.3f} m\n",
+        hull::to_string(e.status), e.waterplane.draft_m, e.draft_aft_m, e.draft_fwd_m,
+        shown(e.attitude.heel_rad * kDegPerRad, 3), shown(e.waterplane.trim_m, 4), e.gm_m, e.gm_solid_m,
+        e.gml_m);
     if (!e.message.empty()) fmt::print("  {}\n", e.message);
     print_gz_table(r.gz.points, 1.0);
-    fmt::print("\nGZmax {:.4f} m at {:.1f}°, range {:.2f}° {}\n", r.gz.gz_max_m, r.gz.heel_at_gz_max_rad * kDegPerRad,
-               r.gz.range_rad * kDegPerRad,
-               r.gz.vanishing_found ? fmt::format("(vanishing at {:.2f}°)", r.gz.vanishing_angle_rad * kDegPerRad)
-                                    : std::string("(GZ positive to the last heel computed)"));
+    fmt::print("\nGZmax {:.4f} m at {:.1f}°, range {:.2f}° {}\n", r.gz.gz_max_m,
+               r.gz.heel_at_gz_max_rad * kDegPerRad, r.gz.range_rad * kDegPerRad,
+               r.gz.vanishing_found
+                   ? fmt::format("(vanishing at {:.2f}°)", r.gz.vanishing_angle_rad * kDegPerRad)
+                   : std::string("(GZ positive to the last heel computed)"));
   }
   if (!answered) {
-    std::cerr << "floodline: " << (r.equilibrium.message.empty() ? r.gz.message : r.equilibrium.message) << "\n";
+    std::cerr << "floodline: " << (r.equilibrium.message.empty() ? r.gz.message : r.equilibrium.message)
+              << "\n";
     return kExitNoAnswer;
   }
   return kExitOk;
@@ -366,14 +389,20 @@ int run_loadcase(const std::string& ship_path, const std::string& loadcase, cons
     l["free_surface_moment_tm"] = s.free_surface_moment_tm;
     json items = json::array();
     for (const auto& it : lc.condition.items)
-      items.push_back({{"name", it.name}, {"mass_t", it.mass_t}, {"lcg_m", it.centre_m[0]}, {"tcg_m", it.centre_m[1]},
+      items.push_back({{"name", it.name},
+                       {"mass_t", it.mass_t},
+                       {"lcg_m", it.centre_m[0]},
+                       {"tcg_m", it.centre_m[1]},
                        {"vcg_m", it.centre_m[2]}});
     l["items"] = items;
     json tanks = json::array();
     for (const auto& t : lc.condition.tanks) {
       const auto& c = ship.compartments[t.tank];
-      tanks.push_back({{"name", c.name}, {"volume_m3", t.volume_m3}, {"fill", t.volume_m3 / c.volume_m3},
-                       {"density_t_per_m3", t.density_t_per_m3}, {"mass_t", t.volume_m3 * t.density_t_per_m3}});
+      tanks.push_back({{"name", c.name},
+                       {"volume_m3", t.volume_m3},
+                       {"fill", t.volume_m3 / c.volume_m3},
+                       {"density_t_per_m3", t.density_t_per_m3},
+                       {"mass_t", t.volume_m3 * t.density_t_per_m3}});
     }
     l["tanks"] = tanks;
     doc["loadcase"] = l;
@@ -386,12 +415,12 @@ int run_loadcase(const std::string& ship_path, const std::string& loadcase, cons
     fmt::print("{} — load case {}\n", ship.info.name, lc.name);
     fmt::print("{:<28} {:>10} {:>9} {:>9} {:>9}\n", "item", "mass t", "LCG m", "TCG m", "VCG m");
     for (const auto& it : lc.condition.items)
-      fmt::print("{:<28} {:10.2f} {:9.3f} {:9.3f} {:9.3f}\n", it.name, it.mass_t, it.centre_m[0], shown(it.centre_m[1], 3),
-                 it.centre_m[2]);
+      fmt::print("{:<28} {:10.2f} {:9.3f} {:9.3f} {:9.3f}\n", it.name, it.mass_t, it.centre_m[0],
+                 shown(it.centre_m[1], 3), it.centre_m[2]);
     for (const auto& t : lc.condition.tanks) {
       const auto& c = ship.compartments[t.tank];
-      fmt::print("{:<28} {:10.2f}   (fill {:.1f} %, ρ {} t/m³)\n", "tank " + c.name, t.volume_m3 * t.density_t_per_m3,
-                 100.0 * t.volume_m3 / c.volume_m3, t.density_t_per_m3);
+      fmt::print("{:<28} {:10.2f}   (fill {:.1f} %, ρ {} t/m³)\n", "tank " + c.name,
+                 t.volume_m3 * t.density_t_per_m3, 100.0 * t.volume_m3 / c.volume_m3, t.density_t_per_m3);
     }
     fmt::print("{:<28} {:10.2f} {:9.3f} {:9.3f} {:9.3f}\n", "total (liquids level)", s.displacement_t,
                s.centre_of_gravity_m[0], shown(s.centre_of_gravity_m[1], 3), s.centre_of_gravity_m[2]);
@@ -409,8 +438,8 @@ int run_loadcase(const std::string& ship_path, const std::string& loadcase, cons
   return kExitOk;
 }
 
-int run_damage(const std::string& ship_path, const std::string& loadcase, const std::string& case_name, bool all,
-               const compartments::FloodingOptions& fo, const OutputFlags& out) {
+int run_damage(const std::string& ship_path, const std::string& loadcase, const std::string& case_name,
+               bool all, const compartments::FloodingOptions& fo, const OutputFlags& out) {
   if (all == !case_name.empty()) throw InputError("--case/--all", "give exactly one", "--case D or --all");
   const engine::Ship ship = engine::load_ship(ship_path);
   print_warnings(ship);
@@ -418,7 +447,8 @@ int run_damage(const std::string& ship_path, const std::string& loadcase, const 
   std::vector<const compartments::DamageCase*> cases;
   if (all) {
     if (ship.damage_cases.empty())
-      throw InputError(ship_path, "--all: the ship file lists no damage cases", "add them under `damage_cases:`");
+      throw InputError(ship_path, "--all: the ship file lists no damage cases",
+                       "add them under `damage_cases:`");
     for (const auto& d : ship.damage_cases) cases.push_back(&d);
   } else {
     cases.push_back(&ship.damage_case(case_name));
@@ -438,15 +468,16 @@ int run_damage(const std::string& ship_path, const std::string& loadcase, const 
     for (const auto& r : results) {
       std::string names;
       for (const auto& c : r.compartments) names += (names.empty() ? "" : ";") + c;
-      std::cout << fmt::format("{},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", r.name, names,
-                               compartments::to_string(r.status), r.equilibrium.waterplane.draft_m,
+      std::cout << fmt::format("{},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", r.name,
+                               names, compartments::to_string(r.status), r.equilibrium.waterplane.draft_m,
                                r.equilibrium.attitude.heel_rad * kDegPerRad, r.equilibrium.waterplane.trim_m,
-                               r.equilibrium.gm_m, r.gz_max_m, r.theta_v_rad * kDegPerRad, r.range_rad * kDegPerRad);
+                               r.equilibrium.gm_m, r.gz_max_m, r.theta_v_rad * kDegPerRad,
+                               r.range_rad * kDegPerRad);
     }
   } else {
     fmt::print("{} — load case {}\n\n", ship.info.name, lc.name);
-    fmt::print("{:<10} {:<22} {:>22} {:>9} {:>8} {:>8} {:>8} {:>8} {:>7} {:>7}\n", "case", "compartments", "status",
-               "draft m", "heel °", "trim m", "GM m", "GZmax m", "θv °", "range °");
+    fmt::print("{:<10} {:<22} {:>22} {:>9} {:>8} {:>8} {:>8} {:>8} {:>7} {:>7}\n", "case", "compartments",
+               "status", "draft m", "heel °", "trim m", "GM m", "GZmax m", "θv °", "range °");
     for (const auto& r : results) {
       std::string names;
       for (const auto& c : r.compartments) names += (names.empty() ? "" : ",") + c;
@@ -454,10 +485,11 @@ int run_damage(const std::string& ship_path, const std::string& loadcase, const 
         fmt::print("{:<10} {:<22} {:>22}\n", r.name, names, compartments::to_string(r.status));
         continue;
       }
-      fmt::print("{:<10} {:<22} {:>22} {:9.4f} {:8.3f} {:8.4f} {:8.4f} {:8.4f} {:7.2f} {:7.2f}\n", r.name, names,
-                 compartments::to_string(r.status), r.equilibrium.waterplane.draft_m,
-                 shown(r.equilibrium.attitude.heel_rad * kDegPerRad, 3), shown(r.equilibrium.waterplane.trim_m, 4),
-                 r.equilibrium.gm_m, r.gz_max_m, r.theta_v_rad * kDegPerRad, r.range_rad * kDegPerRad);
+      fmt::print("{:<10} {:<22} {:>22} {:9.4f} {:8.3f} {:8.4f} {:8.4f} {:8.4f} {:7.2f} {:7.2f}\n", r.name,
+                 names, compartments::to_string(r.status), r.equilibrium.waterplane.draft_m,
+                 shown(r.equilibrium.attitude.heel_rad * kDegPerRad, 3),
+                 shown(r.equilibrium.waterplane.trim_m, 4), r.equilibrium.gm_m, r.gz_max_m,
+                 r.theta_v_rad * kDegPerRad, r.range_rad * kDegPerRad);
     }
   }
   for (const auto& r : results)
@@ -493,7 +525,8 @@ int main(int argc, char** argv) {
   auto flooding_flags = [&](CLI::App* cmd) {
     cmd->add_option("--method", method, "lost-buoyancy (SOLAS) or added-weight")->capture_default_str();
     cmd->add_option("--draught", draught, "ds, dp or dl: which SOLAS permeabilities")->capture_default_str();
-    cmd->add_option("--tanks", tanks, "a breached tank's liquid: lose (it floods) or keep")->capture_default_str();
+    cmd->add_option("--tanks", tanks, "a breached tank's liquid: lose (it floods) or keep")
+        ->capture_default_str();
   };
 
   auto* gz = app.add_subcommand("gz", "equilibrium and GZ curve (free trim, constant displacement)");
@@ -537,7 +570,8 @@ int main(int argc, char** argv) {
     if (gz->parsed())
       return run_gz(ship_path, loadcase, heels, damage, flooding_options(method, draught, tanks), out);
     if (lcmd->parsed()) return run_loadcase(ship_path, loadcase, out);
-    if (dmg->parsed()) return run_damage(ship_path, loadcase, case_name, all, flooding_options(method, draught, tanks), out);
+    if (dmg->parsed())
+      return run_damage(ship_path, loadcase, case_name, all, flooding_options(method, draught, tanks), out);
   } catch (const InputError& e) {
     std::cerr << "floodline: error: " << e.what() << "\n";
     return kExitBadInput;

@@ -1,7 +1,7 @@
 // Reading ship files (YAML, interfaces.md "Ship file"): the one I/O place that turns a file into structs.
 #include <filesystem>
-#include <limits>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -132,13 +132,16 @@ std::size_t compartment_index(const std::vector<compartments::Compartment>& cs, 
                    "name a compartment defined under `compartments:`");
 }
 
-Eigen::Vector3d centre(MapReader& r) { return {r.number("lcg_m"), r.number("tcg_m"), r.number("vcg_m")}; }
+Eigen::Vector3d centre(MapReader& r) {
+  return {r.number("lcg_m"), r.number("tcg_m"), r.number("vcg_m")};
+}
 
 void read_compartments(MapReader& top, const std::string& path, Ship& ship) {
   YAML::Node cs = top.child("compartments", false);
   if (!cs) return;
   if (!cs.IsSequence())
-    throw InputError(io::where(path, cs, "compartments"), "expected a list of compartments", "write `- name: ...`");
+    throw InputError(io::where(path, cs, "compartments"), "expected a list of compartments",
+                     "write `- name: ...`");
   std::vector<compartments::CompartmentDefinition> defs;
   for (std::size_t i = 0; i < cs.size(); ++i) {
     MapReader c(cs[i], path, "compartments[" + std::to_string(i) + "]");
@@ -165,7 +168,8 @@ void read_loadcases(MapReader& top, const std::string& path, Ship& ship) {
   YAML::Node lcs = top.child("loadcases", false);
   if (!lcs) return;
   if (!lcs.IsSequence())
-    throw InputError(io::where(path, lcs, "loadcases"), "expected a list of load cases", "write `- name: ...`");
+    throw InputError(io::where(path, lcs, "loadcases"), "expected a list of load cases",
+                     "write `- name: ...`");
   std::set<std::string> names;
   for (std::size_t i = 0; i < lcs.size(); ++i) {
     MapReader l(lcs[i], path, "loadcases[" + std::to_string(i) + "]");
@@ -179,7 +183,8 @@ void read_loadcases(MapReader& top, const std::string& path, Ship& ship) {
     Eigen::Vector3d liquid_moment = Eigen::Vector3d::Zero();
     if (YAML::Node tanks = l.child("tanks", false)) {
       if (!tanks.IsSequence())
-        throw InputError(l.where_key("tanks"), "expected a list of tank fills", "write `- {name: T1, fill: 0.5}`");
+        throw InputError(l.where_key("tanks"), "expected a list of tank fills",
+                         "write `- {name: T1, fill: 0.5}`");
       for (std::size_t k = 0; k < tanks.size(); ++k) {
         MapReader t(tanks[k], path, l.key_path("tanks[" + std::to_string(k) + "]"));
         const std::string tank_name = t.text("name");
@@ -189,14 +194,19 @@ void read_loadcases(MapReader& top, const std::string& path, Ship& ship) {
         const auto volume = t.optional_number("volume_m3");
         const auto sounding = t.optional_number("sounding_m");
         if (int(fraction.has_value()) + int(volume.has_value()) + int(sounding.has_value()) != 1)
-          throw InputError(t.where_key("name"), "tank '" + tank_name + "' needs exactly one of fill, volume_m3, sounding_m",
+          throw InputError(t.where_key("name"),
+                           "tank '" + tank_name + "' needs exactly one of fill, volume_m3, sounding_m",
                            "give the content as a fraction, a volume or a sounding");
         const compartments::Compartment& tank = ship.compartments[fill.tank];
         const std::string key = fraction ? "fill" : volume ? "volume_m3" : "sounding_m";
-        fill.volume_m3 = compartments::tank_fill_volume_m3(
-            tank, fraction ? compartments::FillKind::fraction : volume ? compartments::FillKind::volume_m3
-                                                                       : compartments::FillKind::sounding_m,
-            fraction ? *fraction : volume ? *volume : *sounding, t.where_key(key));
+        fill.volume_m3 = compartments::tank_fill_volume_m3(tank,
+                                                           fraction ? compartments::FillKind::fraction
+                                                           : volume ? compartments::FillKind::volume_m3
+                                                                    : compartments::FillKind::sounding_m,
+                                                           fraction ? *fraction
+                                                           : volume ? *volume
+                                                                    : *sounding,
+                                                           t.where_key(key));
         if (auto rho = t.optional_number("density_t_per_m3")) {
           if (!(*rho > 0))
             throw InputError(t.where_key("density_t_per_m3"), "density must be positive, got " + fixed(*rho),
@@ -207,14 +217,15 @@ void read_loadcases(MapReader& top, const std::string& path, Ship& ship) {
         lc.condition.tanks.push_back(fill);
         const hull::LiquidLoad liquid{&tank.geometry, fill.volume_m3, fill.density_t_per_m3};
         liquid_mass += fill.density_t_per_m3 * fill.volume_m3;
-        liquid_moment += fill.density_t_per_m3 *
-                         hull::level_liquid(liquid, Eigen::Vector3d(0, 0, 1), std::numeric_limits<double>::quiet_NaN())
-                             .integrals.volume_moment_m4;
+        liquid_moment += fill.density_t_per_m3 * hull::level_liquid(liquid, Eigen::Vector3d(0, 0, 1),
+                                                                    std::numeric_limits<double>::quiet_NaN())
+                                                     .integrals.volume_moment_m4;
       }
     }
     const bool simple = l.has("displacement_t");
     if (simple && (l.has("lightship") || l.has("items")))
-      throw InputError(l.where_key("displacement_t"), "give either displacement_t with the centre, or lightship/items",
+      throw InputError(l.where_key("displacement_t"),
+                       "give either displacement_t with the centre, or lightship/items",
                        "use one form per load case");
     if (simple) {
       // Displacement and centre of the whole condition, the listed tanks' contents included.
@@ -222,10 +233,12 @@ void read_loadcases(MapReader& top, const std::string& path, Ship& ship) {
       const Eigen::Vector3d g = centre(l);
       const double fixed_mass = total - liquid_mass;
       if (!(fixed_mass > 0))
-        throw InputError(l.where_key("displacement_t"),
-                         "the tanks' contents (" + fixed(liquid_mass) + " t) are not less than the displacement",
-                         "the displacement includes the tank contents");
-      lc.condition.items.push_back({"ship (less tank contents)", fixed_mass, (total * g - liquid_moment) / fixed_mass});
+        throw InputError(
+            l.where_key("displacement_t"),
+            "the tanks' contents (" + fixed(liquid_mass) + " t) are not less than the displacement",
+            "the displacement includes the tank contents");
+      lc.condition.items.push_back(
+          {"ship (less tank contents)", fixed_mass, (total * g - liquid_moment) / fixed_mass});
     } else {
       if (YAML::Node ls = l.child("lightship", false)) {
         MapReader r(ls, path, l.key_path("lightship"));
@@ -234,7 +247,8 @@ void read_loadcases(MapReader& top, const std::string& path, Ship& ship) {
       }
       if (YAML::Node items = l.child("items", false)) {
         if (!items.IsSequence())
-          throw InputError(l.where_key("items"), "expected a list of masses", "write `- {name, mass_t, lcg_m, ...}`");
+          throw InputError(l.where_key("items"), "expected a list of masses",
+                           "write `- {name, mass_t, lcg_m, ...}`");
         for (std::size_t k = 0; k < items.size(); ++k) {
           MapReader r(items[k], path, l.key_path("items[" + std::to_string(k) + "]"));
           const std::string n = r.text("name");
@@ -257,17 +271,20 @@ void read_damage_cases(MapReader& top, const std::string& path, Ship& ship) {
   YAML::Node ds = top.child("damage_cases", false);
   if (!ds) return;
   if (!ds.IsSequence())
-    throw InputError(io::where(path, ds, "damage_cases"), "expected a list of damage cases", "write `- name: ...`");
+    throw InputError(io::where(path, ds, "damage_cases"), "expected a list of damage cases",
+                     "write `- name: ...`");
   for (std::size_t i = 0; i < ds.size(); ++i) {
     MapReader d(ds[i], path, "damage_cases[" + std::to_string(i) + "]");
     compartments::DamageCase dc;
     dc.name = d.text("name");
     YAML::Node list = d.child("compartments");
     if (!list.IsSequence() || list.size() == 0)
-      throw InputError(d.where_key("compartments"), "expected a non-empty list of compartment names", "write [C1, C2]");
+      throw InputError(d.where_key("compartments"), "expected a non-empty list of compartment names",
+                       "write [C1, C2]");
     for (std::size_t k = 0; k < list.size(); ++k) {
       const std::string n = d.to_text(list[k], d.key_path("compartments"));
-      dc.compartments.push_back(compartment_index(ship.compartments, n, io::where(path, list[k], d.key_path("compartments")),
+      dc.compartments.push_back(compartment_index(ship.compartments, n,
+                                                  io::where(path, list[k], d.key_path("compartments")),
                                                   "damage case '" + dc.name + "'"));
     }
     d.finish();
@@ -287,12 +304,18 @@ void read_openings(MapReader& top, const std::string& path, Ship& ship) {
     const auto p = o.numbers("position_m", 3);
     op.position_m = {p[0], p[1], p[2]};
     const std::string kind = o.text("kind");
-    if (kind == "unprotected") op.kind = compartments::OpeningKind::unprotected;
-    else if (kind == "weathertight") op.kind = compartments::OpeningKind::weathertight;
-    else if (kind == "watertight") op.kind = compartments::OpeningKind::watertight;
-    else throw InputError(o.where_key("kind"), "unknown opening kind '" + kind + "'", "use unprotected, weathertight or watertight");
+    if (kind == "unprotected")
+      op.kind = compartments::OpeningKind::unprotected;
+    else if (kind == "weathertight")
+      op.kind = compartments::OpeningKind::weathertight;
+    else if (kind == "watertight")
+      op.kind = compartments::OpeningKind::watertight;
+    else
+      throw InputError(o.where_key("kind"), "unknown opening kind '" + kind + "'",
+                       "use unprotected, weathertight or watertight");
     if (auto to = o.optional_text("leads_to"))
-      op.leads_to = static_cast<int>(compartment_index(ship.compartments, *to, o.where_key("leads_to"), "opening"));
+      op.leads_to =
+          static_cast<int>(compartment_index(ship.compartments, *to, o.where_key("leads_to"), "opening"));
     o.finish();
     ship.openings.push_back(op);
   }
@@ -312,7 +335,8 @@ Ship load_ship(const std::string& path) {
     throw InputError(path + ":" + std::to_string(e.mark.line + 1), "malformed YAML: " + e.msg,
                      "fix the YAML syntax on that line (indentation, colons, brackets)");
   }
-  if (!root || root.IsNull()) throw InputError(path, "the ship file is empty", "see examples/box-barge/ship.yaml");
+  if (!root || root.IsNull())
+    throw InputError(path, "the ship file is empty", "see examples/box-barge/ship.yaml");
   MapReader top(root, path, "");
   const fs::path dir = fs::path(path).parent_path();
 
@@ -320,9 +344,12 @@ Ship load_ship(const std::string& path) {
   ShipInfo info;
   info.name = s.text("name");
   const std::string type = s.text("type");
-  if (type == "cargo") info.type = ShipType::cargo;
-  else if (type == "passenger") info.type = ShipType::passenger;
-  else throw InputError(s.where_key("type"), "unknown ship type '" + type + "'", "use cargo or passenger");
+  if (type == "cargo")
+    info.type = ShipType::cargo;
+  else if (type == "passenger")
+    info.type = ShipType::passenger;
+  else
+    throw InputError(s.where_key("type"), "unknown ship type '" + type + "'", "use cargo or passenger");
   info.subdivision_length_m = s.positive("subdivision_length_m");
   info.breadth_m = s.positive("breadth_m");
   hull::Environment env;
@@ -333,7 +360,8 @@ Ship load_ship(const std::string& path) {
   std::vector<std::string> warnings;
   hull::Hull hull = hull::make_hull(std::move(hs.mesh), hs.particulars, hs.source, &warnings);
 
-  Ship ship{path, info, env, std::move(hull), hs.description, {}, {}, {}, {}, std::nullopt, std::move(warnings)};
+  Ship ship{path, info, env, std::move(hull), hs.description,     {},
+            {},   {},   {},  std::nullopt,    std::move(warnings)};
   read_compartments(top, path, ship);
   read_loadcases(top, path, ship);
   read_damage_cases(top, path, ship);

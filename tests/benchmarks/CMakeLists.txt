@@ -4,3 +4,9 @@ target_link_libraries(bench_hull PRIVATE floodline::hull floodline_test_support 
 # Runs in CI with a short minimum time so the benchmarks cannot rot; real figures: docs/performance.md.
 add_test(NAME bench.hull.smoke COMMAND bench_hull --benchmark_min_time=0.01)
 set_tests_properties(bench.hull.smoke PROPERTIES LABELS unit)
+
+add_executable(bench_compartments bench_compartments.cpp)
+target_link_libraries(bench_compartments PRIVATE floodline::compartments floodline_test_support benchmark::benchmark
+                      floodline_warnings)
+add_test(NAME bench.compartments.smoke COMMAND bench_compartments --benchmark_min_time=0.01)
+set_tests_properties(bench.compartments.smoke PROPERTIES LABELS unit)

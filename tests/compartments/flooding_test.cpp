@@ -37,8 +37,9 @@ fc::LoadingCondition barge_load() {
 struct Barge {
   fh::Hull hull = ft::box_barge();
   std::vector<fc::Compartment> comps;
-  fc::DamageResult flood(const std::vector<fc::CompartmentDefinition>& defs, const std::vector<std::size_t>& breached,
-                         fc::FloodingOptions o = {}, const std::vector<fc::Opening>& openings = {}) {
+  fc::DamageResult flood(const std::vector<fc::CompartmentDefinition>& defs,
+                         const std::vector<std::size_t>& breached, fc::FloodingOptions o = {},
+                         const std::vector<fc::Opening>& openings = {}) {
     comps = fc::build_compartments(hull, defs);
     return fc::flood(hull, comps, barge_load(), {"D", breached}, openings, {}, o);
   }
@@ -80,7 +81,7 @@ TEST(LostBuoyancy, BowCompartmentTrimsByTheBow) {
   ASSERT_EQ(r.status, fc::DamageStatus::survives) << r.message;
   const double trim_angle = std::atan(r.equilibrium.waterplane.trim_m / L);
   EXPECT_NEAR(trim_angle / kDeg, -2.4184, 1e-4);  // negative trim = by the bow
-  EXPECT_LT(r.equilibrium.draft_fwd_m, D);       // bow still below the deck at the FP? (deck at 10 m)
+  EXPECT_LT(r.equilibrium.draft_fwd_m, D);        // bow still below the deck at the FP? (deck at 10 m)
 }
 
 TEST(LostBuoyancy, WingCompartmentHeelsToItsSideAndItsMirrorTheOtherWay) {
@@ -217,32 +218,41 @@ TEST(Tanks, BreachedTankLosesItsLiquidOrKeepsIt) {
 
 TEST(Compartments, BadGeometryIsAnInputError) {
   const fh::Hull hull = ft::box_barge();
-  EXPECT_THROW(fc::build_compartments(hull, {box("OUT", {120, 130}, {-5, 5}, {0, 5})}), floodline::InputError);
+  EXPECT_THROW(fc::build_compartments(hull, {box("OUT", {120, 130}, {-5, 5}, {0, 5})}),
+               floodline::InputError);
   try {
-    fc::build_compartments(hull, {box("A", {40, 60}, {-10, 10}, {0, 10}), box("B", {55, 70}, {-10, 10}, {0, 10})});
+    fc::build_compartments(hull,
+                           {box("A", {40, 60}, {-10, 10}, {0, 10}), box("B", {55, 70}, {-10, 10}, {0, 10})});
     FAIL() << "overlap accepted";
   } catch (const floodline::InputError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("'A' and 'B' overlap by 1000"), std::string::npos) << m;
   }
   // Sharing a face is not an overlap.
-  EXPECT_NO_THROW(fc::build_compartments(hull, {box("A", {40, 60}, {-10, 10}, {0, 10}), box("B", {60, 70}, {-10, 10}, {0, 10})}));
-  EXPECT_THROW(fc::build_compartments(hull, {box("P", {40, 60}, {-10, 10}, {0, 10}, 1.5)}), floodline::InputError);
+  EXPECT_NO_THROW(fc::build_compartments(
+      hull, {box("A", {40, 60}, {-10, 10}, {0, 10}), box("B", {60, 70}, {-10, 10}, {0, 10})}));
+  EXPECT_THROW(fc::build_compartments(hull, {box("P", {40, 60}, {-10, 10}, {0, 10}, 1.5)}),
+               floodline::InputError);
 }
 
 TEST(Compartments, CarvedFromACurvedHull) {
   // A slab of the Wigley hull: its volume is the hull's volume between two waterplanes' worth of x.
   const fh::Hull hull = ft::wigley();
-  const std::vector<fc::Compartment> c = fc::build_compartments(hull, {box("MID", {40, 60}, {-20, 20}, {-1, 20})});
-  const std::vector<fc::Compartment> aft = fc::build_compartments(hull, {box("AFT", {-1, 40}, {-20, 20}, {-1, 20})});
-  const std::vector<fc::Compartment> fwd = fc::build_compartments(hull, {box("FWD", {60, 101}, {-20, 20}, {-1, 20})});
-  EXPECT_NEAR(c[0].volume_m3 + aft[0].volume_m3 + fwd[0].volume_m3, hull.total_volume_m3(), 1e-6 * hull.total_volume_m3());
+  const std::vector<fc::Compartment> c =
+      fc::build_compartments(hull, {box("MID", {40, 60}, {-20, 20}, {-1, 20})});
+  const std::vector<fc::Compartment> aft =
+      fc::build_compartments(hull, {box("AFT", {-1, 40}, {-20, 20}, {-1, 20})});
+  const std::vector<fc::Compartment> fwd =
+      fc::build_compartments(hull, {box("FWD", {60, 101}, {-20, 20}, {-1, 20})});
+  EXPECT_NEAR(c[0].volume_m3 + aft[0].volume_m3 + fwd[0].volume_m3, hull.total_volume_m3(),
+              1e-6 * hull.total_volume_m3());
   EXPECT_NEAR(aft[0].volume_m3, fwd[0].volume_m3, 1e-6 * aft[0].volume_m3);  // fore-and-aft symmetric
 }
 
 TEST(Compartments, PlacementFromGeometry) {
   const fh::Hull hull = ft::box_barge();
-  const auto c = fc::build_compartments(hull, {box("W", {40, 60}, {6, 10}, {2, 10}), box("C", {20, 45}, {-10, 10}, {0, 2})});
+  const auto c = fc::build_compartments(
+      hull, {box("W", {40, 60}, {6, 10}, {2, 10}), box("C", {20, 45}, {-10, 10}, {0, 2})});
   const std::vector<double> zones = {0, 20, 40, 60, 80, 100};
   const fc::Placement w = fc::place(c[0], hull, zones, 5.0);
   EXPECT_EQ(w.side, fc::Side::port);

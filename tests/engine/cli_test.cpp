@@ -148,3 +148,36 @@ TEST(Cli, MeshHullWithDefectsIsRejected) {
   EXPECT_NE(r.err.find("open.off"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("open"), std::string::npos) << r.err;
 }
+
+TEST(Cli, DamageJsonHasEveryContractKey) {
+  const CliRun r = run("damage " + kBox + " --loadcase LC --all --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  ASSERT_EQ(j["cases"].size(), 1u);
+  const json& c = j["cases"][0];
+  for (const char* key :
+       {"name", "compartments", "status", "draft_m", "heel_deg", "trim_m", "gm_m", "gz_max_m", "range_deg"})
+    EXPECT_TRUE(c.contains(key)) << key;
+  EXPECT_EQ(c["compartments"][0], "C1");
+  EXPECT_EQ(c["status"], "survives");
+  EXPECT_NEAR(c["draft_m"].get<double>(), 10000.0 / (2000.0 - 0.95 * 400.0), 1e-9);
+}
+
+TEST(Cli, GzOfADamageCaseStartsAtTheDamagedEquilibrium) {
+  const CliRun r = run("gz " + kBox + " --loadcase LC --damage D1 --heel 0:5:40 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["gz"].size(), 9u);
+  EXPECT_NEAR(j["equilibrium"]["draft_m"].get<double>(), 10000.0 / (2000.0 - 0.95 * 400.0), 1e-9);
+  EXPECT_NEAR(j["gz"][0]["gz_m"].get<double>(), 0.0, 1e-9);
+  EXPECT_EQ(run("gz " + kBox + " --loadcase LC --damage D9").status, 2);
+  EXPECT_EQ(run("gz " + kBox + " --loadcase LC --damage D1 --heel 5:5:40").status, 2);
+}
+
+TEST(Cli, LoadcaseReportsGmSolidAndFluid) {
+  const CliRun r = run("loadcase " + kBox + " --loadcase LC --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_NEAR(j["loadcase"]["displacement_t"].get<double>(), 10250.0, 1e-9);
+  EXPECT_NEAR(j["equilibrium"]["gm_m"].get<double>(), j["equilibrium"]["gm_solid_m"].get<double>(), 1e-12);
+}

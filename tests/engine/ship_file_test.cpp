@@ -128,6 +128,90 @@ TEST(ShipFile, BadValuesNameTheirKey) {
             std::string::npos);
 }
 
+const char* kTanks = R"(ship: {name: tanker barge, type: cargo, subdivision_length_m: 100, breadth_m: 20}
+hull:
+  box: {length_m: 100, breadth_m: 20, depth_m: 10}
+compartments:
+  - name: T1
+    box: {x_m: [40, 60], y_m: [-5, 5], z_m: [1, 4]}
+    type: liquid
+  - name: W1
+    box: {x_m: [60, 80], y_m: [6, 10], z_m: [0, 10]}
+    type: void
+loadcases:
+  - name: SIMPLE
+    displacement_t: 10250
+    lcg_m: 50
+    tcg_m: 0
+    vcg_m: 6
+    tanks:
+      - {name: T1, fill: 0.5, density_t_per_m3: 1.0}
+  - name: ITEMS
+    lightship: {mass_t: 6000, lcg_m: 50, tcg_m: 0, vcg_m: 6}
+    items:
+      - {name: cargo, mass_t: 3950, lcg_m: 50, tcg_m: 0, vcg_m: 6}
+    tanks:
+      - {name: T1, sounding_m: 1.5, density_t_per_m3: 1.0}
+damage_cases:
+  - name: D1
+    compartments: [W1]
+openings:
+  - name: vent
+    position_m: [70, 9, 11]
+    kind: unprotected
+    leads_to: W1
+)";
+
+TEST(ShipFile, LoadCasesWithTanksInBothForms) {
+  const fe::Ship s = fe::load_ship(write("tanks.yaml", kTanks));
+  ASSERT_EQ(s.loadcases.size(), 2u);
+  // The simple form's displacement and centre include the tank contents.
+  const auto& simple = s.loadcase("SIMPLE").condition;
+  ASSERT_EQ(simple.tanks.size(), 1u);
+  EXPECT_NEAR(simple.tanks[0].volume_m3, 300.0, 1e-9);
+  const fh::FloatingBody a = floodline::compartments::intact_body(s.hull, s.compartments, simple);
+  EXPECT_NEAR(a.displacement_t(), 10250.0, 1e-9);
+  EXPECT_LT((a.centre_of_gravity_m({0, 0, 1}) - Eigen::Vector3d(50, 0, 6)).norm(), 1e-9);
+  // Lightship + items + tank by sounding: the same condition in the other form.
+  const auto& items = s.loadcase("ITEMS").condition;
+  const fh::FloatingBody b = floodline::compartments::intact_body(s.hull, s.compartments, items);
+  EXPECT_NEAR(b.displacement_t(), 10250.0, 1e-9);
+  ASSERT_EQ(s.openings.size(), 1u);
+  EXPECT_EQ(s.openings[0].leads_to, 1);
+}
+
+TEST(ShipFile, CompartmentAndTankErrors) {
+  const std::string t = kTanks;
+  EXPECT_NE(
+      error_of("outside.yaml", replace(t, "x_m: [60, 80], y_m: [6, 10]", "x_m: [160, 180], y_m: [6, 10]"))
+          .find("outside the hull"),
+      std::string::npos);
+  EXPECT_NE(error_of("overlap.yaml", replace(t, "x_m: [60, 80], y_m: [6, 10]", "x_m: [50, 80], y_m: [4, 10]"))
+                .find("overlap"),
+            std::string::npos);
+  EXPECT_NE(error_of("overfill.yaml", replace(t, "fill: 0.5", "fill: 1.5")).find("overfilled"),
+            std::string::npos);
+  EXPECT_NE(error_of("sounding.yaml", replace(t, "sounding_m: 1.5", "sounding_m: 4.5")).find("overfilled"),
+            std::string::npos);
+  EXPECT_NE(error_of("density.yaml",
+                     replace(t, "fill: 0.5, density_t_per_m3: 1.0", "fill: 0.5, density_t_per_m3: 0"))
+                .find("density"),
+            std::string::npos);
+  EXPECT_NE(error_of("tankname.yaml", replace(t, "{name: T1, fill", "{name: T9, fill")).find("T9"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of("twofills.yaml", replace(t, "fill: 0.5,", "fill: 0.5, volume_m3: 10,")).find("exactly one"),
+      std::string::npos);
+  EXPECT_NE(error_of("kind.yaml", replace(t, "kind: unprotected", "kind: porthole")).find("porthole"),
+            std::string::npos);
+  EXPECT_NE(error_of("spacetype.yaml", replace(t, "type: void", "type: garage")).find("garage"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of("forms.yaml", replace(t, "  - name: ITEMS\n", "  - name: ITEMS\n    displacement_t: 100\n"))
+          .find("either"),
+      std::string::npos);
+}
+
 TEST(ShipFile, UnknownLoadCaseListsTheKnownOnes) {
   const fe::Ship s = fe::load_ship(write("minimum.yaml", kMinimum));
   try {

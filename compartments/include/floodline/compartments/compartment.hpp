@@ -11,7 +11,17 @@
 namespace floodline::compartments {
 
 // SOLAS II-1/7-3 space categories.
-enum class SpaceType { void_space, stores, accommodation, machinery, dry_cargo, container, ro_ro, liquid, cargo_liquid };
+enum class SpaceType {
+  void_space,
+  stores,
+  accommodation,
+  machinery,
+  dry_cargo,
+  container,
+  ro_ro,
+  liquid,
+  cargo_liquid
+};
 const char* to_string(SpaceType t);
 // Throws InputError naming `where` for an unknown name.
 SpaceType parse_space_type(const std::string& name, const std::string& where);
@@ -35,7 +45,7 @@ struct Box {
 
 struct CompartmentDefinition {
   std::string name;
-  Box region;                          // clipped by the hull
+  Box region;  // clipped by the hull
   SpaceType type = SpaceType::void_space;
   std::optional<double> permeability;  // overrides the SOLAS value at every draught
   std::string where;                   // for messages: "ship.yaml:12 (compartments[3])"
@@ -64,7 +74,8 @@ double overlap_volume_m3(const hull::Hull& hull, const Box& a, const Box& b);
 // Carves every compartment and checks them together: names unique, no two overlapping by more than
 // `overlap_tolerance_m3` (the message names both and the overlap volume), the sum of volumes not above the
 // hull's. Throws InputError.
-std::vector<Compartment> build_compartments(const hull::Hull& hull, const std::vector<CompartmentDefinition>& defs,
+std::vector<Compartment> build_compartments(const hull::Hull& hull,
+                                            const std::vector<CompartmentDefinition>& defs,
                                             double overlap_tolerance_m3 = 1e-3);
 
 // Where a compartment sits, derived from its geometry.

@@ -40,8 +40,9 @@ struct StageFilling {
 struct FloodingOptions {
   Draught draught = Draught::ds;  // picks the SOLAS permeability of cargo spaces
   FloodingMethod method = FloodingMethod::lost_buoyancy;
-  bool breached_tanks_keep_liquid = false;  // false: a breached tank loses its liquid and floods with sea water
-  double gz_step_deg = 1.0;                 // GZ from the damaged equilibrium in the direction of the heel
+  bool breached_tanks_keep_liquid =
+      false;                 // false: a breached tank loses its liquid and floods with sea water
+  double gz_step_deg = 1.0;  // GZ from the damaged equilibrium in the direction of the heel
   double gz_extent_deg = 60.0;
   hull::EquilibriumOptions equilibrium;
   void validate() const;
@@ -72,8 +73,9 @@ struct DamageResult {
   std::string message;
   FloodingMethod method = FloodingMethod::lost_buoyancy;
   hull::Equilibrium equilibrium;  // drafts aft/fwd/amidships, heel θe, trim, GM (fluid, lost buoyancy)
-  double gm_added_weight_m = 0.0; // GM by the added-weight method (flood water as weight, its free surface in)
-  double flood_water_t = 0.0;     // sea water in the breached compartments at equilibrium
+  double gm_added_weight_m =
+      0.0;                     // GM by the added-weight method (flood water as weight, its free surface in)
+  double flood_water_t = 0.0;  // sea water in the breached compartments at equilibrium
   // GZ from θe in the direction of the heel: heel values are absolute, GZ positive = righting against it.
   double heel_direction = 1.0;
   std::vector<hull::GzPoint> gz;
@@ -93,8 +95,8 @@ hull::FloatingBody stage_body(const hull::Hull& hull, const std::vector<Compartm
                               const hull::Environment& env, const FloodingOptions& options);
 
 // Final flooded equilibrium of a damage case and its GZ curve, with θv, range and the openings.
-DamageResult flood(const hull::Hull& hull, const std::vector<Compartment>& compartments, const LoadingCondition& lc,
-                   const DamageCase& damage, const std::vector<Opening>& openings, const hull::Environment& env,
-                   const FloodingOptions& options = {});
+DamageResult flood(const hull::Hull& hull, const std::vector<Compartment>& compartments,
+                   const LoadingCondition& lc, const DamageCase& damage, const std::vector<Opening>& openings,
+                   const hull::Environment& env, const FloodingOptions& options = {});
 
 }  // namespace floodline::compartments

@@ -45,8 +45,8 @@ hull::FloatingBody intact_body(const hull::Hull& hull, const std::vector<Compart
 struct LoadingSummary {
   double displacement_t = 0.0;
   Eigen::Vector3d centre_of_gravity_m = Eigen::Vector3d::Zero();  // liquids level in the ship upright
-  double free_surface_moment_tm = 0.0;  // at the equilibrium
-  hull::Equilibrium equilibrium;        // GM solid and fluid inside
+  double free_surface_moment_tm = 0.0;                            // at the equilibrium
+  hull::Equilibrium equilibrium;                                  // GM solid and fluid inside
 };
 LoadingSummary summarize_loading(const hull::Hull& hull, const std::vector<Compartment>& compartments,
                                  const LoadingCondition& lc, const hull::Environment& env);

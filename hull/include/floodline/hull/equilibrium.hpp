@@ -61,8 +61,8 @@ struct Equilibrium {
   Attitude attitude;      // the plane itself, valid at any heel
   Waterplane waterplane;  // draft amidships, heel, trim (draft/trim 0 where heel is ±90°)
   double draft_aft_m = 0.0, draft_fwd_m = 0.0;
-  double gm_m = 0.0;   // transverse GM: slope of the free-trim GZ curve at the equilibrium heel (fluid)
-  double gm_solid_m = 0.0;              // the same with the liquids frozen (no free-surface effect)
+  double gm_m = 0.0;        // transverse GM: slope of the free-trim GZ curve at the equilibrium heel (fluid)
+  double gm_solid_m = 0.0;  // the same with the liquids frozen (no free-surface effect)
   double free_surface_moment_tm = 0.0;  // Σ ρ·i of the liquids' free surfaces about their transverse axes
   double displacement_t = 0.0;          // liquids included
   Eigen::Vector3d centre_of_gravity_m = Eigen::Vector3d::Zero();  // liquids levelled at this attitude
@@ -76,7 +76,8 @@ struct Equilibrium {
 // (bracketed sinkage plus damped angle steps) when Newton stalls.
 Equilibrium solve_equilibrium(const Hull& hull, const MassProperties& mass, const Environment& env,
                               const EquilibriumOptions& options = {});
-Equilibrium solve_equilibrium(const FloatingBody& body, const Environment& env, const EquilibriumOptions& options = {});
+Equilibrium solve_equilibrium(const FloatingBody& body, const Environment& env,
+                              const EquilibriumOptions& options = {});
 
 // One point of a GZ curve: the ship held at `heel_rad`, free to sink and trim at constant displacement.
 struct GzPoint {
@@ -122,7 +123,8 @@ struct LiquidState {
 LiquidState level_liquid(const LiquidLoad& liquid, const Eigen::Vector3d& normal, double guess_offset_m);
 
 // The offset at which `hull` has `volume_m3` below a plane of the given normal (bracketed Newton).
-double offset_for_volume(const Hull& hull, const Eigen::Vector3d& normal, double volume_m3, double guess_offset_m);
+double offset_for_volume(const Hull& hull, const Eigen::Vector3d& normal, double volume_m3,
+                         double guess_offset_m);
 
 // KN cross curve at one displacement: GZ with G on the baseline at the centreline, at `lcg_m` (free trim).
 std::vector<GzPoint> kn_curve(const Hull& hull, double displacement_t, double lcg_m,

@@ -28,7 +28,8 @@ IntactStability intact_stability(const Ship& ship, const LoadCase& lc, const std
 compartments::LoadingSummary loading_summary(const Ship& ship, const LoadCase& lc);
 
 // A damage case of the ship file, flooded from a load case.
-compartments::DamageResult damage_stability(const Ship& ship, const LoadCase& lc, const compartments::DamageCase& dc,
+compartments::DamageResult damage_stability(const Ship& ship, const LoadCase& lc,
+                                            const compartments::DamageCase& dc,
                                             const compartments::FloodingOptions& options = {});
 
 constexpr double kDegPerRad = 57.295779513082320876798;
