@@ -136,8 +136,11 @@ TEST(LostBuoyancy, UnprotectedOpeningLimitsTheRange) {
   EXPECT_LT(h, 40 * kDeg);
   EXPECT_NEAR(r.range_rad, r.theta_v_rad - r.equilibrium.attitude.heel_rad, 1e-12);
   // GZmax only up to θv.
-  for (const auto& p : r.gz)
-    if (p.heel_rad <= r.theta_v_rad) EXPECT_LE(p.gz_m, r.gz_max_m + 1e-12);
+  for (const auto& p : r.gz) {
+    if (p.heel_rad <= r.theta_v_rad) {
+      EXPECT_LE(p.gz_m, r.gz_max_m + 1e-12);
+    }
+  }
 }
 
 TEST(LostBuoyancy, TooMuchFloodingSinks) {
