@@ -19,6 +19,11 @@ target_link_libraries(test_compartments PRIVATE floodline::compartments floodlin
                       floodline_warnings)
 gtest_discover_tests(test_compartments PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
+add_executable(test_regulations regulations/solas_b1_test.cpp regulations/index_test.cpp)
+target_link_libraries(test_regulations PRIVATE floodline::regulations floodline_test_support GTest::gtest_main
+                      floodline_warnings)
+gtest_discover_tests(test_regulations PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
 add_executable(test_engine
   engine/ship_file_test.cpp
   engine/cli_test.cpp)

@@ -242,19 +242,17 @@ Placement place(const Compartment& c, const hull::Hull& hull, const std::vector<
   const double half_b = 0.5 * hull.particulars().breadth_m;
   p.z_bottom_m = c.bounds.z_m[0];
   p.z_top_m = c.bounds.z_m[1];
+  // SOLAS II-1/7-1.1.2: mean transverse distance at ds from the shell to the inboard boundary.
+  const int samples = 21;
+  double shell = 0.0;
+  for (int k = 0; k < samples; ++k) shell += half_breadth_m(hull, x0 + (x1 - x0) * (k + 0.5) / samples, ds);
+  p.shell_half_breadth_m = shell / samples;
   if (p.side == Side::centre) {
     p.b_m = half_b;
     return p;
   }
-  // SOLAS II-1/7-1.1.2: mean transverse distance at ds from the shell to the inboard boundary.
   const double inboard = p.side == Side::port ? y0 : -y1;
-  const int samples = 21;
-  double sum = 0.0;
-  for (int k = 0; k < samples; ++k) {
-    const double x = x0 + (x1 - x0) * (k + 0.5) / samples;
-    sum += std::max(0.0, half_breadth_m(hull, x, ds) - inboard);
-  }
-  p.b_m = std::clamp(sum / samples, 0.0, half_b);
+  p.b_m = std::clamp(p.shell_half_breadth_m - inboard, 0.0, half_b);
   return p;
 }
 

@@ -176,6 +176,12 @@ DamageResult flood(const hull::Hull& hull, const std::vector<Compartment>& compa
     r.message = "no stable floating position after flooding";
     return r;
   }
+  if (std::abs(e.attitude.trim_angle_rad) >= 90 * kDeg - 1e-9) {
+    // The only balance left is the ship standing on its end: it has pitchpoled.
+    r.status = DamageStatus::capsizes;
+    r.message = "the ship floats only standing on end (trim beyond 90°): it founders by the head or stern";
+    return r;
+  }
 
   // GZ from θe in the direction of the heel (SOLAS II-1/7-2.3).
   const double theta_e = e.attitude.heel_rad;

@@ -45,7 +45,7 @@ Attitude to_attitude(const Waterplane& wp, const HullParticulars& hp) {
 bool to_waterplane(const Attitude& a, const HullParticulars& hp, Waterplane* wp) {
   const Eigen::Vector3d n = attitude_normal(a.heel_rad, a.trim_angle_rad);
   wp->heel_rad = a.heel_rad;
-  if (std::abs(std::cos(a.heel_rad)) < 1e-9) {
+  if (std::abs(std::cos(a.heel_rad)) < 1e-9 || std::abs(std::cos(a.trim_angle_rad)) < 1e-9) {
     wp->draft_m = 0.0;
     wp->trim_m = 0.0;
     return false;

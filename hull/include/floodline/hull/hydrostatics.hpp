@@ -34,7 +34,8 @@ struct Attitude {
 
 Eigen::Vector3d attitude_normal(double heel_rad, double trim_angle_rad);
 Attitude to_attitude(const Waterplane& wp, const HullParticulars& hp);
-// Inverse of to_attitude. At |cos heel| < 1e-9 draft and trim are not defined: returns false there.
+// Inverse of to_attitude. With the ship on its side or on end (|cos| < 1e-9 of heel or trim angle) draft and
+// trim are not defined: returns false there (and sets them to 0).
 bool to_waterplane(const Attitude& a, const HullParticulars& hp, Waterplane* wp);
 
 // Raw integrals of the immersed body and its waterplane, in ship axes (not relative to any origin).

@@ -1,0 +1,114 @@
+#pragma once
+// The probabilistic damage-stability analysis of SOLAS II-1 Part B-1: damage cases generated from the zones
+// and the compartments' geometry (Reg. 7-1), each flooded from the three initial conditions (Reg. 7), its s
+// weighted over the horizontal boundaries (Reg. 7-2.6), summed into A and compared with R (Reg. 6).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "floodline/compartments/flooding.hpp"
+#include "floodline/regulations/solas_b1.hpp"
+
+namespace floodline::regulations {
+
+enum class DamageSide { starboard, port, both };  // both: one case standing for a symmetric arrangement
+const char* to_string(DamageSide s);
+
+// One damage case of Reg. 7-1: zones j..j+n-1, side, penetration to barrier k.
+struct GeneratedCase {
+  int first_zone = 1, last_zone = 1;  // 1-based from the aft end
+  DamageSide side = DamageSide::both;
+  int barrier = 1;  // k, counted from the shell; the last one is the centreline (b = B/2)
+  double b_m = 0.0, b_previous_m = 0.0;
+  std::vector<std::size_t> compartments;  // breached (all heights), ascending index
+  double p = 0.0;                         // p_i including the r bracket (Reg. 7-1.1, 7-1.1.2)
+  double r = 0.0;                         // r(b_k) - r(b_{k-1}) over the case's interval
+};
+
+struct SubdivisionData {
+  ShipType type = ShipType::cargo;
+  Edition edition = Edition::solas2009;
+  double ls_m = 0.0;              // subdivision length
+  double breadth_m = 0.0;         // B
+  std::vector<double> zones_x_m;  // zone limits, aft terminal .. forward terminal
+  // Passenger ships (Reg. 6.2.3 and 7-2.4):
+  std::optional<int> persons_n1, persons_n2, persons_on_board, passengers;
+  double lateral_area_m2 = 0.0, lateral_area_lever_m = 0.0;  // wind moment (A above WL, Z to T/2)
+  void validate() const;  // throws InputError (zones not increasing, Ls <= 0, missing persons...)
+};
+
+// Reg. 7-1: every group of 1..Z adjacent zones, each side needed, each barrier up to the centreline.
+// `placements` per compartment (compartments::place at ds). Cases with p <= 1e-15 are dropped.
+std::vector<GeneratedCase> generate_cases(const std::vector<compartments::Compartment>& compartments,
+                                          const std::vector<compartments::Placement>& placements,
+                                          const SubdivisionData& data, bool symmetric);
+
+// True when every compartment has a mirror image about the centreline (within 1e-6·B).
+bool arrangement_is_symmetric(const std::vector<compartments::Compartment>& compartments, double breadth_m);
+
+enum class SideCombination { mean, worse };
+
+struct IndexOptions {
+  SideCombination sides = SideCombination::mean;  // Reg. 7.5: mean of port and starboard, or the worse side
+  int threads = 0;                                // 0: all hardware threads
+  double gz_step_deg = 1.0, gz_extent_deg = 60.0;
+  bool progress = false;  // a progress bar on stderr
+  void validate() const;
+};
+
+// One vertical level of a case (Reg. 7-2.6): damage from the baseline up to H.
+struct LevelResult {
+  double h_m = 0.0;  // H_m (infinite for the last: reported as the top of the highest compartment)
+  double v = 1.0;    // v(H_m, d), 1 for the last
+  double s_min = 0.0;
+  std::vector<std::size_t> governing;  // the flooding set that gives s_min (the lesser extent, if it governs)
+};
+
+struct CaseResult {
+  std::size_t case_index = 0;
+  compartments::Draught draught = compartments::Draught::ds;
+  std::vector<LevelResult> levels;
+  double v = 1.0;             // v of the first level (1 when the case has one level)
+  double s = 0.0;             // Σ (v_m - v_{m-1}) s_min,m
+  double contribution = 0.0;  // p·s (times ½ when port and starboard are averaged)
+  // The final-stage figures of the set that governs the first level:
+  double theta_e_deg = 0, gz_max_m = 0, range_deg = 0;
+  compartments::DamageStatus status = compartments::DamageStatus::survives;
+};
+
+struct PartialIndex {
+  compartments::Draught draught = compartments::Draught::ds;
+  std::string loadcase;
+  double draft_m = 0.0;
+  double index = 0.0;
+  double floor = 0.0;  // 0.5 R or 0.9 R
+};
+
+struct IndexResult {
+  double required_index = 0.0, attained_index = 0.0;
+  bool passes = false;
+  std::string reason;  // why it fails
+  PartialIndex partial[3];
+  std::vector<GeneratedCase> cases;
+  std::vector<CaseResult> results;  // per draught and case, draught-major
+  int evaluations = 0;              // distinct flooding calculations run
+};
+
+struct InitialConditions {
+  const compartments::LoadingCondition* ds = nullptr;
+  const compartments::LoadingCondition* dp = nullptr;
+  const compartments::LoadingCondition* dl = nullptr;
+};
+
+// Reg. 6 for the ship.
+double required_index(const SubdivisionData& data);
+
+// The whole analysis. Bit-identical for any thread count: flooding calculations are independent and the
+// sums run in case order.
+IndexResult attained_subdivision_index(const hull::Hull& hull,
+                                       const std::vector<compartments::Compartment>& compartments,
+                                       const std::vector<compartments::Opening>& openings,
+                                       const InitialConditions& conditions, const SubdivisionData& data,
+                                       const hull::Environment& env, const IndexOptions& options = {});
+
+}  // namespace floodline::regulations

@@ -1,0 +1,405 @@
+#include "floodline/regulations/probabilistic.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <thread>
+
+#include "floodline/hull/error.hpp"
+
+namespace floodline::regulations {
+
+namespace fc = compartments;
+
+const char* to_string(DamageSide s) {
+  switch (s) {
+    case DamageSide::starboard:
+      return "starboard";
+    case DamageSide::port:
+      return "port";
+    case DamageSide::both:
+      return "both";
+  }
+  return "unknown";
+}
+
+void SubdivisionData::validate() const {
+  if (!(ls_m > 0)) throw InputError("ship.subdivision_length_m", "Ls must be positive", "give Ls in metres");
+  if (!(breadth_m > 0)) throw InputError("ship.breadth_m", "B must be positive", "give B in metres");
+  if (zones_x_m.size() < 2)
+    throw InputError("subdivision.zones_x_m", "needs at least two zone limits",
+                     "list the aft and forward terminals");
+  for (std::size_t k = 1; k < zones_x_m.size(); ++k)
+    if (!(zones_x_m[k] > zones_x_m[k - 1]))
+      throw InputError("subdivision.zones_x_m",
+                       "zone limits must increase (limit " + std::to_string(k + 1) + ")",
+                       "list the limits from aft to forward");
+  const double span = zones_x_m.back() - zones_x_m.front();
+  if (std::abs(span - ls_m) > 1e-6 * ls_m)
+    throw InputError("subdivision.zones_x_m",
+                     "the zones span " + std::to_string(span) + " m but Ls is " + std::to_string(ls_m) + " m",
+                     "the first limit is the aft terminal and the last the forward terminal of Ls");
+  if (type == ShipType::passenger) {
+    if (edition == Edition::solas2020 && !persons_on_board)
+      throw InputError("subdivision.persons_on_board",
+                       "a passenger ship needs its persons on board (SOLAS 2020 R)",
+                       "give subdivision.persons_on_board");
+    if (edition == Edition::solas2009 && !(persons_n1 && persons_n2))
+      throw InputError("subdivision.persons", "a passenger ship needs N1 and N2 (SOLAS 2009 R)",
+                       "give subdivision.persons: {n1, n2}");
+  }
+}
+
+void IndexOptions::validate() const {
+  if (threads < 0) throw InputError("threads", "must not be negative", "0 uses every core");
+  if (!(gz_step_deg > 0) || !(gz_extent_deg > 0))
+    throw InputError("GZ heels", "must be positive", "e.g. 1° to 60°");
+}
+
+double required_index(const SubdivisionData& d) {
+  if (d.type == ShipType::cargo) return required_index_cargo(d.ls_m);
+  if (d.edition == Edition::solas2020) return required_index_passenger_2020(*d.persons_on_board);
+  return required_index_passenger_2009(d.ls_m, *d.persons_n1, *d.persons_n2);
+}
+
+bool arrangement_is_symmetric(const std::vector<fc::Compartment>& cs, double breadth) {
+  const double tol = 1e-6 * breadth;
+  auto near = [&](double a, double b) { return std::abs(a - b) <= tol; };
+  for (const auto& a : cs) {
+    bool found = false;
+    for (const auto& b : cs)
+      found |= near(a.bounds.x_m[0], b.bounds.x_m[0]) && near(a.bounds.x_m[1], b.bounds.x_m[1]) &&
+               near(a.bounds.z_m[0], b.bounds.z_m[0]) && near(a.bounds.z_m[1], b.bounds.z_m[1]) &&
+               near(a.bounds.y_m[0], -b.bounds.y_m[1]) && near(a.bounds.y_m[1], -b.bounds.y_m[0]);
+    if (!found) return false;
+  }
+  return true;
+}
+
+namespace {
+
+// Distances of a compartment's outboard and inboard faces from the shell of the damaged side.
+struct Reach {
+  double out_m, in_m;
+};
+Reach reach(const fc::Compartment& c, const fc::Placement& p, DamageSide side) {
+  const double hb = p.shell_half_breadth_m;
+  if (side == DamageSide::port) return {std::max(0.0, hb - c.bounds.y_m[1]), hb - c.bounds.y_m[0]};
+  return {std::max(0.0, c.bounds.y_m[0] + hb), c.bounds.y_m[1] + hb};  // starboard (and "both")
+}
+
+}  // namespace
+
+// SOLAS II-1/7-1: the damage cases and their p, r.
+std::vector<GeneratedCase> generate_cases(const std::vector<fc::Compartment>& cs,
+                                          const std::vector<fc::Placement>& placements,
+                                          const SubdivisionData& d, bool symmetric) {
+  d.validate();
+  const DensityCoefficients coeff = density_coefficients(d.ls_m);
+  const int zones = static_cast<int>(d.zones_x_m.size()) - 1;
+  const double half_b = 0.5 * d.breadth_m, tol = 1e-6 * d.breadth_m;
+  std::vector<GeneratedCase> out;
+  const std::vector<DamageSide> sides =
+      symmetric ? std::vector<DamageSide>{DamageSide::both}
+                : std::vector<DamageSide>{DamageSide::starboard, DamageSide::port};
+  for (int j = 1; j <= zones; ++j)
+    for (int n = 1; j + n - 1 <= zones; ++n)
+      for (DamageSide side : sides) {
+        std::vector<std::size_t> in_group;
+        for (std::size_t i = 0; i < cs.size(); ++i)
+          if (placements[i].last_zone >= j && placements[i].first_zone <= j + n - 1) in_group.push_back(i);
+        // Longitudinal barriers: the inboard faces (seen from this side) of the group's compartments.
+        std::vector<double> barriers;
+        for (std::size_t i : in_group) {
+          const double b = reach(cs[i], placements[i], side).in_m;
+          if (b > tol && b < half_b - tol) barriers.push_back(b);
+        }
+        std::sort(barriers.begin(), barriers.end());
+        barriers.erase(
+            std::unique(barriers.begin(), barriers.end(), [&](double a, double b) { return b - a <= tol; }),
+            barriers.end());
+        barriers.push_back(half_b);
+        double previous = 0.0;
+        for (std::size_t k = 0; k < barriers.size(); ++k) {
+          GeneratedCase g;
+          g.first_zone = j;
+          g.last_zone = j + n - 1;
+          g.side = side;
+          g.barrier = static_cast<int>(k) + 1;
+          g.b_m = barriers[k];
+          g.b_previous_m = previous;
+          g.p = p_zones_barrier(d.zones_x_m, j, n, g.b_m, previous, d.breadth_m, coeff);
+          g.r = r_bracket(d.zones_x_m, j, n, g.b_m, previous, d.breadth_m, coeff);
+          for (std::size_t i : in_group)
+            if (reach(cs[i], placements[i], side).out_m < g.b_m - tol) g.compartments.push_back(i);
+          previous = barriers[k];
+          if (g.p > 1e-15) out.push_back(std::move(g));
+        }
+      }
+  return out;
+}
+
+namespace {
+
+struct Task {
+  fc::Draught draught;
+  std::vector<std::size_t> set;
+  double s = 0.0;
+  fc::DamageResult result;  // the governing variant
+};
+
+int draught_index(fc::Draught d) {
+  return d == fc::Draught::ds ? 0 : d == fc::Draught::dp ? 1 : 2;
+}
+
+// SOLAS II-1/7-2: s of one flooding set from one initial condition.
+double s_factor(const fc::DamageResult& r, const std::vector<fc::Opening>& openings,
+                const std::vector<std::size_t>& set, const std::vector<fc::Compartment>& cs,
+                const SubdivisionData& d, double displacement_t) {
+  if (r.status != fc::DamageStatus::survives) return 0.0;
+  // Reg. 7-2.5.2.1: an unprotected opening under the final waterline, not leading into the flooded spaces.
+  for (std::size_t k = 0; k < openings.size(); ++k)
+    if (openings[k].kind == fc::OpeningKind::unprotected && r.openings[k].immersed &&
+        !(openings[k].leads_to >= 0 &&
+          std::find(set.begin(), set.end(), static_cast<std::size_t>(openings[k].leads_to)) != set.end()))
+      return 0.0;
+  bool roro = false;
+  for (std::size_t i : set) roro |= cs[i].type == fc::SpaceType::ro_ro;
+  const double theta_e = std::abs(r.equilibrium.attitude.heel_rad) * 57.295779513082320876798;
+  const double range = r.range_rad * 57.295779513082320876798;
+  double s = s_final(r.gz_max_m, range, theta_e, d.type, d.edition, roro);
+  if (d.type == ShipType::passenger) {
+    double m_heel = 0.0;
+    if (d.passengers) m_heel = std::max(m_heel, moment_passengers_tm(*d.passengers, d.breadth_m));
+    if (d.lateral_area_m2 > 0)
+      m_heel = std::max(m_heel, moment_wind_tm(d.lateral_area_m2, d.lateral_area_lever_m));
+    s *= s_mom(r.gz_max_m, displacement_t,
+               m_heel);  // Reg. 7-2.1: s = s_final · s_mom (s_int: flooding stages)
+  }
+  return s;
+}
+
+bool holds_liquid(const std::vector<std::size_t>& set, const std::vector<fc::Compartment>& cs,
+                  const fc::LoadingCondition& lc) {
+  for (std::size_t i : set) {
+    if (cs[i].type == fc::SpaceType::liquid || cs[i].type == fc::SpaceType::cargo_liquid) return true;
+    for (const auto& t : lc.tanks)
+      if (t.tank == i && t.volume_m3 > 0) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+IndexResult attained_subdivision_index(const hull::Hull& hull, const std::vector<fc::Compartment>& cs,
+                                       const std::vector<fc::Opening>& openings, const InitialConditions& ic,
+                                       const SubdivisionData& d, const hull::Environment& env,
+                                       const IndexOptions& options) {
+  d.validate();
+  options.validate();
+  if (!ic.ds || !ic.dp || !ic.dl)
+    throw InputError("subdivision.initial_conditions", "needs ds, dp and dl", "name a load case for each");
+  IndexResult result;
+  result.required_index = required_index(d);
+  const fc::LoadingCondition* lcs[3] = {ic.ds, ic.dp, ic.dl};
+  const fc::Draught which[3] = {fc::Draught::ds, fc::Draught::dp, fc::Draught::dl};
+  double draft[3], displacement[3];
+  const double x_mid = d.zones_x_m.front() + 0.5 * d.ls_m;  // Reg. 2: d at mid-length of Ls
+  for (int k = 0; k < 3; ++k) {
+    const hull::FloatingBody body = fc::intact_body(hull, cs, *lcs[k]);
+    const hull::Equilibrium e = hull::solve_equilibrium(body, env);
+    if (e.status != hull::EquilibriumStatus::converged)
+      throw InputError("subdivision.initial_conditions." + std::string(k == 0   ? "ds"
+                                                                       : k == 1 ? "dp"
+                                                                                : "dl"),
+                       "load case '" + lcs[k]->name + "' has no intact equilibrium: " + e.message,
+                       "check the load case");
+    const auto& hp = hull.particulars();
+    draft[k] = e.waterplane.draft_m + e.waterplane.trim_m / hp.length_m * (hp.x_reference_m - x_mid);
+    displacement[k] = e.displacement_t;
+    result.partial[k] = {which[k], lcs[k]->name, draft[k], 0.0,
+                         partial_index_floor(d.type) * result.required_index};
+  }
+  std::vector<fc::Placement> placements;
+  for (const auto& c : cs) placements.push_back(fc::place(c, hull, d.zones_x_m, draft[0]));
+  const bool symmetric = arrangement_is_symmetric(cs, d.breadth_m);
+  result.cases = generate_cases(cs, placements, d, symmetric);
+
+  // Vertical levels of each case and the flooding sets they need (Reg. 7-2.6), shared between cases.
+  std::map<std::pair<int, std::vector<std::size_t>>, std::size_t> task_index;
+  std::vector<Task> tasks;
+  struct LevelPlan {
+    double h, v;
+    std::vector<std::size_t> sets;  // task indices whose minimum is s_min
+  };
+  std::vector<std::vector<LevelPlan>> plans;  // draught-major, per case
+  auto task_for = [&](int k, std::vector<std::size_t> set) {
+    auto key = std::make_pair(k, set);
+    auto it = task_index.find(key);
+    if (it != task_index.end()) return it->second;
+    tasks.push_back({which[k], std::move(set), 0.0, {}});
+    task_index.emplace(std::move(key), tasks.size() - 1);
+    return tasks.size() - 1;
+  };
+  for (int k = 0; k < 3; ++k)
+    for (const GeneratedCase& g : result.cases) {
+      // Horizontal boundaries: the tops of the case's compartments below the highest one.
+      std::vector<double> tops;
+      double highest = -std::numeric_limits<double>::infinity();
+      for (std::size_t i : g.compartments) highest = std::max(highest, cs[i].bounds.z_m[1]);
+      for (std::size_t i : g.compartments)
+        if (cs[i].bounds.z_m[1] < highest - 1e-9) tops.push_back(cs[i].bounds.z_m[1]);
+      std::sort(tops.begin(), tops.end());
+      tops.erase(std::unique(tops.begin(), tops.end(), [](double a, double b) { return b - a <= 1e-9; }),
+                 tops.end());
+      auto set_below = [&](double h) {
+        std::vector<std::size_t> s;
+        for (std::size_t i : g.compartments)
+          if (cs[i].bounds.z_m[0] < h - 1e-9) s.push_back(i);
+        return s;
+      };
+      std::vector<LevelPlan> levels;
+      std::vector<std::size_t> lesser;  // sets of all lower boundaries (lesser extents)
+      for (double h : tops) {
+        const auto s = set_below(h);
+        if (!s.empty()) lesser.push_back(task_for(k, s));
+        if (h > draft[k]) levels.push_back({h, v_factor(h, draft[k]), lesser});
+      }
+      lesser.push_back(task_for(k, g.compartments));
+      levels.push_back({highest, 1.0, lesser});
+      plans.push_back(std::move(levels));
+    }
+
+  // Run every distinct flooding calculation, in parallel; each result goes to its own slot.
+  const int threads = options.threads > 0
+                          ? options.threads
+                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  std::atomic<std::size_t> next{0}, done{0};
+  auto work = [&]() {
+    for (std::size_t t = next++; t < tasks.size(); t = next++) {
+      Task& task = tasks[t];
+      const int k = draught_index(task.draught);
+      fc::FloodingOptions fo;
+      fo.draught = task.draught;
+      fo.gz_step_deg = options.gz_step_deg;
+      fo.gz_extent_deg = options.gz_extent_deg;
+      fc::DamageResult r = fc::flood(hull, cs, *lcs[k], {"", task.set}, openings, env, fo);
+      double s = s_factor(r, openings, task.set, cs, d, displacement[k]);
+      // Reg. 7-3.1: liquids at 0 or 0.95, whichever is more severe: also the tanks taken intact.
+      if (holds_liquid(task.set, cs, *lcs[k])) {
+        fo.breached_tanks_keep_liquid = true;
+        fc::DamageResult kept = fc::flood(hull, cs, *lcs[k], {"", task.set}, openings, env, fo);
+        const double s_kept = s_factor(kept, openings, task.set, cs, d, displacement[k]);
+        if (s_kept < s) {
+          s = s_kept;
+          r = std::move(kept);
+        }
+      }
+      task.s = s;
+      task.result = std::move(r);
+      ++done;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int i = 1; i < threads; ++i) pool.emplace_back(work);
+  const bool bar = options.progress && isatty(STDERR_FILENO);
+  if (bar) {
+    std::thread progress([&] {
+      const auto start = std::chrono::steady_clock::now();
+      while (done < tasks.size()) {
+        const double f =
+            static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(1, tasks.size()));
+        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const int w = static_cast<int>(40 * f);
+        std::fprintf(stderr, "\r[%-40.*s] %zu/%zu flooding calculations, %.0f s left ", w,
+                     "########################################", static_cast<std::size_t>(done), tasks.size(),
+                     f > 0 ? el * (1 - f) / f : 0.0);
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      }
+      std::fprintf(stderr, "\r%80s\r", "");
+    });
+    work();
+    for (auto& t : pool) t.join();
+    progress.join();
+  } else {
+    work();
+    for (auto& t : pool) t.join();
+  }
+  result.evaluations = static_cast<int>(tasks.size());
+
+  // Sums in case order (deterministic for any thread count).
+  double partial_side[3][2] = {{0, 0}, {0, 0}, {0, 0}};
+  std::size_t plan = 0;
+  for (int k = 0; k < 3; ++k)
+    for (std::size_t ci = 0; ci < result.cases.size(); ++ci, ++plan) {
+      const GeneratedCase& g = result.cases[ci];
+      CaseResult cr;
+      cr.case_index = ci;
+      cr.draught = which[k];
+      double v_prev = 0.0, s_sum = 0.0;
+      for (const LevelPlan& lp : plans[plan]) {
+        LevelResult lr;
+        lr.h_m = lp.h;
+        lr.v = lp.v;
+        lr.s_min = std::numeric_limits<double>::infinity();
+        std::size_t governing = lp.sets.front();
+        for (std::size_t t : lp.sets)
+          if (tasks[t].s < lr.s_min) {
+            lr.s_min = tasks[t].s;
+            governing = t;
+          }
+        lr.governing = tasks[governing].set;
+        s_sum += (lr.v - v_prev) * lr.s_min;
+        v_prev = lr.v;
+        if (cr.levels.empty()) {
+          const fc::DamageResult& r = tasks[governing].result;
+          cr.status = r.status;
+          cr.theta_e_deg = std::abs(r.equilibrium.attitude.heel_rad) * 57.295779513082320876798;
+          cr.gz_max_m = r.gz_max_m;
+          cr.range_deg = r.range_rad * 57.295779513082320876798;
+        }
+        cr.levels.push_back(std::move(lr));
+      }
+      cr.v = cr.levels.front().v;
+      cr.s = s_sum;
+      const double weight =
+          (g.side == DamageSide::both || options.sides == SideCombination::worse) ? 1.0 : 0.5;
+      cr.contribution = weight * g.p * s_sum;
+      partial_side[k][g.side == DamageSide::port ? 1 : 0] += g.p * s_sum;
+      result.results.push_back(std::move(cr));
+    }
+  for (int k = 0; k < 3; ++k) {
+    double a;
+    if (symmetric)
+      a = partial_side[k][0];
+    else if (options.sides == SideCombination::mean)
+      a = 0.5 * (partial_side[k][0] + partial_side[k][1]);
+    else
+      a = std::min(partial_side[k][0], partial_side[k][1]);
+    result.partial[k].index = a;
+  }
+  result.attained_index =
+      attained_index(result.partial[0].index, result.partial[1].index, result.partial[2].index);
+  result.passes = result.attained_index >= result.required_index;
+  if (!result.passes)
+    result.reason = "A = " + std::to_string(result.attained_index) +
+                    " is below R = " + std::to_string(result.required_index);
+  for (const auto& p : result.partial)
+    if (p.index < p.floor) {
+      result.passes = false;
+      result.reason += std::string(result.reason.empty() ? "" : "; ") + "partial index at " +
+                       (p.draught == fc::Draught::ds   ? "ds"
+                        : p.draught == fc::Draught::dp ? "dp"
+                                                       : "dl") +
+                       " = " + std::to_string(p.index) + " is below " + std::to_string(p.floor);
+    }
+  return result;
+}
+
+}  // namespace floodline::regulations

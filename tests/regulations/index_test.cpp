@@ -1,0 +1,171 @@
+// The probabilistic index end to end on box ships small enough to check by hand.
+#include <gtest/gtest.h>
+
+#include "floodline/hull/error.hpp"
+#include "floodline/regulations/probabilistic.hpp"
+#include "test_hulls.hpp"
+
+namespace fc = floodline::compartments;
+namespace fh = floodline::hull;
+namespace fr = floodline::regulations;
+
+namespace {
+
+fc::CompartmentDefinition box(const std::string& name, std::array<double, 2> x, std::array<double, 2> y,
+                              std::array<double, 2> z, double mu) {
+  fc::CompartmentDefinition d;
+  d.name = name;
+  d.region = {x, y, z};
+  d.permeability = mu;
+  d.where = name;
+  return d;
+}
+
+// Box 100 × 20 × 10 m at T = 4 m, KG 5 m, four holds of one 25 m zone each.
+struct FourZoneShip {
+  fh::Hull hull{fh::make_box_mesh(100, 20, 10), {100, 20, 10, 50}};
+  std::vector<fc::Compartment> comps;
+  fc::LoadingCondition lc;
+  fr::SubdivisionData data;
+  explicit FourZoneShip(double mu) {
+    std::vector<fc::CompartmentDefinition> defs;
+    const char* names[4] = {"H1", "H2", "H3", "H4"};
+    for (int k = 0; k < 4; ++k)
+      defs.push_back(box(names[k], {25.0 * k, 25.0 * (k + 1)}, {-10, 10}, {0, 10}, mu));
+    comps = fc::build_compartments(hull, defs);
+    lc.name = "LC";
+    lc.items.push_back({"ship", 100 * 20 * 4 * 1.025, {50, 0, 5}});
+    data.ls_m = 100;
+    data.breadth_m = 20;
+    data.zones_x_m = {0, 25, 50, 75, 100};
+  }
+  fr::IndexResult index(const std::vector<fc::Opening>& openings = {}, int threads = 0) {
+    fr::IndexOptions o;
+    o.threads = threads;
+    return fr::attained_subdivision_index(hull, comps, openings, {&lc, &lc, &lc}, data, {}, o);
+  }
+};
+
+}  // namespace
+
+TEST(Index, FourZoneBoxShipByHand) {
+  // p (Reg. 7-1), Ls = 100 m ≤ 198 m: J_m = 10/33, J_k = 5/33, b11 = -65.34, b12 = 11, b21 = -7.26, b22
+  // = 2.2. One 25 m zone, J = 0.25 > J_k, internal: p_2(0.25) = 0.1828403830; at a terminal ½(p_2 + J) =
+  // 0.2164201915. Two zones, J = 0.5 > J_m: internal p_2(0.5) = J - E[y] = 0.5 - 20/297 = 0.4326599327;
+  //   zones 1-2: ½(p_2(0.5) + 0.5) - 0.2164201915 - 0.1828403830 = 0.0670693918; zones 2-3: 0.4326599327 -
+  //   2·0.1828403830 = 0.0669791667; zones 3-4 as 1-2.
+  // Three zones: 1-3 and 2-4: 0.0001804503 each; all four zones: p = 0 (the case is dropped). Σ = 1.
+  // s (Reg. 7-2), Δ = 8200 t (8000 m³), G at (50, 0, 5):
+  //   3 zones flooded leave 25 × 20 × 10 = 5000 m³ < 8000 m³: the ship sinks, s = 0;
+  //   zones 1-2 or 3-4 leave one half, which must carry G (at x = 50, its very end) on its vertical: only
+  //   standing on end, i.e. it pitchpoles, s = 0;
+  //   zones 2-3: level sinkage to 4·100/50 = 8 m, GM = 4 + 50·20³/(12·8000) - 5 = 3.17 m: s = 1;
+  //   one zone: T' ≤ 5.3 m amidships (8.4° trim at the ends), GZmax > 1 m over 60°: s = 1.
+  // A = A_s = A_p = A_l = 2·0.2164201915 + 2·0.1828403830 + 0.0669791667 = 0.8655003157.
+  FourZoneShip ship(1.0);
+  const fr::IndexResult r = ship.index();
+  ASSERT_EQ(r.cases.size(), 9u);
+  const double expected[9][4] = {{1, 1, 0.2164201915, 1}, {1, 2, 0.0670693918, 0}, {1, 3, 0.0001804503, 0},
+                                 {2, 2, 0.1828403830, 1}, {2, 3, 0.0669791667, 1}, {2, 4, 0.0001804503, 0},
+                                 {3, 3, 0.1828403830, 1}, {3, 4, 0.0670693918, 0}, {4, 4, 0.2164201915, 1}};
+  for (std::size_t i = 0; i < 9; ++i) {
+    const fr::GeneratedCase& g = r.cases[i];
+    EXPECT_EQ(g.first_zone, expected[i][0]);
+    EXPECT_EQ(g.last_zone, expected[i][1]);
+    EXPECT_NEAR(g.p, expected[i][2], 1e-10);
+    EXPECT_EQ(g.side, fr::DamageSide::both);
+    EXPECT_EQ(g.barrier, 1);
+    EXPECT_NEAR(g.r, 1.0, 1e-12);
+    EXPECT_EQ(g.compartments.size(), static_cast<std::size_t>(g.last_zone - g.first_zone + 1));
+  }
+  for (const auto& c : r.results) {
+    EXPECT_EQ(c.s, expected[c.case_index][3]) << "case " << c.case_index;
+    const int n = r.cases[c.case_index].last_zone - r.cases[c.case_index].first_zone + 1;
+    if (n == 3) {
+      EXPECT_EQ(c.status, fc::DamageStatus::sinks);
+    }
+  }
+  EXPECT_NEAR(r.attained_index, 0.8655003157, 1e-9);
+  for (const auto& p : r.partial) EXPECT_NEAR(p.index, 0.8655003157, 1e-9);
+  EXPECT_NEAR(r.required_index, 0.492063, 1e-6);
+  EXPECT_TRUE(r.passes);
+}
+
+TEST(Index, EveryCaseSurvivingGivesAOfOne) {
+  FourZoneShip ship(0.0);  // nothing floods
+  const fr::IndexResult r = ship.index();
+  EXPECT_NEAR(r.attained_index, 1.0, 1e-12);
+}
+
+TEST(Index, NoCaseSurvivingGivesAOfZero) {
+  // An unprotected opening below every final waterline: progressive flooding, s = 0 in every case
+  // (SOLAS II-1/7-2.5.2.1).
+  FourZoneShip ship(1.0);
+  const fr::IndexResult r = ship.index({{"hole", {50, 0, 1}, fc::OpeningKind::unprotected, -1}});
+  EXPECT_EQ(r.attained_index, 0.0);
+  EXPECT_FALSE(r.passes);
+  EXPECT_NE(r.reason.find("below R"), std::string::npos);
+}
+
+TEST(Index, BitIdenticalForOneAndTwoThreads) {
+  FourZoneShip a(0.9), b(0.9);
+  const fr::IndexResult r1 = a.index({}, 1), r2 = b.index({}, 2);
+  EXPECT_EQ(r1.attained_index, r2.attained_index);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(r1.partial[k].index, r2.partial[k].index);
+  ASSERT_EQ(r1.results.size(), r2.results.size());
+  for (std::size_t i = 0; i < r1.results.size(); ++i) EXPECT_EQ(r1.results[i].s, r2.results[i].s);
+}
+
+TEST(Index, WingTankCasesSplitPByBarrier) {
+  // A port wing tank in zone 2 (b = 4 m): not symmetric, so both sides; per group the barriers' p add to p.
+  fh::Hull hull(fh::make_box_mesh(100, 20, 10), {100, 20, 10, 50});
+  const auto comps = fc::build_compartments(
+      hull, {box("WING", {25, 50}, {6, 10}, {0, 10}, 0.95), box("H2", {25, 50}, {-10, 6}, {0, 10}, 0.95)});
+  fr::SubdivisionData d;
+  d.ls_m = 100;
+  d.breadth_m = 20;
+  d.zones_x_m = {0, 25, 50, 75, 100};
+  std::vector<fc::Placement> pl;
+  for (const auto& c : comps) pl.push_back(fc::place(c, hull, d.zones_x_m, 4.0));
+  ASSERT_FALSE(fr::arrangement_is_symmetric(comps, 20));
+  const auto cases = fr::generate_cases(comps, pl, d, false);
+  const auto coeff = fr::density_coefficients(100);
+  double port_zone2 = 0, stbd_zone2 = 0;
+  for (const auto& g : cases)
+    if (g.first_zone == 2 && g.last_zone == 2) {
+      (g.side == fr::DamageSide::port ? port_zone2 : stbd_zone2) += g.p;
+      if (g.side == fr::DamageSide::port && g.barrier == 1) {
+        EXPECT_NEAR(g.b_m, 4.0, 1e-9);
+        ASSERT_EQ(g.compartments.size(), 1u);  // the wing tank alone
+        EXPECT_EQ(comps[g.compartments[0]].name, "WING");
+      }
+    }
+  EXPECT_NEAR(port_zone2, fr::p_zones(d.zones_x_m, 2, 1, coeff), 1e-12);
+  EXPECT_NEAR(stbd_zone2, fr::p_zones(d.zones_x_m, 2, 1, coeff), 1e-12);
+}
+
+TEST(Index, BadSubdivisionDataIsAnInputError) {
+  fr::SubdivisionData d;
+  d.ls_m = 100;
+  d.breadth_m = 20;
+  d.zones_x_m = {0, 50, 40, 100};
+  EXPECT_THROW(d.validate(), floodline::InputError);
+  d.zones_x_m = {0, 50, 100};
+  d.ls_m = 0;
+  EXPECT_THROW(d.validate(), floodline::InputError);
+  d.ls_m = 100;
+  d.type = fr::ShipType::passenger;
+  EXPECT_THROW(d.validate(), floodline::InputError);  // no persons on board
+  d.persons_n1 = 100;
+  d.persons_n2 = 10;
+  EXPECT_NO_THROW(d.validate());
+  d.edition = fr::Edition::solas2020;
+  EXPECT_THROW(d.validate(), floodline::InputError);
+}
+
+TEST(Index, CompartmentOutsideTheZonesIsAnInputError) {
+  FourZoneShip ship(1.0);
+  ship.data.zones_x_m = {0, 25, 50, 75};
+  ship.data.ls_m = 75;
+  EXPECT_THROW(ship.index(), floodline::InputError);
+}
