@@ -79,4 +79,57 @@ compartments::DamageResult damage_stability(const Ship& ship, const LoadCase& lc
                              options);
 }
 
+regulations::SubdivisionData subdivision_data(const Ship& ship, std::optional<regulations::Edition> edition) {
+  if (!ship.subdivision)
+    throw InputError(ship.source_path, "the ship file has no `subdivision` section",
+                     "add subdivision.zones_x_m and subdivision.initial_conditions (docs/ship-file.md)");
+  const SubdivisionSpec& s = *ship.subdivision;
+  regulations::SubdivisionData d;
+  d.type =
+      ship.info.type == ShipType::passenger ? regulations::ShipType::passenger : regulations::ShipType::cargo;
+  d.edition = edition.value_or(s.edition);
+  d.ls_m = ship.info.subdivision_length_m;
+  d.breadth_m = ship.info.breadth_m;
+  d.zones_x_m = s.zones_x_m;
+  d.persons_n1 = s.persons_n1;
+  d.persons_n2 = s.persons_n2;
+  d.persons_on_board = s.persons_on_board;
+  d.passengers = s.passengers;
+  d.lateral_area_m2 = s.lateral_area_m2;
+  d.lateral_area_lever_m = s.lateral_area_lever_m;
+  d.validate();
+  return d;
+}
+
+std::vector<regulations::GeneratedCase> generated_cases(const Ship& ship) {
+  const regulations::SubdivisionData d = subdivision_data(ship);
+  const LoadCase& ds = ship.loadcase(ship.subdivision->ds);
+  const hull::Equilibrium e = hull::solve_equilibrium(
+      compartments::intact_body(ship.hull, ship.compartments, ds.condition), ship.environment);
+  if (e.status != hull::EquilibriumStatus::converged)
+    throw InputError("subdivision.initial_conditions.ds",
+                     "load case '" + ds.name + "' does not float: " + e.message, "check the load case");
+  // Reg. 2: d at mid-length of Ls (as the index does).
+  const auto& hp = ship.hull.particulars();
+  const double x_mid = d.zones_x_m.front() + 0.5 * d.ls_m;
+  const double ds_draft =
+      e.waterplane.draft_m + e.waterplane.trim_m / hp.length_m * (hp.x_reference_m - x_mid);
+  std::vector<compartments::Placement> placements;
+  for (const auto& c : ship.compartments)
+    placements.push_back(compartments::place(c, ship.hull, d.zones_x_m, ds_draft));
+  return regulations::generate_cases(ship.compartments, placements, d,
+                                     regulations::arrangement_is_symmetric(ship.compartments, d.breadth_m));
+}
+
+regulations::IndexResult subdivision_index(const Ship& ship, std::optional<regulations::Edition> edition,
+                                           regulations::IndexOptions options) {
+  const regulations::SubdivisionData d = subdivision_data(ship, edition);
+  options.sides = ship.subdivision->sides;
+  const regulations::InitialConditions ic{&ship.loadcase(ship.subdivision->ds).condition,
+                                          &ship.loadcase(ship.subdivision->dp).condition,
+                                          &ship.loadcase(ship.subdivision->dl).condition};
+  return regulations::attained_subdivision_index(ship.hull, ship.compartments, ship.openings, ic, d,
+                                                 ship.environment, options);
+}
+
 }  // namespace floodline::engine

@@ -36,14 +36,19 @@ add_dependencies(test_engine floodline)
 gtest_discover_tests(test_engine PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # Every example ship runs through the command line (examples double as documentation).
-file(GLOB example_ships ${PROJECT_SOURCE_DIR}/examples/*/ship.yaml)
-foreach(ship ${example_ships})
-  get_filename_component(dir ${ship} DIRECTORY)
-  get_filename_component(name ${dir} NAME)
-  add_test(NAME example.${name}.hydrostatics COMMAND floodline hydrostatics ${ship} --drafts 1:1:5 --json)
-  add_test(NAME example.${name}.gz COMMAND floodline gz ${ship} --loadcase LC --heel 0:5:80 --json)
-  set_tests_properties(example.${name}.hydrostatics example.${name}.gz PROPERTIES LABELS example)
-endforeach()
+set(ex ${PROJECT_SOURCE_DIR}/examples)
+add_test(NAME example.box-barge.hydrostatics COMMAND floodline hydrostatics ${ex}/box-barge/ship.yaml --drafts 1:1:9 --json)
+add_test(NAME example.box-barge.gz COMMAND floodline gz ${ex}/box-barge/ship.yaml --loadcase LC --heel 0:5:80 --json)
+add_test(NAME example.box-barge.damage COMMAND floodline damage ${ex}/box-barge/ship.yaml --loadcase LC --all --json)
+add_test(NAME example.box-barge.index COMMAND floodline index ${ex}/box-barge/ship.yaml --json)
+add_test(NAME example.wigley.hydrostatics COMMAND floodline hydrostatics ${ex}/wigley/ship.yaml --drafts 1:0.5:9 --json)
+add_test(NAME example.wigley.gz COMMAND floodline gz ${ex}/wigley/ship.yaml --loadcase LC --heel 0:2:80 --json)
+add_test(NAME example.cargo-ship.loadcase COMMAND floodline loadcase ${ex}/cargo-ship/ship.yaml --loadcase DP --json)
+add_test(NAME example.cargo-ship.damage COMMAND floodline damage ${ex}/cargo-ship/ship.yaml --loadcase DS --all --json)
+add_test(NAME example.cargo-ship.index COMMAND floodline index ${ex}/cargo-ship/ship.yaml --json)
+set_tests_properties(example.box-barge.hydrostatics example.box-barge.gz example.box-barge.damage example.box-barge.index
+                     example.wigley.hydrostatics example.wigley.gz example.cargo-ship.loadcase example.cargo-ship.damage
+                     example.cargo-ship.index PROPERTIES LABELS example)
 
 if(FLOODLINE_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

@@ -81,9 +81,9 @@ hull::FloatingBody stage_body(const hull::Hull& hull, const std::vector<Compartm
   }
   for (std::size_t k = 0; k < stage.size(); ++k) {
     const Compartment& c = compartments.at(stage[k].compartment);
-    bool holds_liquid = false;
-    for (const TankFill& f : lc.tanks) holds_liquid |= f.tank == stage[k].compartment && f.volume_m3 > 0;
-    if (holds_liquid && options.breached_tanks_keep_liquid) continue;  // the tank is taken as intact (μ = 0)
+    bool tank = c.type == SpaceType::liquid || c.type == SpaceType::cargo_liquid;
+    for (const TankFill& f : lc.tanks) tank |= f.tank == stage[k].compartment && f.volume_m3 > 0;
+    if (tank && options.breached_tanks_keep_liquid) continue;  // the tank is taken as intact (μ = 0)
     const double mu = c.permeability.at(options.draught);
     if (mu <= 0.0) continue;
     if (stage[k].open_to_sea) {
@@ -190,9 +190,29 @@ DamageResult flood(const hull::Hull& hull, const std::vector<Compartment>& compa
   std::vector<double> heels;
   for (int k = 0; k <= steps; ++k)
     heels.push_back(theta_e + r.heel_direction * k * options.gz_step_deg * kDeg);
-  const hull::GzCurve curve = hull::gz_curve(body, heels, env, options.equilibrium);
-  r.gz = curve.points;
   const double d = r.heel_direction;
+  r.gz.reserve(heels.size());
+  double best = 0.0;
+  for (std::size_t k = 0; k < heels.size(); ++k) {
+    hull::Attitude guess;
+    const bool warm = k > 0 && hull::next_gz_guess(r.gz.back(), heels[k], &guess);
+    r.gz.push_back(hull::gz_at_heel(body, heels[k], env, options.equilibrium, warm ? &guess : nullptr));
+    const hull::GzPoint& p = r.gz.back();
+    const bool stopping = options.stop_range_deg > 0;
+    if (p.status != hull::EquilibriumStatus::converged) break;
+    if (d * p.gz_m < 0.0) {
+      if (k > 0 && stopping) break;  // vanished: nothing further counts for θv, and s no longer changes
+      continue;
+    }
+    best = std::max(best, d * p.gz_m);
+    if (options.stop_range_deg > 0 &&
+        static_cast<double>(k) * options.gz_step_deg >= options.stop_range_deg - 1e-9 &&
+        best >= options.stop_gz_m && k + 1 < heels.size()) {
+      r.stopped_early = true;
+      break;
+    }
+  }
+
   auto lever = [&](std::size_t k) { return d * r.gz[k].gz_m; };
   auto along = [&](std::size_t k) { return d * (r.gz[k].heel_rad - theta_e); };  // ≥ 0, increasing
 

@@ -469,20 +469,24 @@ Equilibrium solve_equilibrium(const FloatingBody& body, const Environment& env,
   if (best.status != EquilibriumStatus::converged || best.gm_m >= 0.0) return best;
 
   // Unstable in heel (negative GM, e.g. upright with loll): walk the GZ curve away from it on both sides and
-  // take the nearest stable crossing (GZ from negative to positive with increasing heel on that side).
+  // take the nearest stable crossing (GZ from negative to positive with increasing heel on that side). The
+  // walk starts finely: a loll angle can be a fraction of a degree (a nearly pressed-full tank).
+  static const double kWalk_deg[] = {0.05, 0.1, 0.2, 0.5, 1,  2,  3,  4,  5,  6,  8,  10, 12, 15, 18, 21,
+                                     24,   27,  30,  35,  40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90};
   Equilibrium stable = best;
   double best_distance = std::numeric_limits<double>::infinity();
   for (const double side : {1.0, -1.0}) {
     double c = sol.c, t = sol.t;
     double prev_heel = sol.h, prev_gz = 0.0;
-    for (int k = 1; k <= 90; ++k) {
-      const double heel = sol.h + side * k * (kPi / 180.0);
+    bool have_prev = false;
+    for (const double step_deg : kWalk_deg) {
+      const double heel = sol.h + side * step_deg * (kPi / 180.0);
       const Solution p = solve(s, options, c, t, heel, false);
       if (!p.ok) break;
       c = p.c;
       t = p.t;
       const double gz = -p.eval.f[2] / p.eval.volume * side;  // towards upright positive
-      if (k > 1 && prev_gz < 0.0 && gz >= 0.0) {
+      if (have_prev && prev_gz < 0.0 && gz >= 0.0) {
         const double guess = prev_heel + (heel - prev_heel) * prev_gz / (prev_gz - gz);
         const Solution q = solve(s, options, p.c, p.t, guess, true);
         const Equilibrium r = make_result(s, q);
@@ -493,8 +497,10 @@ Equilibrium solve_equilibrium(const FloatingBody& body, const Environment& env,
         }
         break;
       }
+      if (!have_prev && gz >= 0.0) break;  // not unstable on this side after all
       prev_heel = heel;
       prev_gz = gz;
+      have_prev = true;
     }
   }
   if (stable.gm_m > 0) stable.message = "upright is unstable (GM < 0); the ship lolls to this angle";
@@ -544,13 +550,7 @@ GzCurve gz_curve(const FloatingBody& body, const std::vector<double>& heels_rad,
   const GzPoint* prev = nullptr;
   for (double heel : heels_rad) {
     Attitude guess;
-    const bool warm = prev && prev->status == EquilibriumStatus::converged &&
-                      prev->waterplane_centroid_m.allFinite() && std::abs(heel - prev->heel_rad) <= 0.2;
-    if (warm) {
-      guess.heel_rad = heel;
-      guess.trim_angle_rad = prev->attitude.trim_angle_rad;
-      guess.offset_m = attitude_normal(heel, guess.trim_angle_rad).dot(prev->waterplane_centroid_m);
-    }
+    const bool warm = prev && next_gz_guess(*prev, heel, &guess);
     GzPoint p = gz_at_heel(body, heel, env, options, warm ? &guess : nullptr);
     if (p.status != EquilibriumStatus::converged && curve.status == EquilibriumStatus::converged) {
       curve.status = p.status;
@@ -585,6 +585,16 @@ GzCurve gz_curve(const FloatingBody& body, const std::vector<double>& heels_rad,
   curve.vanishing_angle_rad = end;
   curve.range_rad = std::max(0.0, end - from_heel_rad);
   return curve;
+}
+
+bool next_gz_guess(const GzPoint& prev, double heel, Attitude* guess) {
+  if (prev.status != EquilibriumStatus::converged || !prev.waterplane_centroid_m.allFinite() ||
+      std::abs(heel - prev.heel_rad) > 0.2)
+    return false;
+  guess->heel_rad = heel;
+  guess->trim_angle_rad = prev.attitude.trim_angle_rad;
+  guess->offset_m = attitude_normal(heel, guess->trim_angle_rad).dot(prev.waterplane_centroid_m);
+  return true;
 }
 
 std::vector<GzPoint> kn_curve(const Hull& hull, double displacement_t, double lcg_m,

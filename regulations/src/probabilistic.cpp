@@ -84,14 +84,22 @@ bool arrangement_is_symmetric(const std::vector<fc::Compartment>& cs, double bre
 
 namespace {
 
-// Distances of a compartment's outboard and inboard faces from the shell of the damaged side.
+// Distances of a compartment's outboard and inboard faces from the shell of the damaged side, measured with
+// the local shell half-breadth at ds. Penetration stops at the centreline (Reg. 7.6: no damage of transverse
+// extent beyond B/2): a compartment wholly on the other side is out of reach, and an inboard face at or
+// beyond the centreline is the centreline barrier, b = B/2.
 struct Reach {
   double out_m, in_m;
 };
-Reach reach(const fc::Compartment& c, const fc::Placement& p, DamageSide side) {
+Reach reach(const fc::Compartment& c, const fc::Placement& p, DamageSide side, double half_b, double tol) {
   const double hb = p.shell_half_breadth_m;
-  if (side == DamageSide::port) return {std::max(0.0, hb - c.bounds.y_m[1]), hb - c.bounds.y_m[0]};
-  return {std::max(0.0, c.bounds.y_m[0] + hb), c.bounds.y_m[1] + hb};  // starboard (and "both")
+  const bool port = side == DamageSide::port;
+  const double near_face = port ? c.bounds.y_m[1] : -c.bounds.y_m[0];  // toward the damaged shell, as +y
+  const double far_face = port ? c.bounds.y_m[0] : -c.bounds.y_m[1];
+  if (near_face <= tol) return {std::numeric_limits<double>::infinity(), half_b};  // wholly on the other side
+  const double out = std::max(0.0, hb - near_face);
+  const double in = far_face <= tol ? half_b : std::min(half_b, hb - far_face);
+  return {out, in};
 }
 
 }  // namespace
@@ -117,7 +125,7 @@ std::vector<GeneratedCase> generate_cases(const std::vector<fc::Compartment>& cs
         // Longitudinal barriers: the inboard faces (seen from this side) of the group's compartments.
         std::vector<double> barriers;
         for (std::size_t i : in_group) {
-          const double b = reach(cs[i], placements[i], side).in_m;
+          const double b = reach(cs[i], placements[i], side, half_b, tol).in_m;
           if (b > tol && b < half_b - tol) barriers.push_back(b);
         }
         std::sort(barriers.begin(), barriers.end());
@@ -137,7 +145,8 @@ std::vector<GeneratedCase> generate_cases(const std::vector<fc::Compartment>& cs
           g.p = p_zones_barrier(d.zones_x_m, j, n, g.b_m, previous, d.breadth_m, coeff);
           g.r = r_bracket(d.zones_x_m, j, n, g.b_m, previous, d.breadth_m, coeff);
           for (std::size_t i : in_group)
-            if (reach(cs[i], placements[i], side).out_m < g.b_m - tol) g.compartments.push_back(i);
+            if (reach(cs[i], placements[i], side, half_b, tol).out_m < g.b_m - tol)
+              g.compartments.push_back(i);
           previous = barriers[k];
           if (g.p > 1e-15) out.push_back(std::move(g));
         }
@@ -289,6 +298,12 @@ IndexResult attained_subdivision_index(const hull::Hull& hull, const std::vector
       fo.draught = task.draught;
       fo.gz_step_deg = options.gz_step_deg;
       fo.gz_extent_deg = options.gz_extent_deg;
+      // s cannot change once GZ has stayed positive over the Range target and reached the GZmax target
+      // (Reg. 7-2.3 caps both); passenger ships also need GZmax for s_mom, so their curves run in full.
+      if (d.type == ShipType::cargo) {
+        fo.stop_range_deg = 16.0;
+        fo.stop_gz_m = 0.12;
+      }
       fc::DamageResult r = fc::flood(hull, cs, *lcs[k], {"", task.set}, openings, env, fo);
       double s = s_factor(r, openings, task.set, cs, d, displacement[k]);
       // Reg. 7-3.1: liquids at 0 or 0.95, whichever is more severe: also the tanks taken intact.
@@ -363,6 +378,7 @@ IndexResult attained_subdivision_index(const hull::Hull& hull, const std::vector
           cr.theta_e_deg = std::abs(r.equilibrium.attitude.heel_rad) * 57.295779513082320876798;
           cr.gz_max_m = r.gz_max_m;
           cr.range_deg = r.range_rad * 57.295779513082320876798;
+          cr.gz_stopped_at_targets = r.stopped_early;
         }
         cr.levels.push_back(std::move(lr));
       }

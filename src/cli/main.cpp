@@ -4,6 +4,7 @@
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -500,6 +501,159 @@ int run_damage(const std::string& ship_path, const std::string& loadcase, const 
   return kExitOk;
 }
 
+namespace fr = floodline::regulations;
+
+json case_json(const engine::Ship& ship, const fr::GeneratedCase& g) {
+  json j;
+  j["zones"] = {g.first_zone, g.last_zone};
+  j["side"] = fr::to_string(g.side);
+  j["barrier"] = g.barrier;
+  j["b_m"] = g.b_m;
+  json names = json::array();
+  for (std::size_t i : g.compartments) names.push_back(ship.compartments[i].name);
+  j["compartments"] = names;
+  j["p"] = g.p;
+  j["r"] = g.r;
+  return j;
+}
+
+const char* draught_name(compartments::Draught d) {
+  return d == compartments::Draught::ds ? "ds" : d == compartments::Draught::dp ? "dp" : "dl";
+}
+
+std::string zone_text(const fr::GeneratedCase& g) {
+  return g.first_zone == g.last_zone ? std::to_string(g.first_zone)
+                                     : std::to_string(g.first_zone) + "-" + std::to_string(g.last_zone);
+}
+
+std::string names_text(const engine::Ship& ship, const std::vector<std::size_t>& idx) {
+  std::string s;
+  for (std::size_t i : idx) s += (s.empty() ? "" : ",") + ship.compartments[i].name;
+  return s.empty() ? "-" : s;
+}
+
+int run_cases(const std::string& ship_path, const OutputFlags& out) {
+  const engine::Ship ship = engine::load_ship(ship_path);
+  print_warnings(ship);
+  const auto cases = engine::generated_cases(ship);
+  double sum = 0;
+  for (const auto& g : cases) sum += g.p;
+  if (out.json) {
+    json doc;
+    doc["ship"] = ship.info.name;
+    json arr = json::array();
+    for (const auto& g : cases) arr.push_back(case_json(ship, g));
+    doc["cases"] = arr;
+    doc["sum_p"] = sum;
+    std::cout << doc.dump(2) << "\n";
+    return kExitOk;
+  }
+  fmt::print("{} — {} damage cases (SOLAS II-1/7-1), Σp = {:.12f}\n\n", ship.info.name, cases.size(), sum);
+  fmt::print("{:>7} {:>10} {:>8} {:>8} {:>12} {:>10}  {}\n", "zones", "side", "barrier", "b m", "p", "r",
+             "compartments");
+  for (const auto& g : cases)
+    fmt::print("{:>7} {:>10} {:>8} {:8.3f} {:12.8f} {:10.6f}  {}\n", zone_text(g), fr::to_string(g.side),
+               g.barrier, g.b_m, g.p, g.r, names_text(ship, g.compartments));
+  return kExitOk;
+}
+
+int run_index(const std::string& ship_path, const std::string& edition, int threads, const OutputFlags& out) {
+  std::optional<fr::Edition> ed;
+  if (edition == "2009")
+    ed = fr::Edition::solas2009;
+  else if (edition == "2020")
+    ed = fr::Edition::solas2020;
+  else if (!edition.empty())
+    throw InputError("--edition " + edition, "unknown edition", "use 2009 or 2020");
+  if (threads < 0) throw InputError("--threads", "must not be negative", "0 uses every core");
+  const engine::Ship ship = engine::load_ship(ship_path);
+  print_warnings(ship);
+  fr::IndexOptions o;
+  o.threads = threads;
+  o.progress = !out.json && !out.csv;
+  const fr::IndexResult r = engine::subdivision_index(ship, ed, o);
+  if (out.json) {
+    json doc;
+    doc["ship"] = ship.info.name;
+    doc["edition"] = engine::subdivision_data(ship, ed).edition == fr::Edition::solas2020 ? "2020" : "2009";
+    doc["required_index"] = r.required_index;
+    doc["attained_index"] = r.attained_index;
+    doc["passes"] = r.passes;
+    if (!r.reason.empty()) doc["reason"] = r.reason;
+    json partial;
+    for (const auto& p : r.partial)
+      partial[draught_name(p.draught)] = {
+          {"loadcase", p.loadcase}, {"draft_m", p.draft_m}, {"index", p.index}, {"floor", p.floor}};
+    doc["partial"] = partial;
+    json arr = json::array();
+    for (const auto& c : r.results) {
+      const fr::GeneratedCase& g = r.cases[c.case_index];
+      json j = case_json(ship, g);
+      j["draught"] = draught_name(c.draught);
+      j["v"] = c.v;
+      j["s"] = c.s;
+      j["contribution"] = c.contribution;
+      j["status"] = compartments::to_string(c.status);
+      j["theta_e_deg"] = c.theta_e_deg;
+      j["gz_max_m"] = c.gz_max_m;
+      j["range_deg"] = c.range_deg;
+      j["gz_stopped_at_targets"] = c.gz_stopped_at_targets;
+      json levels = json::array();
+      for (const auto& l : c.levels) {
+        json names = json::array();
+        for (std::size_t i : l.governing) names.push_back(ship.compartments[i].name);
+        levels.push_back({{"h_m", l.h_m}, {"v", l.v}, {"s_min", l.s_min}, {"governing", names}});
+      }
+      j["levels"] = levels;
+      arr.push_back(j);
+    }
+    doc["cases"] = arr;
+    doc["flooding_calculations"] = r.evaluations;
+    std::cout << doc.dump(2) << "\n";
+  } else if (out.csv) {
+    std::cout << "draught,zones,side,barrier,b_m,compartments,p,r,v,s,contribution,status,theta_e_deg,gz_max_"
+                 "m,range_deg\n";
+    for (const auto& c : r.results) {
+      const fr::GeneratedCase& g = r.cases[c.case_index];
+      std::string names = names_text(ship, g.compartments);
+      std::replace(names.begin(), names.end(), ',', ';');
+      std::cout << fmt::format(
+          "{},{},{},{},{:.10g},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{},{:.10g},{:.10g},{:.10g}\n",
+          draught_name(c.draught), zone_text(g), fr::to_string(g.side), g.barrier, g.b_m, names, g.p, g.r,
+          c.v, c.s, c.contribution, compartments::to_string(c.status), c.theta_e_deg, c.gz_max_m,
+          c.range_deg);
+    }
+  } else {
+    fmt::print("{} — SOLAS II-1 Part B-1 subdivision index\n\n", ship.info.name);
+    fmt::print("{:<8} {:<10} {:>9} {:>9} {:>9}  {:>10} {:>10}\n", "draught", "loadcase", "d m", "A_c",
+               "floor", "cases", "");
+    for (const auto& p : r.partial)
+      fmt::print("{:<8} {:<10} {:9.3f} {:9.5f} {:9.5f}  {:>10}\n", draught_name(p.draught), p.loadcase,
+                 p.draft_m, p.index, p.floor, p.index >= p.floor ? "ok" : "BELOW");
+    fmt::print("\nA = {:.5f}   R = {:.5f}   {}\n", r.attained_index, r.required_index,
+               r.passes ? "PASSES" : "FAILS");
+    if (!r.reason.empty()) fmt::print("  {}\n", r.reason);
+    fmt::print("{} damage cases, {} flooding calculations\n\n", r.cases.size(), r.evaluations);
+    fmt::print(
+        "GZ curves stop once GZ has stayed positive over 16° and reached 0.12 m (s is then capped):\n"
+        "GZmax and range marked ≥ are at least the value shown.\n\n");
+    fmt::print("{:<3} {:>7} {:>10} {:>3} {:>7} {:>10} {:>6} {:>7} {:>10} {:>7} {:>8} {:>7}  {}\n", "d",
+               "zones", "side", "k", "b m", "p", "v", "s", "p·v·s", "θe °", "GZmax m", "range °",
+               "compartments");
+    for (const auto& c : r.results) {
+      const fr::GeneratedCase& g = r.cases[c.case_index];
+      const char* at_least = c.gz_stopped_at_targets ? "≥" : " ";
+      fmt::print(
+          "{:<3} {:>7} {:>10} {:>3} {:7.3f} {:10.7f} {:6.4f} {:7.5f} {:10.7f} {:7.2f} {}{:7.4f} {}{:6.2f}  "
+          "{}\n",
+          draught_name(c.draught), zone_text(g), fr::to_string(g.side), g.barrier, g.b_m, g.p, c.v, c.s,
+          c.contribution, c.theta_e_deg, at_least, c.gz_max_m, at_least, c.range_deg,
+          names_text(ship, g.compartments));
+    }
+  }
+  return kExitOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -556,6 +710,21 @@ int main(int argc, char** argv) {
   dmg->add_flag("--json", out.json, "one JSON document on stdout");
   dmg->add_flag("--csv", out.csv, "CSV on stdout");
 
+  auto* cases_cmd =
+      app.add_subcommand("cases", "the damage cases SOLAS II-1/7-1 generates from the zones, with p and r");
+  cases_cmd->add_option("ship", ship_path, "ship file (YAML)")->required();
+  cases_cmd->add_flag("--json", out.json, "one JSON document on stdout");
+
+  auto* index_cmd = app.add_subcommand("index", "attained subdivision index A against the required R");
+  std::string edition;
+  int threads = 0;
+  index_cmd->add_option("ship", ship_path, "ship file (YAML)")->required();
+  index_cmd->add_option("--edition", edition, "2009 (default, or the ship file's) or 2020");
+  index_cmd->add_option("--threads", threads,
+                        "worker threads (0 = every core); the result does not depend on it");
+  index_cmd->add_flag("--json", out.json, "one JSON document on stdout");
+  index_cmd->add_flag("--csv", out.csv, "per-case CSV on stdout");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -570,6 +739,8 @@ int main(int argc, char** argv) {
     if (gz->parsed())
       return run_gz(ship_path, loadcase, heels, damage, flooding_options(method, draught, tanks), out);
     if (lcmd->parsed()) return run_loadcase(ship_path, loadcase, out);
+    if (cases_cmd->parsed()) return run_cases(ship_path, out);
+    if (index_cmd->parsed()) return run_index(ship_path, edition, threads, out);
     if (dmg->parsed())
       return run_damage(ship_path, loadcase, case_name, all, flooding_options(method, draught, tanks), out);
   } catch (const InputError& e) {

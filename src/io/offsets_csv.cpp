@@ -37,10 +37,10 @@ std::vector<hull::Station> read_offsets_csv(const std::string& path) {
   if (!in.good()) throw InputError(path, "offsets file cannot be read", "check its permissions");
   std::string line;
   int line_no = 0;
-  // Header.
+  // Header (blank lines and # comments before it are skipped).
   while (std::getline(in, line)) {
     ++line_no;
-    if (!trim(line).empty()) break;
+    if (!trim(line).empty() && trim(line)[0] != '#') break;
   }
   const auto header = split(line);
   if (header != std::vector<std::string>{"x_m", "z_m", "half_breadth_m"})

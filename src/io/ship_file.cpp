@@ -1,4 +1,5 @@
 // Reading ship files (YAML, interfaces.md "Ship file"): the one I/O place that turns a file into structs.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -382,6 +383,12 @@ Ship load_ship(const std::string& path) {
                          "zone limits must increase; limit " + std::to_string(k + 1) + " (" +
                              fixed(spec.zones_x_m[k]) + " m) is not above the one before",
                          "list the limits from aft to forward");
+    const double span = spec.zones_x_m.back() - spec.zones_x_m.front();
+    if (std::abs(span - info.subdivision_length_m) > 1e-6 * info.subdivision_length_m)
+      throw InputError(r.where_key("zones_x_m"),
+                       "the zones span " + fixed(span) + " m but ship.subdivision_length_m is " +
+                           fixed(info.subdivision_length_m) + " m",
+                       "the first limit is the aft terminal and the last the forward terminal of Ls");
     MapReader ic(r.child("initial_conditions"), path, "subdivision.initial_conditions");
     for (auto [key, target] :
          {std::pair<const char*, std::string*>{"ds", &spec.ds}, {"dp", &spec.dp}, {"dl", &spec.dl}}) {
@@ -391,7 +398,57 @@ Ship load_ship(const std::string& path) {
                          "name a load case defined under `loadcases:`");
     }
     ic.finish();
+    if (auto e = r.optional_text("edition")) {
+      if (*e == "2009")
+        spec.edition = regulations::Edition::solas2009;
+      else if (*e == "2020")
+        spec.edition = regulations::Edition::solas2020;
+      else
+        throw InputError(r.where_key("edition"), "unknown edition '" + *e + "'", "use 2009 or 2020");
+    }
+    if (auto sd = r.optional_text("sides")) {
+      if (*sd == "mean")
+        spec.sides = regulations::SideCombination::mean;
+      else if (*sd == "worse")
+        spec.sides = regulations::SideCombination::worse;
+      else
+        throw InputError(r.where_key("sides"), "unknown choice '" + *sd + "'",
+                         "use mean or worse (SOLAS II-1/7.5)");
+    }
+    auto count = [&](MapReader& m, const std::string& key) -> std::optional<int> {
+      if (!m.has(key)) return std::nullopt;
+      const int v = m.integer(key, 0);
+      if (v < 0) throw InputError(m.where_key(key), "must not be negative", "give a number of persons");
+      return v;
+    };
+    if (YAML::Node persons = r.child("persons", false)) {
+      MapReader pm(persons, path, "subdivision.persons");
+      spec.persons_n1 = count(pm, "n1");
+      spec.persons_n2 = count(pm, "n2");
+      if (!spec.persons_n1 || !spec.persons_n2)
+        throw InputError(pm.where_key("n1"), "persons needs n1 and n2",
+                         "give {n1: lifeboat places, n2: others}");
+      pm.finish();
+    }
+    spec.persons_on_board = count(r, "persons_on_board");
+    spec.passengers = count(r, "passengers");
+    if (YAML::Node wind = r.child("wind", false)) {
+      MapReader w(wind, path, "subdivision.wind");
+      spec.lateral_area_m2 = w.positive("lateral_area_m2");
+      spec.lateral_area_lever_m = w.positive("lever_m");
+      w.finish();
+    }
     r.finish();
+    if (info.type == ShipType::passenger) {
+      if (spec.edition == regulations::Edition::solas2009 && !spec.persons_n1)
+        throw InputError(r.where_key("zones_x_m"),
+                         "a passenger ship needs subdivision.persons {n1, n2} (SOLAS 2009 R)",
+                         "add the numbers of persons");
+      if (spec.edition == regulations::Edition::solas2020 && !spec.persons_on_board)
+        throw InputError(r.where_key("zones_x_m"),
+                         "a passenger ship needs subdivision.persons_on_board (SOLAS 2020 R)",
+                         "add the number of persons on board");
+    }
     ship.subdivision = spec;
   }
   top.finish();

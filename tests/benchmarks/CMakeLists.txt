@@ -10,3 +10,9 @@ target_link_libraries(bench_compartments PRIVATE floodline::compartments floodli
                       floodline_warnings)
 add_test(NAME bench.compartments.smoke COMMAND bench_compartments --benchmark_min_time=0.01)
 set_tests_properties(bench.compartments.smoke PROPERTIES LABELS unit)
+
+add_executable(bench_index bench_index.cpp)
+target_link_libraries(bench_index PRIVATE floodline::engine benchmark::benchmark floodline_warnings)
+target_compile_definitions(bench_index PRIVATE FLOODLINE_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
+add_test(NAME bench.index.smoke COMMAND bench_index --benchmark_filter=BM_CargoShipIndex/2)
+set_tests_properties(bench.index.smoke PROPERTIES LABELS unit)

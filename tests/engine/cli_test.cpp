@@ -181,3 +181,42 @@ TEST(Cli, LoadcaseReportsGmSolidAndFluid) {
   EXPECT_NEAR(j["loadcase"]["displacement_t"].get<double>(), 10250.0, 1e-9);
   EXPECT_NEAR(j["equilibrium"]["gm_m"].get<double>(), j["equilibrium"]["gm_solid_m"].get<double>(), 1e-12);
 }
+
+TEST(Cli, CasesListsEveryGroupWithPAndR) {
+  const CliRun r = run("cases " + kBox + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["cases"].size(), 12u);  // 5 zones: 15 groups, the ones with p = 0 dropped
+  for (const auto& c : j["cases"])
+    for (const char* key : {"zones", "side", "barrier", "b_m", "compartments", "p", "r"})
+      EXPECT_TRUE(c.contains(key)) << key;
+  EXPECT_NEAR(j["sum_p"].get<double>(), 1.0, 1e-12);
+}
+
+TEST(Cli, IndexJsonHasEveryContractKey) {
+  const CliRun r = run("index " + kBox + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  for (const char* key : {"required_index", "attained_index", "passes", "partial", "cases"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  for (const char* d : {"ds", "dp", "dl"}) {
+    EXPECT_TRUE(j["partial"][d].contains("draft_m")) << d;
+    EXPECT_TRUE(j["partial"][d].contains("index")) << d;
+  }
+  for (const char* key : {"draught", "zones", "side", "barrier", "compartments", "p", "r", "v", "s"})
+    EXPECT_TRUE(j["cases"][0].contains(key)) << key;
+  EXPECT_NEAR(j["required_index"].get<double>(), 0.492063, 1e-6);
+  EXPECT_EQ(run("index " + kBox + " --edition 1990").status, 2);
+}
+
+TEST(Cli, IndexOfTheCargoShipIsBitIdenticalForOneAndTwoThreads) {
+  const std::string ship = std::string(FLOODLINE_EXAMPLES) + "/cargo-ship/ship.yaml";
+  const CliRun a = run("index " + ship + " --json --threads 1");
+  const CliRun b = run("index " + ship + " --json --threads 2");
+  ASSERT_EQ(a.status, 0) << a.err;
+  ASSERT_EQ(b.status, 0) << b.err;
+  EXPECT_EQ(a.out, b.out);  // every digit of every case
+  const json j = json::parse(a.out);
+  EXPECT_GT(j["cases"].size(), 300u);
+  EXPECT_TRUE(j["passes"].get<bool>());
+}

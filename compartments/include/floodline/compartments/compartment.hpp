@@ -86,7 +86,7 @@ struct Placement {
   // (SOLAS II-1/7-1.1.2, mean over the compartment's length); B/2 for a compartment reaching the centreline.
   double b_m = 0.0;
   double z_bottom_m = 0.0, z_top_m = 0.0;  // the decks (or tank top / bottom) that bound it
-  double shell_half_breadth_m = 0.0;       // mean half-breadth of the hull at ds over the compartment's length
+  double shell_half_breadth_m = 0.0;  // mean half-breadth of the hull at ds over the compartment's length
 };
 
 // `zones_x_m`: zone limits from the aft terminal to the forward terminal. Throws InputError when the

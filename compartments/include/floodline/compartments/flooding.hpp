@@ -44,6 +44,9 @@ struct FloodingOptions {
       false;                 // false: a breached tank loses its liquid and floods with sea water
   double gz_step_deg = 1.0;  // GZ from the damaged equilibrium in the direction of the heel
   double gz_extent_deg = 60.0;
+  // Stop the GZ curve once GZ has stayed positive over `stop_range_deg` from θe and reached `stop_gz_m`: what
+  // the index does when s can no longer change (SOLAS s_final caps GZmax and Range). 0 = the whole extent.
+  double stop_range_deg = 0.0, stop_gz_m = 0.0;
   hull::EquilibriumOptions equilibrium;
   void validate() const;
 };
@@ -84,7 +87,8 @@ struct DamageResult {
   bool theta_v_by_opening = false;
   std::string theta_v_opening;
   bool vanishing_found = false;  // false: GZ positive to the end of the computed range
-  double range_rad = 0.0;        // θv - θe
+  bool stopped_early = false;  // the curve stopped at the FloodingOptions stop criteria (GZmax, range ≥ them)
+  double range_rad = 0.0;      // θv - θe
   std::vector<OpeningState> openings;
 };
 

@@ -73,6 +73,7 @@ struct CaseResult {
   double contribution = 0.0;  // p·s (times ½ when port and starboard are averaged)
   // The final-stage figures of the set that governs the first level:
   double theta_e_deg = 0, gz_max_m = 0, range_deg = 0;
+  bool gz_stopped_at_targets = false;  // the curve stopped once s was capped: GZmax, range are "at least"
   compartments::DamageStatus status = compartments::DamageStatus::survives;
 };
 

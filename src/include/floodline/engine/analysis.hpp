@@ -32,6 +32,17 @@ compartments::DamageResult damage_stability(const Ship& ship, const LoadCase& lc
                                             const compartments::DamageCase& dc,
                                             const compartments::FloodingOptions& options = {});
 
+// SOLAS II-1 Part B-1 data of the ship (throws InputError if the ship file has no `subdivision`).
+regulations::SubdivisionData subdivision_data(const Ship& ship,
+                                              std::optional<regulations::Edition> edition = {});
+
+// The damage cases SOLAS II-1/7-1 generates from the zones (placement at the ds initial condition).
+std::vector<regulations::GeneratedCase> generated_cases(const Ship& ship);
+
+// The attained subdivision index against the required one.
+regulations::IndexResult subdivision_index(const Ship& ship, std::optional<regulations::Edition> edition = {},
+                                           regulations::IndexOptions options = {});
+
 constexpr double kDegPerRad = 57.295779513082320876798;
 constexpr double kRadPerDeg = 1.0 / kDegPerRad;
 

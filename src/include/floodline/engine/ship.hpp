@@ -12,6 +12,7 @@
 #include "floodline/hull/equilibrium.hpp"
 #include "floodline/hull/hull.hpp"
 #include "floodline/hull/hydrostatics.hpp"
+#include "floodline/regulations/probabilistic.hpp"
 
 namespace floodline::engine {
 
@@ -33,6 +34,10 @@ struct LoadCase {
 struct SubdivisionSpec {
   std::vector<double> zones_x_m;
   std::string ds, dp, dl;  // load case names for the deepest, partial and light draughts
+  regulations::Edition edition = regulations::Edition::solas2009;
+  regulations::SideCombination sides = regulations::SideCombination::mean;
+  std::optional<int> persons_n1, persons_n2, persons_on_board, passengers;
+  double lateral_area_m2 = 0.0, lateral_area_lever_m = 0.0;
 };
 
 struct Ship {
