@@ -20,3 +20,12 @@ for ship in examples/box-barge/ship.yaml examples/wigley/ship.yaml; do
     echo
   fi
 done
+ship=examples/cargo-ship/ship.yaml
+echo "=== $ship: the full damage-stability run"
+for lc in DS DP DL; do
+  $fl loadcase "$ship" --loadcase $lc
+  echo
+done
+$fl damage "$ship" --loadcase DS --all
+echo
+$fl index "$ship"
