@@ -2,13 +2,17 @@
 add_library(floodline_engine
   io/ship_file.cpp
   io/offsets_csv.cpp
-  analysis.cpp)
+  analysis.cpp
+  dynamics/floquet.cpp
+  dynamics/gm_table.cpp)
 add_library(floodline::engine ALIAS floodline_engine)
 set_target_properties(floodline_engine PROPERTIES EXPORT_NAME engine OUTPUT_NAME floodline_engine)
 target_include_directories(floodline_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(floodline_engine PUBLIC floodline::regulations floodline::hull
                       PRIVATE yaml-cpp $<BUILD_INTERFACE:floodline_warnings>)
+find_package(Boost REQUIRED)
+target_link_libraries(floodline_engine PRIVATE Boost::boost)
 
 add_executable(floodline cli/main.cpp)
 target_link_libraries(floodline PRIVATE floodline::engine CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json

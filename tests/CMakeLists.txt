@@ -24,14 +24,17 @@ target_link_libraries(test_regulations PRIVATE floodline::regulations floodline_
                       floodline_warnings)
 gtest_discover_tests(test_regulations PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
+find_package(GSL REQUIRED)  # test-only oracle: Mathieu characteristic values
 add_executable(test_engine
   engine/ship_file_test.cpp
-  engine/cli_test.cpp)
+  engine/cli_test.cpp
+  engine/dynamics_test.cpp)
 target_link_libraries(test_engine PRIVATE floodline::engine floodline_test_support GTest::gtest_main
-                      nlohmann_json::nlohmann_json floodline_warnings)
+                      nlohmann_json::nlohmann_json GSL::gsl floodline_warnings)
 target_compile_definitions(test_engine PRIVATE
   FLOODLINE_EXE="$<TARGET_FILE:floodline>"
-  FLOODLINE_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
+  FLOODLINE_EXAMPLES="${PROJECT_SOURCE_DIR}/examples"
+  FLOODLINE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(test_engine floodline)
 gtest_discover_tests(test_engine PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 

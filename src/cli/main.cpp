@@ -11,6 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include "floodline/engine/analysis.hpp"
+#include "floodline/engine/dynamics/floquet.hpp"
+#include "floodline/engine/dynamics/gm_table.hpp"
 #include "floodline/engine/ship.hpp"
 #include "floodline/hull/error.hpp"
 
@@ -654,6 +656,132 @@ int run_index(const std::string& ship_path, const std::string& edition, int thre
   return kExitOk;
 }
 
+namespace dyn = floodline::engine::dynamics;
+
+json complex_json(const std::complex<double>& z) {
+  return json::array({z.real(), z.imag()});
+}
+
+int run_floquet(const dyn::MathieuParameters& p, int steps, const OutputFlags& out) {
+  dyn::FloquetOptions o;
+  o.steps_per_period = steps;
+  const dyn::FloquetResult r = dyn::floquet(p, o);
+  if (out.json) {
+    json doc;
+    doc["alpha"] = p.alpha;
+    doc["gamma"] = p.gamma;
+    doc["mu"] = p.mu;
+    doc["multipliers"] = json::array({complex_json(r.multipliers[0]), complex_json(r.multipliers[1])});
+    doc["max_modulus"] = r.max_modulus;
+    doc["growth_per_period"] = r.growth_per_period;
+    doc["stable"] = r.stable();
+    doc["verdict"] = dyn::to_string(r.verdict);
+    std::cout << doc.dump(2) << "\n";
+    return kExitOk;
+  }
+  fmt::print("damped Mathieu φ'' + μφ' + (α + γ cos τ)φ = 0 with α = {}, γ = {}, μ = {}\n", p.alpha, p.gamma,
+             p.mu);
+  for (const auto& z : r.multipliers)
+    fmt::print("  multiplier {:+.12f} {:+.12f} i   |ρ| = {:.12f}\n", z.real(), z.imag(), std::abs(z));
+  fmt::print("max |ρ| = {:.12f}, growth {:.6f} per period: {}\n", r.max_modulus, r.growth_per_period,
+             dyn::to_string(r.verdict));
+  return kExitOk;
+}
+
+int run_chart(const std::string& alphas, const std::string& gammas, double mu, int steps, int threads,
+              const OutputFlags& out) {
+  const auto a = engine::parse_range(alphas, "--alpha");
+  const auto g = engine::parse_range(gammas, "--gamma");
+  dyn::ChartGrid grid;
+  grid.alpha_min = a.front();
+  grid.alpha_max = a.back();
+  grid.alpha_points = static_cast<int>(a.size());
+  grid.gamma_min = g.front();
+  grid.gamma_max = g.back();
+  grid.gamma_points = static_cast<int>(g.size());
+  grid.mu = mu;
+  grid.steps_per_period = steps;
+  grid.threads = threads;
+  const dyn::Chart c = dyn::ince_strutt_chart(grid);
+  if (out.json) {
+    json doc;
+    doc["mu"] = mu;
+    json av = json::array(), gv = json::array(), rows = json::array();
+    for (int i = 0; i < grid.alpha_points; ++i) av.push_back(c.alpha(i));
+    for (int j = 0; j < grid.gamma_points; ++j) {
+      gv.push_back(c.gamma(j));
+      json row = json::array();
+      for (int i = 0; i < grid.alpha_points; ++i) row.push_back(c.at(i, j));
+      rows.push_back(row);
+    }
+    doc["alpha"] = av;
+    doc["gamma"] = gv;
+    doc["max_modulus"] = rows;  // [gamma index][alpha index]
+    std::cout << doc.dump() << "\n";
+    return kExitOk;
+  }
+  std::cout << "alpha,gamma,max_modulus,stable\n";
+  for (int j = 0; j < grid.gamma_points; ++j)
+    for (int i = 0; i < grid.alpha_points; ++i)
+      std::cout << fmt::format("{:.10g},{:.10g},{:.12g},{}\n", c.alpha(i), c.gamma(j), c.at(i, j),
+                               c.at(i, j) <= 1.0 ? 1 : 0);
+  return kExitOk;
+}
+
+int run_gamma(const std::string& ship_path, const std::string& table_path, double alpha,
+              const OutputFlags& out) {
+  if (ship_path.empty() == table_path.empty())
+    throw InputError("roll gamma", "give either a ship file or --gm-table",
+                     "e.g. --gm-table table5_gm_damage.csv");
+  dyn::GmTable table;
+  if (!table_path.empty()) {
+    table = dyn::read_gm_table(table_path);
+  } else {
+    // GMs from the damage engine: every load case intact and with every listed damage case (lost buoyancy).
+    const engine::Ship ship = engine::load_ship(ship_path);
+    print_warnings(ship);
+    if (ship.damage_cases.empty())
+      throw InputError(ship_path, "the ship file lists no damage cases", "add damage_cases");
+    for (const auto& lc : ship.loadcases) {
+      table.loadcases.push_back(lc.name);
+      table.intact_gm_m.push_back(engine::loading_summary(ship, lc).equilibrium.gm_m);
+    }
+    for (const auto& d : ship.damage_cases) {
+      dyn::GmTable::Row row{d.name, names_text(ship, d.compartments), {}};
+      for (const auto& lc : ship.loadcases)
+        row.gm_m.push_back(engine::damage_stability(ship, lc, d).equilibrium.gm_m);
+      table.rows.push_back(row);
+    }
+  }
+  const auto lcs = dyn::gamma_maxima(table, alpha);
+  if (out.json) {
+    json doc;
+    doc["alpha"] = alpha;
+    json arr = json::array();
+    for (const auto& lc : lcs) {
+      json j;
+      j["name"] = lc.loadcase;
+      j["gm_intact_m"] = lc.gm_intact_m;
+      json cs = json::array();
+      for (const auto& c : lc.cases)
+        cs.push_back(
+            {{"name", c.damage_case}, {"compartment", c.compartment}, {"gm_m", c.gm_m}, {"gamma", c.gamma}});
+      j["cases"] = cs;
+      j["max"] = {{"case", lc.max.damage_case}, {"compartment", lc.max.compartment}, {"gamma", lc.max.gamma}};
+      arr.push_back(j);
+    }
+    doc["loadcases"] = arr;
+    std::cout << doc.dump(2) << "\n";
+    return kExitOk;
+  }
+  fmt::print("γ = α·|GM_intact − GM_damaged|/GM_intact with α = {}\n\n{:<10} {:>12} {:>10} {:>14} {:>8}\n",
+             alpha, "load case", "GM intact m", "max case", "compartment", "γ max");
+  for (const auto& lc : lcs)
+    fmt::print("{:<10} {:12.3f} {:>10} {:>14} {:8.4f}\n", lc.loadcase, lc.gm_intact_m, lc.max.damage_case,
+               lc.max.compartment, lc.max.gamma);
+  return kExitOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -725,6 +853,34 @@ int main(int argc, char** argv) {
   index_cmd->add_flag("--json", out.json, "one JSON document on stdout");
   index_cmd->add_flag("--csv", out.csv, "per-case CSV on stdout");
 
+  auto* roll = app.add_subcommand("roll", "roll dynamics: parametric roll (Floquet), γ from damage");
+  roll->require_subcommand(1);
+  dyn::MathieuParameters mp;
+  int steps = 256, chart_steps = 32;
+  auto* fl = roll->add_subcommand("floquet", "multipliers of φ'' + μφ' + (α + γ cos τ)φ = 0");
+  fl->add_option("--alpha", mp.alpha, "α = (ω_m/ω)²")->required();
+  fl->add_option("--gamma", mp.gamma, "γ = α·GM_a/GM_m")->required();
+  fl->add_option("--mu", mp.mu, "μ = 2ζω_m/ω (>= 0)")->capture_default_str();
+  fl->add_option("--steps", steps, "RKF78 steps per period")->capture_default_str();
+  fl->add_flag("--json", out.json, "one JSON document on stdout");
+  auto* chart =
+      roll->add_subcommand("chart", "Ince–Strutt chart: max |ρ| over an α × γ grid (CSV, or --json)");
+  std::string chart_alpha = "0:0.01:2", chart_gamma = "0:0.01:2";
+  chart->add_option("--alpha", chart_alpha, "α grid A:STEP:B")->capture_default_str();
+  chart->add_option("--gamma", chart_gamma, "γ grid A:STEP:B")->capture_default_str();
+  chart->add_option("--mu", mp.mu, "damping μ")->capture_default_str();
+  chart->add_option("--steps", chart_steps, "RKF78 steps per period")->capture_default_str();
+  chart->add_option("--threads", threads, "worker threads (0 = every core)");
+  chart->add_flag("--json", out.json, "one JSON document on stdout");
+  auto* gam =
+      roll->add_subcommand("gamma", "γ = α·|GM_intact − GM_damaged|/GM_intact per load and damage case");
+  std::string gm_table;
+  double gamma_alpha = 0.0;
+  gam->add_option("ship", ship_path, "ship file (YAML): GMs from the damage engine");
+  gam->add_option("--gm-table", gm_table, "CSV shaped like the study's Table 5 instead of a ship");
+  gam->add_option("--alpha", gamma_alpha, "α of the excitation")->required();
+  gam->add_flag("--json", out.json, "one JSON document on stdout");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -740,6 +896,9 @@ int main(int argc, char** argv) {
       return run_gz(ship_path, loadcase, heels, damage, flooding_options(method, draught, tanks), out);
     if (lcmd->parsed()) return run_loadcase(ship_path, loadcase, out);
     if (cases_cmd->parsed()) return run_cases(ship_path, out);
+    if (fl->parsed()) return run_floquet(mp, steps, out);
+    if (chart->parsed()) return run_chart(chart_alpha, chart_gamma, mp.mu, chart_steps, threads, out);
+    if (gam->parsed()) return run_gamma(ship_path, gm_table, gamma_alpha, out);
     if (index_cmd->parsed()) return run_index(ship_path, edition, threads, out);
     if (dmg->parsed())
       return run_damage(ship_path, loadcase, case_name, all, flooding_options(method, draught, tanks), out);

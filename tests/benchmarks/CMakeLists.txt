@@ -16,3 +16,9 @@ target_link_libraries(bench_index PRIVATE floodline::engine benchmark::benchmark
 target_compile_definitions(bench_index PRIVATE FLOODLINE_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
 add_test(NAME bench.index.smoke COMMAND bench_index --benchmark_filter=BM_CargoShipIndex/2)
 set_tests_properties(bench.index.smoke PROPERTIES LABELS unit)
+
+add_executable(bench_dynamics bench_dynamics.cpp)
+target_link_libraries(bench_dynamics PRIVATE floodline::engine benchmark::benchmark floodline_warnings)
+add_test(NAME bench.dynamics.smoke COMMAND bench_dynamics --benchmark_filter=BM_InceStrutt1000x1000/100|BM_Floquet
+         --benchmark_min_time=0.01)
+set_tests_properties(bench.dynamics.smoke PROPERTIES LABELS unit)

@@ -220,3 +220,36 @@ TEST(Cli, IndexOfTheCargoShipIsBitIdenticalForOneAndTwoThreads) {
   EXPECT_GT(j["cases"].size(), 300u);
   EXPECT_TRUE(j["passes"].get<bool>());
 }
+
+TEST(Cli, RollFloquetJsonHasEveryContractKey) {
+  const CliRun r = run("roll floquet --alpha 0.25 --gamma 0.1 --mu 0.01 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  ASSERT_EQ(j["multipliers"].size(), 2u);
+  EXPECT_EQ(j["multipliers"][0].size(), 2u);
+  EXPECT_GT(j["max_modulus"].get<double>(), 1.0);
+  EXPECT_FALSE(j["stable"].get<bool>());
+  EXPECT_EQ(run("roll floquet --alpha 0.25 --gamma 0.1 --mu -0.1").status, 2);
+}
+
+TEST(Cli, RollGammaReproducesTable7FromTheGmTable) {
+  const CliRun r = run("roll gamma --gm-table " FLOODLINE_TEST_DATA
+                       "/reference-study/table5_gm_damage.csv --alpha 3.783 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  ASSERT_EQ(j["loadcases"].size(), 8u);
+  for (const char* key : {"name", "gm_intact_m", "cases", "max"})
+    EXPECT_TRUE(j["loadcases"][0].contains(key)) << key;
+  EXPECT_EQ(j["loadcases"][0]["max"]["case"], "D7");
+  EXPECT_EQ(j["loadcases"][0]["max"]["compartment"], "T4B");
+  EXPECT_EQ(run("roll gamma --gm-table /nonexistent.csv --alpha 3.783").status, 2);
+}
+
+TEST(Cli, RollGammaFromTheDamageEngine) {
+  const CliRun r =
+      run("roll gamma " + std::string(FLOODLINE_EXAMPLES) + "/cargo-ship/ship.yaml --alpha 3.783 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  ASSERT_EQ(j["loadcases"].size(), 3u);
+  EXPECT_EQ(j["loadcases"][0]["cases"].size(), 3u);
+}

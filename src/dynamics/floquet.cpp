@@ -1,0 +1,149 @@
+#include "floodline/engine/dynamics/floquet.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <array>
+#include <atomic>
+#include <boost/numeric/odeint/stepper/runge_kutta_fehlberg78.hpp>
+#include <cmath>
+#include <thread>
+
+#include "floodline/hull/error.hpp"
+
+namespace floodline::engine::dynamics {
+
+namespace {
+constexpr double kTwoPi = 6.283185307179586476925;
+using State = std::array<double, 4>;  // (φ, φ') for the two fundamental solutions
+
+// The damped Mathieu system for both fundamental solutions at once.
+struct Mathieu {
+  MathieuParameters p;
+  void operator()(const State& x, State& dxdt, double tau) const {
+    const double k = p.alpha + p.gamma * std::cos(tau);
+    dxdt[0] = x[1];
+    dxdt[1] = -p.mu * x[1] - k * x[0];
+    dxdt[2] = x[3];
+    dxdt[3] = -p.mu * x[3] - k * x[2];
+  }
+};
+
+// Undamped Hill equation ψ'' + (a + γ cos τ)ψ = 0 with an even coefficient: the trace of the monodromy
+// matrix over 2π from the fundamental solutions at π alone, Δ = 2(y1(π) y2'(π) + y1'(π) y2(π)) (Magnus &
+// Winkler, Hill's Equation, §1.2) — half the integration of the full period.
+double hill_trace(double a, double gamma, int steps_per_period) {
+  boost::numeric::odeint::runge_kutta_fehlberg78<State> stepper;
+  State x{1.0, 0.0, 0.0, 1.0};
+  const int steps = std::max(4, steps_per_period / 2);
+  const double h = 0.5 * kTwoPi / steps;
+  const Mathieu system{{a, gamma, 0.0}};
+  for (int k = 0; k < steps; ++k) stepper.do_step(system, x, k * h, h);
+  return 2.0 * (x[0] * x[3] + x[1] * x[2]);
+}
+
+Eigen::Matrix2d monodromy(const MathieuParameters& p, int steps) {
+  boost::numeric::odeint::runge_kutta_fehlberg78<State> stepper;
+  State x{1.0, 0.0, 0.0, 1.0};
+  const double h = kTwoPi / steps;
+  const Mathieu system{p};
+  for (int k = 0; k < steps; ++k) stepper.do_step(system, x, k * h, h);
+  Eigen::Matrix2d m;
+  m << x[0], x[2], x[1], x[3];
+  return m;
+}
+}  // namespace
+
+void MathieuParameters::validate() const {
+  if (!std::isfinite(alpha) || !std::isfinite(gamma) || !std::isfinite(mu))
+    throw InputError("--alpha/--gamma/--mu", "must be finite numbers", "give plain numbers");
+  if (mu < 0) throw InputError("--mu", "negative damping (" + std::to_string(mu) + ")", "give μ >= 0");
+}
+
+void FloquetOptions::validate() const {
+  if (steps_per_period < 8 || steps_per_period > 1000000)
+    throw InputError("steps per period", "must lie in 8..1e6", "use the default 256");
+}
+
+void ChartGrid::validate() const {
+  if (!(alpha_max > alpha_min) || !(gamma_max >= gamma_min) || alpha_points < 2 || gamma_points < 1 ||
+      static_cast<double>(alpha_points) * gamma_points > 1e8)
+    throw InputError("chart grid", "needs alpha_min < alpha_max, gamma_min <= gamma_max and 2..1e8 points",
+                     "e.g. --alpha 0:0.01:2 --gamma 0:0.01:2");
+  if (!(mu >= 0)) throw InputError("--mu", "negative damping", "give μ >= 0");
+  if (steps_per_period < 8) throw InputError("--steps", "too few steps per period", "use at least 8");
+  if (threads < 0) throw InputError("--threads", "must not be negative", "0 uses every core");
+}
+
+const char* to_string(FloquetVerdict v) {
+  switch (v) {
+    case FloquetVerdict::asymptotically_stable:
+      return "asymptotically_stable";
+    case FloquetVerdict::bounded:
+      return "bounded";
+    case FloquetVerdict::unstable:
+      return "unstable";
+  }
+  return "unknown";
+}
+
+FloquetResult floquet(const MathieuParameters& p, const FloquetOptions& options) {
+  p.validate();
+  options.validate();
+  FloquetResult r;
+  r.monodromy = monodromy(p, options.steps_per_period);
+  // Eigenvalues of a 2×2 matrix from its trace and determinant (det M = e^{-2πμ} exactly, Liouville).
+  const double tr = r.monodromy.trace(), det = r.monodromy.determinant();
+  const std::complex<double> disc = std::sqrt(std::complex<double>(tr * tr / 4.0 - det, 0.0));
+  r.multipliers[0] = tr / 2.0 + disc;
+  r.multipliers[1] = tr / 2.0 - disc;
+  r.max_modulus = std::max(std::abs(r.multipliers[0]), std::abs(r.multipliers[1]));
+  r.growth_per_period = std::log(r.max_modulus);
+  if (p.mu == 0.0)
+    r.verdict = std::abs(tr) < 2.0 - 1e-12 ? FloquetVerdict::bounded : FloquetVerdict::unstable;
+  else
+    r.verdict = r.max_modulus < 1.0 ? FloquetVerdict::asymptotically_stable : FloquetVerdict::unstable;
+  return r;
+}
+
+double Chart::alpha(int i) const {
+  return grid.alpha_min + (grid.alpha_max - grid.alpha_min) * i / (grid.alpha_points - 1);
+}
+double Chart::gamma(int j) const {
+  return grid.gamma_points == 1
+             ? grid.gamma_min
+             : grid.gamma_min + (grid.gamma_max - grid.gamma_min) * j / (grid.gamma_points - 1);
+}
+
+Chart ince_strutt_chart(const ChartGrid& grid) {
+  grid.validate();
+  Chart c;
+  c.grid = grid;
+  c.max_modulus.assign(static_cast<std::size_t>(grid.alpha_points) * grid.gamma_points, 0.0);
+  const int threads =
+      grid.threads > 0 ? grid.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  std::atomic<int> next_row{0};
+  // Exact reduction (verification.md §4): φ = e^{-μτ/2}ψ turns the damped equation into the undamped one
+  // with α - μ²/4, so ρ = e^{-πμ}ρ₀ and only the undamped trace is integrated, over half a period.
+  const double decay = std::exp(-0.5 * kTwoPi * grid.mu);
+  auto work = [&] {
+    for (int j = next_row++; j < grid.gamma_points; j = next_row++)
+      for (int i = 0; i < grid.alpha_points; ++i) {
+        const double tr =
+            hill_trace(c.alpha(i) - 0.25 * grid.mu * grid.mu, c.gamma(j), grid.steps_per_period);
+        const double rho0 = std::abs(tr) <= 2.0 ? 1.0 : 0.5 * (std::abs(tr) + std::sqrt(tr * tr - 4.0));
+        c.max_modulus[static_cast<std::size_t>(j) * grid.alpha_points + i] = decay * rho0;
+      }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  return c;
+}
+
+double gamma_from_gm(double alpha, double gm_intact, double gm_damaged) {
+  if (!(gm_intact > 0))
+    throw InputError("GM intact", "must be positive to form γ = α·|ΔGM|/GM", "check the intact GM");
+  return alpha * std::abs(gm_intact - gm_damaged) / gm_intact;
+}
+
+}  // namespace floodline::engine::dynamics
