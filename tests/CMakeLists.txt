@@ -28,7 +28,8 @@ find_package(GSL REQUIRED)  # test-only oracle: Mathieu characteristic values
 add_executable(test_engine
   engine/ship_file_test.cpp
   engine/cli_test.cpp
-  engine/dynamics_test.cpp)
+  engine/dynamics_test.cpp
+  engine/nonlinear_test.cpp)
 target_link_libraries(test_engine PRIVATE floodline::engine floodline_test_support GTest::gtest_main
                       nlohmann_json::nlohmann_json GSL::gsl floodline_warnings)
 target_compile_definitions(test_engine PRIVATE
@@ -37,6 +38,10 @@ target_compile_definitions(test_engine PRIVATE
   FLOODLINE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(test_engine floodline)
 gtest_discover_tests(test_engine PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+add_executable(test_dynamics_slow engine/lyapunov_slow_test.cpp)
+target_link_libraries(test_dynamics_slow PRIVATE floodline::engine GTest::gtest_main floodline_warnings)
+gtest_discover_tests(test_dynamics_slow PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)
 
 # Every example ship runs through the command line (examples double as documentation).
 set(ex ${PROJECT_SOURCE_DIR}/examples)

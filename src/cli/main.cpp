@@ -13,6 +13,7 @@
 #include "floodline/engine/analysis.hpp"
 #include "floodline/engine/dynamics/floquet.hpp"
 #include "floodline/engine/dynamics/gm_table.hpp"
+#include "floodline/engine/dynamics/nonlinear.hpp"
 #include "floodline/engine/ship.hpp"
 #include "floodline/hull/error.hpp"
 
@@ -782,6 +783,219 @@ int run_gamma(const std::string& ship_path, const std::string& table_path, doubl
   return kExitOk;
 }
 
+struct ModelFlags {
+  std::string model = "cubic";
+  double omega0 = 1.0, phi_v = 1.0, phi1 = 0.0, phi2 = 0.0, zeta = -1.0, damping = -1.0;
+  double forcing = 0.0, omega = 1.0, bias = 0.0, parametric = 0.0;
+  double x0 = 0.0, v0 = 0.0;
+};
+
+dyn::RollModel make_model(const ModelFlags& f) {
+  if (f.zeta >= 0 && f.damping >= 0) throw InputError("--zeta/--damping", "both given", "give one of them");
+  const double beta = f.damping >= 0 ? f.damping : f.zeta >= 0 ? 2.0 * f.zeta * f.omega0 : 0.0;
+  if (f.zeta < -1.0 || (f.damping < 0 && f.damping != -1.0) || (f.zeta < 0 && f.zeta != -1.0))
+    throw InputError("--zeta/--damping", "negative damping", "give a damping >= 0");
+  dyn::RollModel m;
+  if (f.model == "cubic") {
+    m = dyn::softening_cubic(f.omega0, f.phi_v, beta);
+  } else if (f.model == "quintic") {
+    m = dyn::quintic_eq15(f.omega0, f.phi1, f.phi2, beta);
+  } else if (f.model == "linear") {
+    if (!(f.omega0 > 0)) throw InputError("--omega0", "must be positive", "give ω0 > 0");
+    m.c1 = f.omega0 * f.omega0;
+    m.damping = beta;
+    m.capsize_angle = f.phi_v;
+  } else {
+    throw InputError("--model " + f.model, "unknown restoring model", "use linear, cubic or quintic");
+  }
+  m.forcing = f.forcing;
+  m.frequency = f.omega;
+  m.bias = f.bias;
+  m.parametric = f.parametric;
+  m.validate();
+  return m;
+}
+
+void add_model_flags(CLI::App* c, ModelFlags& f) {
+  c->add_option("--model", f.model, "restoring: linear, cubic (softening, φv) or quintic (Eq. 15, φ1, φ2)")
+      ->capture_default_str();
+  c->add_option("--omega0", f.omega0, "natural roll frequency ω0, rad/s")->capture_default_str();
+  c->add_option("--phi-v", f.phi_v, "vanishing (capsize) angle, rad, cubic/linear")->capture_default_str();
+  c->add_option("--phi1", f.phi1, "first vanishing-angle parameter, rad (quintic)");
+  c->add_option("--phi2", f.phi2, "second vanishing-angle parameter, rad (quintic)");
+  c->add_option("--zeta", f.zeta, "damping ratio ζ (β = 2ζω0)");
+  c->add_option("--damping", f.damping, "damping coefficient β directly");
+  c->add_option("--forcing", f.forcing, "excitation amplitude P, rad/s²")->capture_default_str();
+  c->add_option("--omega", f.omega, "excitation frequency ω, rad/s")->capture_default_str();
+  c->add_option("--bias", f.bias, "constant moment U (flooding), rad/s²")->capture_default_str();
+  c->add_option("--parametric", f.parametric, "h: restoring varies as (1 + h cos ωt)")->capture_default_str();
+  c->add_option("--x0", f.x0, "initial roll angle, rad")->capture_default_str();
+  c->add_option("--v0", f.v0, "initial roll rate, rad/s")->capture_default_str();
+}
+
+int run_simulate(const ModelFlags& f, double periods, int samples, const OutputFlags& out) {
+  const dyn::RollModel m = make_model(f);
+  const dyn::History h = dyn::simulate(m, {f.x0, f.v0}, periods, samples);
+  if (out.json) {
+    json doc, t = json::array(), x = json::array(), v = json::array();
+    for (const auto& p : h.points) {
+      t.push_back(p.t);
+      x.push_back(p.phi);
+      v.push_back(p.rate);
+    }
+    doc["time_s"] = t;
+    doc["roll_rad"] = x;
+    doc["rate_rad_per_s"] = v;
+    doc["capsized"] = h.capsized;
+    if (h.capsized) doc["capsize_time_s"] = h.capsize_time;
+    std::cout << doc.dump() << "\n";
+  } else {
+    std::cout << "time_s,roll_rad,rate_rad_per_s\n";
+    for (const auto& p : h.points) std::cout << fmt::format("{:.10g},{:.10g},{:.10g}\n", p.t, p.phi, p.rate);
+    if (h.capsized) std::cerr << "floodline: capsized at t = " << h.capsize_time << " s\n";
+  }
+  return kExitOk;
+}
+
+int run_poincare(const ModelFlags& f, int transient, int count, const OutputFlags& out) {
+  const dyn::RollModel m = make_model(f);
+  const auto pts = dyn::poincare(m, {f.x0, f.v0}, transient, count);
+  const int period = dyn::detect_period(pts);
+  if (out.json) {
+    json doc, arr = json::array();
+    for (const auto& p : pts) arr.push_back({p.phi, p.rate});
+    doc["points"] = arr;
+    doc["period"] = period;
+    doc["capsized"] = pts.size() < static_cast<std::size_t>(count);
+    std::cout << doc.dump() << "\n";
+  } else {
+    std::cout << "roll_rad,rate_rad_per_s\n";
+    for (const auto& p : pts) std::cout << fmt::format("{:.12g},{:.12g}\n", p.phi, p.rate);
+    std::cerr << "period "
+              << (period ? std::to_string(period) : std::string("none up to 16 (quasi-periodic or chaotic)"))
+              << "\n";
+  }
+  return kExitOk;
+}
+
+int run_bifurcation(const ModelFlags& f, const std::string& range, int transient, int count,
+                    const OutputFlags& out) {
+  const dyn::RollModel m = make_model(f);
+  const auto slices = dyn::bifurcation(m, engine::parse_range(range, "--forcing-range"), transient, count);
+  if (out.json) {
+    json doc, arr = json::array();
+    for (const auto& s : slices)
+      arr.push_back({{"forcing", s.forcing}, {"roll_rad", s.phi}, {"capsized", s.capsized}});
+    doc["slices"] = arr;
+    std::cout << doc.dump() << "\n";
+  } else {
+    std::cout << "forcing,roll_rad,capsized\n";
+    for (const auto& s : slices)
+      for (double x : s.phi)
+        std::cout << fmt::format("{:.10g},{:.12g},{}\n", s.forcing, x, s.capsized ? 1 : 0);
+  }
+  return kExitOk;
+}
+
+int run_lyapunov(const ModelFlags& f, int transient, int periods, const OutputFlags& out) {
+  const dyn::RollModel m = make_model(f);
+  const dyn::Lyapunov l = dyn::lyapunov(m, {f.x0, f.v0}, transient, periods);
+  if (out.json) {
+    std::cout << json{{"largest_per_s", l.largest},
+                      {"sum_per_s", l.sum},
+                      {"expected_sum_per_s", -m.damping},
+                      {"capsized", l.capsized}}
+                     .dump(2)
+              << "\n";
+  } else {
+    fmt::print("largest Lyapunov exponent {:.6f} per unit time; λ1 + λ2 = {:.9f} (must be −β = {:.9f}){}\n",
+               l.largest, l.sum, -m.damping, l.capsized ? "; CAPSIZED before the end" : "");
+  }
+  return kExitOk;
+}
+
+dyn::BasinGrid basin_grid(const std::string& phis, const std::string& rates, int periods, int steps,
+                          int threads) {
+  const auto a = engine::parse_range(phis, "--phi"), b = engine::parse_range(rates, "--rate");
+  dyn::BasinGrid g;
+  g.phi_min = a.front();
+  g.phi_max = a.back();
+  g.phi_points = static_cast<int>(a.size());
+  g.rate_min = b.front();
+  g.rate_max = b.back();
+  g.rate_points = static_cast<int>(b.size());
+  g.periods = periods;
+  g.steps_per_period = steps;
+  g.threads = threads;
+  return g;
+}
+
+int run_basin(const ModelFlags& f, const dyn::BasinGrid& g, const OutputFlags& out) {
+  const dyn::RollModel m = make_model(f);
+  const dyn::Basin b = dyn::safe_basin(m, g);
+  if (out.json) {
+    json rows = json::array();
+    for (int j = 0; j < g.rate_points; ++j) {
+      json row = json::array();
+      for (int i = 0; i < g.phi_points; ++i)
+        row.push_back(b.safe[static_cast<std::size_t>(j) * g.phi_points + i]);
+      rows.push_back(row);
+    }
+    std::cout << json{{"safe_fraction", b.safe_fraction}, {"safe", rows}}.dump() << "\n";
+  } else {
+    std::cout << "roll_rad,rate_rad_per_s,safe\n";
+    for (int j = 0; j < g.rate_points; ++j)
+      for (int i = 0; i < g.phi_points; ++i)
+        std::cout << fmt::format("{:.8g},{:.8g},{}\n",
+                                 g.phi_min + (g.phi_max - g.phi_min) * i / (g.phi_points - 1),
+                                 g.rate_min + (g.rate_max - g.rate_min) * j / (g.rate_points - 1),
+                                 int(b.safe[static_cast<std::size_t>(j) * g.phi_points + i]));
+  }
+  return kExitOk;
+}
+
+int run_integrity(const ModelFlags& f, const dyn::BasinGrid& g, const std::string& range,
+                  const OutputFlags& out) {
+  const dyn::RollModel m = make_model(f);
+  const auto curve = dyn::integrity_curve(m, g, engine::parse_range(range, "--forcing-range"));
+  json doc, arr = json::array();
+  for (const auto& p : curve) arr.push_back({{"forcing", p.forcing}, {"integrity", p.integrity}});
+  doc["curve"] = arr;
+  if (f.model == "cubic") {
+    // In x = φ/φv, s = ω0 t: β' = β/ω0, ω' = ω/ω0, F = P/(ω0² φv) (verification.md §5).
+    const double fm =
+        dyn::melnikov_softening(m.damping / f.omega0, f.omega / f.omega0) * f.omega0 * f.omega0 * f.phi_v;
+    doc["melnikov_forcing"] = fm;
+  }
+  if (out.json) {
+    std::cout << doc.dump(2) << "\n";
+  } else {
+    std::cout << "forcing,integrity\n";
+    for (const auto& p : curve) std::cout << fmt::format("{:.10g},{:.10g}\n", p.forcing, p.integrity);
+    if (doc.contains("melnikov_forcing"))
+      std::cerr << "Melnikov threshold P = " << doc["melnikov_forcing"] << "\n";
+  }
+  return kExitOk;
+}
+
+int run_boundary(const ModelFlags& f, const std::string& omegas, double p_max, int periods,
+                 const OutputFlags& out) {
+  const dyn::RollModel m = make_model(f);
+  const auto b = dyn::capsize_boundary(m, engine::parse_range(omegas, "--omega-range"), p_max, periods);
+  if (out.json) {
+    json arr = json::array();
+    for (const auto& p : b)
+      arr.push_back(
+          {{"omega", p.frequency}, {"forcing", p.forcing}, {"capsizes_below_max", p.capsizes_below_max}});
+    std::cout << json{{"boundary", arr}}.dump(2) << "\n";
+  } else {
+    std::cout << "omega,forcing,capsizes_below_max\n";
+    for (const auto& p : b)
+      std::cout << fmt::format("{:.8g},{:.8g},{}\n", p.frequency, p.forcing, p.capsizes_below_max ? 1 : 0);
+  }
+  return kExitOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -881,6 +1095,60 @@ int main(int argc, char** argv) {
   gam->add_option("--alpha", gamma_alpha, "α of the excitation")->required();
   gam->add_flag("--json", out.json, "one JSON document on stdout");
 
+  ModelFlags mf;
+  double sim_periods = 20;
+  int samples = 50, transient = 100, count = 64, lyap_periods = 10000, basin_periods = 16, basin_steps = 100;
+  std::string forcing_range = "0:0.01:0.3", basin_phi = "-1:0.02:1", basin_rate = "-1:0.02:1",
+              omega_range = "0.5:0.05:1.5";
+  double p_max = 1.0;
+  auto* sim = roll->add_subcommand("simulate", "time history and phase portrait (adaptive Dormand–Prince)");
+  add_model_flags(sim, mf);
+  sim->add_option("--periods", sim_periods, "excitation periods")->capture_default_str();
+  sim->add_option("--samples", samples, "samples per period")->capture_default_str();
+  sim->add_flag("--json", out.json, "one JSON document on stdout");
+  auto* poin = roll->add_subcommand("poincare", "stroboscopic Poincaré map and period detection");
+  add_model_flags(poin, mf);
+  poin->add_option("--transient", transient, "periods discarded first")->capture_default_str();
+  poin->add_option("--count", count, "Poincaré points")->capture_default_str();
+  poin->add_flag("--json", out.json, "one JSON document on stdout");
+  auto* bif = roll->add_subcommand("bifurcation", "bifurcation diagram over the excitation amplitude");
+  add_model_flags(bif, mf);
+  bif->add_option("--forcing-range", forcing_range, "P values A:STEP:B")->capture_default_str();
+  bif->add_option("--transient", transient, "periods discarded first")->capture_default_str();
+  bif->add_option("--count", count, "Poincaré points per P")->capture_default_str();
+  bif->add_flag("--json", out.json, "one JSON document on stdout");
+  auto* lyap =
+      roll->add_subcommand("lyapunov", "largest Lyapunov exponent (Benettin), with the λ1 + λ2 = −β check");
+  add_model_flags(lyap, mf);
+  lyap->add_option("--transient", transient, "periods discarded first")->capture_default_str();
+  lyap->add_option("--periods", lyap_periods, "periods averaged")->capture_default_str();
+  lyap->add_flag("--json", out.json, "one JSON document on stdout");
+  auto* basin =
+      roll->add_subcommand("basin", "safe basin: initial conditions that do not capsize within N periods");
+  add_model_flags(basin, mf);
+  basin->add_option("--phi", basin_phi, "initial roll angles A:STEP:B, rad")->capture_default_str();
+  basin->add_option("--rate", basin_rate, "initial roll rates A:STEP:B, rad/s")->capture_default_str();
+  basin->add_option("--periods", basin_periods, "periods")->capture_default_str();
+  basin->add_option("--steps", basin_steps, "RK4 steps per period")->capture_default_str();
+  basin->add_option("--threads", threads, "worker threads (0 = every core)");
+  basin->add_flag("--json", out.json, "one JSON document on stdout");
+  auto* integ = roll->add_subcommand(
+      "integrity", "integrity curve: safe-basin area against P, with the Melnikov threshold");
+  add_model_flags(integ, mf);
+  integ->add_option("--forcing-range", forcing_range, "P values A:STEP:B")->capture_default_str();
+  integ->add_option("--phi", basin_phi, "initial roll angles A:STEP:B, rad")->capture_default_str();
+  integ->add_option("--rate", basin_rate, "initial roll rates A:STEP:B, rad/s")->capture_default_str();
+  integ->add_option("--periods", basin_periods, "periods")->capture_default_str();
+  integ->add_option("--threads", threads, "worker threads (0 = every core)");
+  integ->add_flag("--json", out.json, "one JSON document on stdout");
+  auto* bound =
+      roll->add_subcommand("boundary", "capsize boundary in the (ω, P) plane, from upright at rest");
+  add_model_flags(bound, mf);
+  bound->add_option("--omega-range", omega_range, "ω values A:STEP:B")->capture_default_str();
+  bound->add_option("--p-max", p_max, "largest P searched")->capture_default_str();
+  bound->add_option("--periods", basin_periods, "periods")->capture_default_str();
+  bound->add_flag("--json", out.json, "one JSON document on stdout");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -899,6 +1167,16 @@ int main(int argc, char** argv) {
     if (fl->parsed()) return run_floquet(mp, steps, out);
     if (chart->parsed()) return run_chart(chart_alpha, chart_gamma, mp.mu, chart_steps, threads, out);
     if (gam->parsed()) return run_gamma(ship_path, gm_table, gamma_alpha, out);
+    if (sim->parsed()) return run_simulate(mf, sim_periods, samples, out);
+    if (poin->parsed()) return run_poincare(mf, transient, count, out);
+    if (bif->parsed()) return run_bifurcation(mf, forcing_range, transient, count, out);
+    if (lyap->parsed()) return run_lyapunov(mf, transient, lyap_periods, out);
+    if (basin->parsed())
+      return run_basin(mf, basin_grid(basin_phi, basin_rate, basin_periods, basin_steps, threads), out);
+    if (integ->parsed())
+      return run_integrity(mf, basin_grid(basin_phi, basin_rate, basin_periods, 100, threads), forcing_range,
+                           out);
+    if (bound->parsed()) return run_boundary(mf, omega_range, p_max, basin_periods, out);
     if (index_cmd->parsed()) return run_index(ship_path, edition, threads, out);
     if (dmg->parsed())
       return run_damage(ship_path, loadcase, case_name, all, flooding_options(method, draught, tanks), out);

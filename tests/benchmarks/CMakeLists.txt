@@ -19,6 +19,6 @@ set_tests_properties(bench.index.smoke PROPERTIES LABELS unit)
 
 add_executable(bench_dynamics bench_dynamics.cpp)
 target_link_libraries(bench_dynamics PRIVATE floodline::engine benchmark::benchmark floodline_warnings)
-add_test(NAME bench.dynamics.smoke COMMAND bench_dynamics --benchmark_filter=BM_InceStrutt1000x1000/100|BM_Floquet
+add_test(NAME bench.dynamics.smoke COMMAND bench_dynamics --benchmark_filter=BM_InceStrutt1000x1000/100|BM_Floquet|BM_SafeBasin/50
          --benchmark_min_time=0.01)
 set_tests_properties(bench.dynamics.smoke PROPERTIES LABELS unit)

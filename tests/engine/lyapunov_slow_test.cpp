@@ -1,0 +1,18 @@
+// Ueda's attractor x'' + 0.05x' + x³ = 7.5 cos t: λ₁ = 0.1034 per unit time (Sprott 2003), 10⁵ periods.
+#include <gtest/gtest.h>
+
+#include "floodline/engine/dynamics/nonlinear.hpp"
+
+namespace dyn = floodline::engine::dynamics;
+
+TEST(LyapunovSlow, UedaAttractor) {
+  dyn::RollModel ueda;
+  ueda.damping = 0.05;
+  ueda.c1 = 0;
+  ueda.c3 = 1;
+  ueda.forcing = 7.5;
+  ueda.frequency = 1;
+  const dyn::Lyapunov l = dyn::lyapunov(ueda, {2.5, 0.0}, 1000, 100000, 200);
+  EXPECT_NEAR(l.largest, 0.1034, 0.002);
+  EXPECT_NEAR(l.sum, -0.05, 1e-6);
+}
