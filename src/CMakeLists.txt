@@ -5,7 +5,8 @@ add_library(floodline_engine
   analysis.cpp
   dynamics/floquet.cpp
   dynamics/gm_table.cpp
-  dynamics/nonlinear.cpp)
+  dynamics/nonlinear.cpp
+  dynamics/ship_roll.cpp)
 add_library(floodline::engine ALIAS floodline_engine)
 set_target_properties(floodline_engine PROPERTIES EXPORT_NAME engine OUTPUT_NAME floodline_engine)
 target_include_directories(floodline_engine PUBLIC

@@ -21,3 +21,6 @@ damage_cases:
 subdivision:
   zones_x_m: [0, 20, 40, 60, 80, 100]
   initial_conditions: {ds: LC, dp: LC, dl: LC}
+roll:                 # roll dynamics: radius of gyration and damping ratio
+  kxx_m: 7.0
+  zeta: 0.05

@@ -14,6 +14,7 @@
 #include "floodline/engine/dynamics/floquet.hpp"
 #include "floodline/engine/dynamics/gm_table.hpp"
 #include "floodline/engine/dynamics/nonlinear.hpp"
+#include "floodline/engine/dynamics/ship_roll.hpp"
 #include "floodline/engine/ship.hpp"
 #include "floodline/hull/error.hpp"
 
@@ -996,6 +997,37 @@ int run_boundary(const ModelFlags& f, const std::string& omegas, double p_max, i
   return kExitOk;
 }
 
+int run_mathieu(const std::string& ship_path, const std::string& loadcase, const std::string& damage,
+                double omega, const OutputFlags& out) {
+  const engine::Ship ship = engine::load_ship(ship_path);
+  print_warnings(ship);
+  if (!ship.roll)
+    throw InputError(ship_path, "the ship file has no `roll:` section", "add roll: {kxx_m, zeta}");
+  const engine::LoadCase& lc = ship.loadcase(loadcase);
+  const auto intact = engine::loading_summary(ship, lc);
+  const double gm = intact.equilibrium.gm_m;
+  double gm_a = 0.0;
+  if (!damage.empty())
+    gm_a = engine::damage_stability(ship, lc, ship.damage_case(damage)).equilibrium.gm_m - gm;
+  const dyn::ShipMathieu sm = dyn::mathieu_from_ship(intact.displacement_t, gm, gm_a, *ship.roll, omega,
+                                                     ship.environment.gravity_m_per_s2);
+  const dyn::FloquetResult f = dyn::floquet(sm.params);
+  json doc{
+      {"loadcase", lc.name},          {"damage", damage},         {"gm_m", gm},
+      {"gm_amplitude_m", gm_a},       {"omega_rad_s", omega},     {"omega_m_rad_s", sm.omega_m_rad_s},
+      {"alpha", sm.params.alpha},     {"gamma", sm.params.gamma}, {"mu", sm.params.mu},
+      {"max_modulus", f.max_modulus}, {"stable", f.stable()},     {"verdict", dyn::to_string(f.verdict)}};
+  if (out.json) {
+    std::cout << doc.dump(2) << "\n";
+  } else {
+    fmt::print("{} — {}{}: GM {:.4f} m, GM_a {:.4f} m, ω_m {:.4f} rad/s at ω {:.4f} rad/s\n", ship.info.name,
+               lc.name, damage.empty() ? "" : " with " + damage, gm, gm_a, sm.omega_m_rad_s, omega);
+    fmt::print("α = {:.6f}, γ = {:.6f}, μ = {:.6f}: max |ρ| = {:.9f}, {}\n", sm.params.alpha, sm.params.gamma,
+               sm.params.mu, f.max_modulus, dyn::to_string(f.verdict));
+  }
+  return kExitOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -1149,6 +1181,15 @@ int main(int argc, char** argv) {
   bound->add_option("--periods", basin_periods, "periods")->capture_default_str();
   bound->add_flag("--json", out.json, "one JSON document on stdout");
 
+  auto* mat =
+      roll->add_subcommand("mathieu", "α, γ, μ of a load case (and damage case) at an encounter frequency");
+  double mat_omega = 0.0;
+  mat->add_option("ship", ship_path, "ship file (YAML) with a roll: section")->required();
+  mat->add_option("--loadcase", loadcase, "load case")->required();
+  mat->add_option("--damage", damage, "damage case: GM_a = GM_damaged − GM_intact (the study's δGM)");
+  mat->add_option("--omega", mat_omega, "encounter frequency, rad/s")->required();
+  mat->add_flag("--json", out.json, "one JSON document on stdout");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -1167,6 +1208,7 @@ int main(int argc, char** argv) {
     if (fl->parsed()) return run_floquet(mp, steps, out);
     if (chart->parsed()) return run_chart(chart_alpha, chart_gamma, mp.mu, chart_steps, threads, out);
     if (gam->parsed()) return run_gamma(ship_path, gm_table, gamma_alpha, out);
+    if (mat->parsed()) return run_mathieu(ship_path, loadcase, damage, mat_omega, out);
     if (sim->parsed()) return run_simulate(mf, sim_periods, samples, out);
     if (poin->parsed()) return run_poincare(mf, transient, count, out);
     if (bif->parsed()) return run_bifurcation(mf, forcing_range, transient, count, out);

@@ -361,8 +361,8 @@ Ship load_ship(const std::string& path) {
   std::vector<std::string> warnings;
   hull::Hull hull = hull::make_hull(std::move(hs.mesh), hs.particulars, hs.source, &warnings);
 
-  Ship ship{path, info, env, std::move(hull), hs.description,     {},
-            {},   {},   {},  std::nullopt,    std::move(warnings)};
+  Ship ship{path, info, env, std::move(hull), hs.description, {}, {}, {}, {}, std::nullopt, std::nullopt, {}};
+  ship.warnings = std::move(warnings);
   read_compartments(top, path, ship);
   read_loadcases(top, path, ship);
   read_damage_cases(top, path, ship);
@@ -450,6 +450,32 @@ Ship load_ship(const std::string& path) {
                          "add the number of persons on board");
     }
     ship.subdivision = spec;
+  }
+  if (YAML::Node rn = top.child("roll", false)) {
+    MapReader r(rn, path, "roll");
+    dynamics::RollProperties rp;
+    rp.kxx_m = r.positive("kxx_m");
+    rp.zeta = r.optional_number("zeta");
+    auto table = [&](const char* key, const char* values, dynamics::FrequencyTable* t) {
+      if (YAML::Node tn = r.child(key, false)) {
+        MapReader tr(tn, path, r.key_path(key));
+        t->omega_rad_s = tr.numbers("omega_rad_s");
+        t->value = tr.numbers(values);
+        tr.finish();
+        if (t->omega_rad_s.size() != t->value.size() || t->omega_rad_s.empty())
+          throw InputError(tr.where_key(values), "needs one value per frequency",
+                           "give lists of equal length");
+      }
+    };
+    table("added_inertia", "a44_t_m2", &rp.added_inertia_t_m2);
+    table("damping", "b44_t_m2_per_s", &rp.damping_t_m2_per_s);
+    r.finish();
+    try {
+      rp.validate();
+    } catch (const InputError& e) {
+      throw InputError(r.where_key("kxx_m"), e.problem(), e.fix());
+    }
+    ship.roll = rp;
   }
   top.finish();
   return ship;

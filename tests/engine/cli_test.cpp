@@ -253,3 +253,25 @@ TEST(Cli, RollGammaFromTheDamageEngine) {
   ASSERT_EQ(j["loadcases"].size(), 3u);
   EXPECT_EQ(j["loadcases"][0]["cases"].size(), 3u);
 }
+
+TEST(Cli, RollMathieuOfADamagedCondition) {
+  const CliRun r = run("roll mathieu " + kBox + " --loadcase LC --damage D1 --omega 1.0 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  // ω_m = √(g GM / k²) with k = 7 m, GM = 3.1667 m.
+  EXPECT_NEAR(j["omega_m_rad_s"].get<double>(), std::sqrt(9.80665 * (3.0 + 1.0 / 6.0) / 49.0), 1e-9);
+  for (const char* key : {"alpha", "gamma", "mu", "max_modulus", "stable"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(run("roll mathieu " + kBox + " --loadcase LC --omega 0").status, 2);
+}
+
+TEST(Cli, RollSimulateAndBasinRun) {
+  CliRun r = run("roll simulate --damping 0.1 --forcing 0.05 --omega 0.85 --periods 5 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_FALSE(json::parse(r.out)["capsized"].get<bool>());
+  r = run("roll basin --damping 0.1 --forcing 0.05 --omega 0.85 --phi -1:0.5:1 --rate -1:0.5:1 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(json::parse(r.out)["safe"].size(), 5u);
+  EXPECT_EQ(run("roll simulate --damping -0.1").status, 2);
+  EXPECT_EQ(run("roll simulate --omega 0").status, 2);
+}

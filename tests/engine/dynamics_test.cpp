@@ -11,6 +11,7 @@
 
 #include "floodline/engine/dynamics/floquet.hpp"
 #include "floodline/engine/dynamics/gm_table.hpp"
+#include "floodline/engine/dynamics/ship_roll.hpp"
 #include "floodline/hull/error.hpp"
 #include "test_hulls.hpp"
 
@@ -194,4 +195,27 @@ TEST(Gamma, BadTablesNameTheCell) {
       err("ragged.csv", "case,compartment,LC1,LC2\nIntact,,7.0,7.1\nD1,T1,7.0\n").find("expected 4 cells"),
       std::string::npos);
   EXPECT_THROW(dyn::gamma_maxima(dyn::GmTable{}, -1.0), floodline::InputError);
+}
+
+TEST(ShipRoll, MathieuParametersFromTheShip) {
+  // ω_m = √(g Δ GM / (Δ k² + A44)), α = (ω_m/ω)², γ = α·GM_a/GM, μ = 2ζω_m/ω or B44/((I + A44) ω).
+  dyn::RollProperties roll;
+  roll.kxx_m = 8.0;
+  roll.added_inertia_t_m2 = {{0.2, 0.6}, {1000.0, 3000.0}};
+  roll.zeta = 0.05;
+  const double disp = 10000, gm = 2.0, w = 0.4;
+  const dyn::ShipMathieu m = dyn::mathieu_from_ship(disp, gm, 0.5, roll, w, 9.81);
+  const double inertia = disp * 64 + 2000.0;  // A44 interpolated halfway
+  const double wm = std::sqrt(9.81 * disp * gm / inertia);
+  EXPECT_NEAR(m.omega_m_rad_s, wm, 1e-12);
+  EXPECT_NEAR(m.params.alpha, wm * wm / (w * w), 1e-12);
+  EXPECT_NEAR(m.params.gamma, m.params.alpha * 0.25, 1e-12);
+  EXPECT_NEAR(m.params.mu, 2 * 0.05 * wm / w, 1e-12);
+  roll.zeta.reset();
+  roll.damping_t_m2_per_s = {{0.4}, {5000.0}};
+  EXPECT_NEAR(dyn::mathieu_from_ship(disp, gm, 0.5, roll, w, 9.81).params.mu, 5000.0 / (inertia * w), 1e-12);
+  EXPECT_THROW(dyn::mathieu_from_ship(disp, -1.0, 0.5, roll, w), floodline::InputError);
+  EXPECT_THROW(dyn::mathieu_from_ship(disp, gm, 0.5, roll, 0.0), floodline::InputError);
+  roll.kxx_m = 0;
+  EXPECT_THROW(roll.validate(), floodline::InputError);
 }

@@ -9,6 +9,7 @@
 #include "floodline/compartments/compartment.hpp"
 #include "floodline/compartments/flooding.hpp"
 #include "floodline/compartments/loading.hpp"
+#include "floodline/engine/dynamics/ship_roll.hpp"
 #include "floodline/hull/equilibrium.hpp"
 #include "floodline/hull/hull.hpp"
 #include "floodline/hull/hydrostatics.hpp"
@@ -51,6 +52,7 @@ struct Ship {
   std::vector<compartments::DamageCase> damage_cases;
   std::vector<compartments::Opening> openings;
   std::optional<SubdivisionSpec> subdivision;
+  std::optional<dynamics::RollProperties> roll;  // `roll:` — inertia and damping for the roll dynamics
   std::vector<std::string> warnings;
 
   const LoadCase& loadcase(const std::string& name) const;  // throws InputError listing the known names
