@@ -4,19 +4,16 @@
 #include <sstream>
 
 #include "floodline/hull/error.hpp"
+#include "io/text.hpp"
 
 namespace floodline::engine {
 
 namespace {
 double parse_number(const std::string& s, const std::string& option, const std::string& text) {
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(s, &used);
-    if (used != s.size() || !std::isfinite(v)) throw std::invalid_argument(s);
-    return v;
-  } catch (const std::exception&) {
+  double v = 0;
+  if (!io::parse_finite(s, &v))
     throw InputError(option + " " + text, "'" + s + "' is not a number", "write A:STEP:B or a single number");
-  }
+  return v;
 }
 }  // namespace
 

@@ -145,18 +145,16 @@ void offset_bracket(const Hull& hull, const Eigen::Vector3d& n, double* lo, doub
   }
 }
 
-// The offset giving the body's target buoyancy at fixed angles: Newton on c (dV/dc = waterplane area),
-// safeguarded by bisection inside the bracket where the buoyancy goes from 0 to its maximum.
-double solve_offset(const System& s, double t, double h, double guess, int* evaluations) {
-  const Eigen::Vector3d n = attitude_normal(h, t);
-  double lo, hi;
-  offset_bracket(*s.body.hull, n, &lo, &hi);
+// The plane offset at which `volume_of(c)` (immersed volume and waterplane area at offset c) reaches
+// `target`: Newton on c (dV/dc = waterplane area) safeguarded by bisection inside the bracket [lo, hi] where
+// the volume goes from 0 to its maximum.
+template <class VolumeAt>
+double bracketed_offset(double lo, double hi, double target, double tol, double scale, double guess,
+                        VolumeAt volume_of) {
   double c = std::isfinite(guess) && guess > lo && guess < hi ? guess : 0.5 * (lo + hi);
-  const double tol = 1e-13 * s.target_volume_m3;
   for (int it = 0; it < 200; ++it) {
-    const ImmersedIntegrals in = buoyancy(s.body, n, c);
-    ++*evaluations;
-    const double f = in.volume_m3 - s.target_volume_m3;
+    const ImmersedIntegrals in = volume_of(c);
+    const double f = in.volume_m3 - target;
     if (std::abs(f) <= tol) return c;
     if (f < 0)
       lo = c;
@@ -164,10 +162,22 @@ double solve_offset(const System& s, double t, double h, double guess, int* eval
       hi = c;
     double next = in.waterplane_area_m2 > 0 ? c - f / in.waterplane_area_m2 : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (hi - lo <= 1e-15 * (std::abs(hi) + std::abs(lo) + s.length_m)) return next;
+    if (hi - lo <= 1e-15 * (std::abs(hi) + std::abs(lo) + scale)) return next;
     c = next;
   }
   return c;
+}
+
+// The offset giving the body's target buoyancy at fixed angles.
+double solve_offset(const System& s, double t, double h, double guess, int* evaluations) {
+  const Eigen::Vector3d n = attitude_normal(h, t);
+  double lo, hi;
+  offset_bracket(*s.body.hull, n, &lo, &hi);
+  return bracketed_offset(lo, hi, s.target_volume_m3, 1e-13 * s.target_volume_m3, s.length_m, guess,
+                          [&](double c) {
+                            ++*evaluations;
+                            return buoyancy(s.body, n, c);
+                          });
 }
 
 double merit(const System& s, const Eigen::Vector3d& f, bool with_heel) {
@@ -412,22 +422,8 @@ Eigen::Vector3d FloatingBody::centre_of_gravity_m(const Eigen::Vector3d& normal)
 double offset_for_volume(const Hull& hull, const Eigen::Vector3d& n, double volume_m3, double guess) {
   double lo, hi;
   offset_bracket(hull, n, &lo, &hi);
-  double c = std::isfinite(guess) && guess > lo && guess < hi ? guess : 0.5 * (lo + hi);
-  const double tol = 1e-13 * hull.total_volume_m3();
-  for (int it = 0; it < 200; ++it) {
-    const ImmersedIntegrals in = integrate_immersed(hull, n, c);
-    const double f = in.volume_m3 - volume_m3;
-    if (std::abs(f) <= tol) return c;
-    if (f < 0)
-      lo = c;
-    else
-      hi = c;
-    double next = in.waterplane_area_m2 > 0 ? c - f / in.waterplane_area_m2 : 0.5 * (lo + hi);
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (hi - lo <= 1e-15 * (std::abs(hi) + std::abs(lo) + 1.0)) return next;
-    c = next;
-  }
-  return c;
+  return bracketed_offset(lo, hi, volume_m3, 1e-13 * hull.total_volume_m3(), 1.0, guess,
+                          [&](double c) { return integrate_immersed(hull, n, c); });
 }
 
 LiquidState level_liquid(const LiquidLoad& l, const Eigen::Vector3d& n, double guess) {

@@ -5,33 +5,17 @@
 #include <fstream>
 #include <sstream>
 
+#include "../io/text.hpp"
 #include "floodline/engine/dynamics/floquet.hpp"
 #include "floodline/hull/error.hpp"
 
 namespace floodline::engine::dynamics {
 
 namespace {
-std::vector<std::string> cells(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string c;
-  while (std::getline(ss, c, ',')) {
-    const auto b = c.find_first_not_of(" \t\r"), e = c.find_last_not_of(" \t\r");
-    out.push_back(b == std::string::npos ? "" : c.substr(b, e - b + 1));
-  }
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
-
 double number(const std::string& s, const std::string& where) {
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(s, &used);
-    if (used != s.size() || !std::isfinite(v)) throw std::invalid_argument(s);
-    return v;
-  } catch (const std::exception&) {
-    throw InputError(where, "'" + s + "' is not a number", "write GM in metres");
-  }
+  double v = 0;
+  if (!io::parse_finite(s, &v)) throw InputError(where, "'" + s + "' is not a number", "write GM in metres");
+  return v;
 }
 }  // namespace
 
@@ -44,7 +28,7 @@ GmTable read_gm_table(const std::string& path) {
   if (!std::getline(in, line))
     throw InputError(path, "the GM table is empty", "see tables/table5_gm_damage.csv");
   ++line_no;
-  const auto header = cells(line);
+  const auto header = io::split_csv(line);
   if (header.size() < 3 || header[0] != "case" || header[1] != "compartment")
     throw InputError(path + ":1", "the header must be case,compartment,LC1,...",
                      "name the columns like Table 5");
@@ -53,8 +37,9 @@ GmTable read_gm_table(const std::string& path) {
   bool intact = false;
   while (std::getline(in, line)) {
     ++line_no;
-    if (cells(line).empty() || (cells(line).size() == 1 && cells(line)[0].empty())) continue;
-    const auto c = cells(line);
+    if (io::split_csv(line).empty() || (io::split_csv(line).size() == 1 && io::split_csv(line)[0].empty()))
+      continue;
+    const auto c = io::split_csv(line);
     const std::string where = path + ":" + std::to_string(line_no);
     if (c.size() != header.size())
       throw InputError(

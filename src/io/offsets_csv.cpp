@@ -7,27 +7,11 @@
 
 #include "floodline/engine/ship.hpp"
 #include "floodline/hull/error.hpp"
+#include "text.hpp"
 
 namespace floodline::engine {
-namespace {
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
-}
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) out.push_back(trim(cell));
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
-
-}  // namespace
+using io::split_csv;
+using io::trim;
 
 std::vector<hull::Station> read_offsets_csv(const std::string& path) {
   std::error_code ec;
@@ -42,7 +26,7 @@ std::vector<hull::Station> read_offsets_csv(const std::string& path) {
     ++line_no;
     if (!trim(line).empty() && trim(line)[0] != '#') break;
   }
-  const auto header = split(line);
+  const auto header = split_csv(line);
   if (header != std::vector<std::string>{"x_m", "z_m", "half_breadth_m"})
     throw InputError(path + ":" + std::to_string(line_no), "the header is '" + trim(line) + "'",
                      "the first line must be x_m,z_m,half_breadth_m");
@@ -51,25 +35,17 @@ std::vector<hull::Station> read_offsets_csv(const std::string& path) {
     ++line_no;
     if (trim(line).empty() || trim(line)[0] == '#') continue;
     const std::string where = path + ":" + std::to_string(line_no);
-    const auto cells = split(line);
+    const auto cells = split_csv(line);
     if (cells.size() != 3)
       throw InputError(where, "expected 3 values, found " + std::to_string(cells.size()),
                        "write x_m,z_m,half_breadth_m on each row");
     double v[3];
     static const char* names[3] = {"x_m", "z_m", "half_breadth_m"};
-    for (int k = 0; k < 3; ++k) {
-      try {
-        std::size_t used = 0;
-        v[k] = std::stod(cells[static_cast<std::size_t>(k)], &used);
-        if (used != cells[static_cast<std::size_t>(k)].size()) throw std::invalid_argument("trailing");
-      } catch (const std::exception&) {
+    for (int k = 0; k < 3; ++k)
+      if (!io::parse_finite(cells[static_cast<std::size_t>(k)], &v[k]))
         throw InputError(where + " (column " + names[k] + ")",
-                         "'" + cells[static_cast<std::size_t>(k)] + "' is not a number",
+                         "'" + cells[static_cast<std::size_t>(k)] + "' is not a number (or not finite)",
                          "write a number in metres");
-      }
-      if (!std::isfinite(v[k]))
-        throw InputError(where + " (column " + names[k] + ")", "value is not finite", "replace NaN or inf");
-    }
     if (v[2] < 0)
       throw InputError(where + " (column half_breadth_m)", "negative half-breadth",
                        "give the port half-breadth (>= 0); the hull is mirrored");

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "floodline/hull/error.hpp"
+#include "text.hpp"
 
 namespace floodline::engine::io {
 
@@ -112,19 +113,11 @@ class MapReader {
     if (!n.IsScalar())
       throw InputError(where(file_, n, key), "expected a number", "write a plain number in SI units");
     const std::string s = n.Scalar();
-    try {
-      std::size_t used = 0;
-      const double v = std::stod(s, &used);
-      if (used != s.size()) throw std::invalid_argument(s);
-      if (!std::isfinite(v))
-        throw InputError(where(file_, n, key), "'" + s + "' is not a finite number", "write a finite number");
-      return v;
-    } catch (const InputError&) {
-      throw;
-    } catch (const std::exception&) {
-      throw InputError(where(file_, n, key), "'" + s + "' is not a number",
+    double v = 0;
+    if (!parse_finite(s, &v))
+      throw InputError(where(file_, n, key), "'" + s + "' is not a number (or not finite)",
                        "write a plain number in SI units");
-    }
+    return v;
   }
   std::string to_text(const YAML::Node& n, const std::string& key) const {
     if (!n.IsScalar()) throw InputError(where(file_, n, key), "expected a text value", "write a plain word");
