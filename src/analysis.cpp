@@ -94,6 +94,7 @@ regulations::SubdivisionData subdivision_data(const Ship& ship, std::optional<re
   d.passengers = s.passengers;
   d.lateral_area_m2 = s.lateral_area_m2;
   d.lateral_area_lever_m = s.lateral_area_lever_m;
+  d.survival_craft_moment_tm = s.survival_craft_moment_tm;
   d.validate();
   return d;
 }
@@ -127,6 +128,69 @@ regulations::IndexResult subdivision_index(const Ship& ship, std::optional<regul
                                           &ship.loadcase(ship.subdivision->dl).condition};
   return regulations::attained_subdivision_index(ship.hull, ship.compartments, ship.openings, ic, d,
                                                  ship.environment, options);
+}
+
+dynamics::RollModel roll_model_from_ship(const Ship& ship, const LoadCase& lc,
+                                         const compartments::DamageCase* damage, double omega,
+                                         dynamics::GzFit* fit_out) {
+  if (!ship.roll)
+    throw InputError(ship.source_path, "the ship file has no `roll:` section", "add roll: {kxx_m, zeta}");
+  if (!(omega > 0)) throw InputError("--omega", "the excitation frequency must be positive", "give ω > 0");
+  // GZ from the equilibrium in the direction of the heel, to 180° at 1°.
+  std::vector<double> psi, lever;
+  double displacement = 0.0, gm = 0.0;
+  if (damage) {
+    compartments::FloodingOptions o;
+    o.gz_extent_deg = 180.0;
+    const compartments::DamageResult r = damage_stability(ship, lc, *damage, o);
+    if (r.status != compartments::DamageStatus::survives)
+      throw InputError("--damage " + damage->name,
+                       std::string("the flooded ship ") + compartments::to_string(r.status) +
+                           ": there is no restoring curve to fit",
+                       "choose a damage case the ship survives");
+    for (const auto& p : r.gz) {
+      psi.push_back(r.heel_direction * (p.heel_rad - r.equilibrium.attitude.heel_rad));
+      lever.push_back(r.heel_direction * p.gz_m);
+    }
+    displacement = r.equilibrium.displacement_t;
+    gm = r.equilibrium.gm_m;
+  } else {
+    std::vector<double> heels;
+    for (int k = 0; k <= 180; ++k) heels.push_back(k);
+    const IntactStability s = intact_stability(ship, lc, heels);
+    if (s.equilibrium.status != hull::EquilibriumStatus::converged || s.equilibrium.gm_m <= 0)
+      throw InputError("--loadcase " + lc.name, "the intact condition has no positive GM to fit",
+                       "check the load case");
+    for (const auto& p : s.gz.points) {
+      psi.push_back(p.heel_rad);
+      lever.push_back(p.gz_m);
+    }
+    displacement = s.equilibrium.displacement_t;
+    gm = s.equilibrium.gm_m;
+  }
+  // The vanishing angle: GZ first turns negative (linear interpolation); the fit uses the points before it.
+  double vanishing = psi.back();
+  std::size_t n = psi.size();
+  for (std::size_t k = 1; k < psi.size(); ++k)
+    if (lever[k] < 0.0 && lever[k - 1] >= 0.0) {
+      vanishing = psi[k - 1] + (psi[k] - psi[k - 1]) * lever[k - 1] / (lever[k - 1] - lever[k]);
+      n = k;
+      break;
+    }
+  psi.resize(n);
+  lever.resize(n);
+  // Initial slope (GM) and vanishing angle exact, the shape between them by least squares.
+  const dynamics::GzFit fit = dynamics::fit_gz_quintic(psi, lever, vanishing, gm);
+  if (fit_out) *fit_out = fit;
+  const dynamics::RollProperties& rp = *ship.roll;
+  const double dry = displacement * rp.kxx_m * rp.kxx_m;
+  const double added = rp.added_inertia_t_m2.at(omega);
+  dynamics::RollModel m =
+      dynamics::model_from_gz(fit, ship.environment.gravity_m_per_s2, rp.kxx_m, added / dry, 0.0);
+  const double omega0 = std::sqrt(std::max(0.0, m.c1));
+  m.damping = rp.zeta ? 2.0 * *rp.zeta * omega0 : rp.damping_t_m2_per_s.at(omega) / (dry + added);
+  m.frequency = omega;
+  return m;
 }
 
 }  // namespace floodline::engine

@@ -172,9 +172,11 @@ double s_factor(const fc::DamageResult& r, const std::vector<fc::Opening>& openi
                 const std::vector<std::size_t>& set, const std::vector<fc::Compartment>& cs,
                 const SubdivisionData& d, double displacement_t) {
   if (r.status != fc::DamageStatus::survives) return 0.0;
-  // Reg. 7-2.5.2.1: an unprotected opening under the final waterline, not leading into the flooded spaces.
+  // Reg. 7-2.5.2.1: the final waterline immerses the lower edge of an opening through which progressive
+  // flooding may take place — unprotected, or closed only weathertight (doors, hatch covers, air pipes,
+  // ventilators) — that does not lead into the spaces already flooded.
   for (std::size_t k = 0; k < openings.size(); ++k)
-    if (openings[k].kind == fc::OpeningKind::unprotected && r.openings[k].immersed &&
+    if (openings[k].kind != fc::OpeningKind::watertight && r.openings[k].immersed &&
         !(openings[k].leads_to >= 0 &&
           std::find(set.begin(), set.end(), static_cast<std::size_t>(openings[k].leads_to)) != set.end()))
       return 0.0;

@@ -691,7 +691,7 @@ int run_floquet(const dyn::MathieuParameters& p, int steps, const OutputFlags& o
 }
 
 int run_chart(const std::string& alphas, const std::string& gammas, double mu, int steps, int threads,
-              const OutputFlags& out) {
+              bool ship_terms, double zeta, const OutputFlags& out) {
   const auto a = engine::parse_range(alphas, "--alpha");
   const auto g = engine::parse_range(gammas, "--gamma");
   dyn::ChartGrid grid;
@@ -704,7 +704,11 @@ int run_chart(const std::string& alphas, const std::string& gammas, double mu, i
   grid.mu = mu;
   grid.steps_per_period = steps;
   grid.threads = threads;
+  grid.ship_terms = ship_terms;
+  grid.zeta = zeta;
   const dyn::Chart c = dyn::ince_strutt_chart(grid);
+  const char* x_name = ship_terms ? "frequency_ratio" : "alpha";
+  const char* y_name = ship_terms ? "gm_ratio" : "gamma";
   if (out.json) {
     json doc;
     doc["mu"] = mu;
@@ -716,13 +720,13 @@ int run_chart(const std::string& alphas, const std::string& gammas, double mu, i
       for (int i = 0; i < grid.alpha_points; ++i) row.push_back(c.at(i, j));
       rows.push_back(row);
     }
-    doc["alpha"] = av;
-    doc["gamma"] = gv;
+    doc[x_name] = av;
+    doc[y_name] = gv;
     doc["max_modulus"] = rows;  // [gamma index][alpha index]
     std::cout << doc.dump() << "\n";
     return kExitOk;
   }
-  std::cout << "alpha,gamma,max_modulus,stable\n";
+  std::cout << x_name << "," << y_name << ",max_modulus,stable\n";
   for (int j = 0; j < grid.gamma_points; ++j)
     for (int i = 0; i < grid.alpha_points; ++i)
       std::cout << fmt::format("{:.10g},{:.10g},{:.12g},{}\n", c.alpha(i), c.gamma(j), c.at(i, j),
@@ -786,6 +790,7 @@ int run_gamma(const std::string& ship_path, const std::string& table_path, doubl
 
 struct ModelFlags {
   std::string model = "cubic";
+  std::string ship, loadcase, damage;  // --model gz
   double omega0 = 1.0, phi_v = 1.0, phi1 = 0.0, phi2 = 0.0, zeta = -1.0, damping = -1.0;
   double forcing = 0.0, omega = 1.0, bias = 0.0, parametric = 0.0;
   double x0 = 0.0, v0 = 0.0;
@@ -797,7 +802,18 @@ dyn::RollModel make_model(const ModelFlags& f) {
   if (f.zeta < -1.0 || (f.damping < 0 && f.damping != -1.0) || (f.zeta < 0 && f.zeta != -1.0))
     throw InputError("--zeta/--damping", "negative damping", "give a damping >= 0");
   dyn::RollModel m;
-  if (f.model == "cubic") {
+  if (f.model == "gz") {
+    if (f.ship.empty() || f.loadcase.empty())
+      throw InputError("--model gz", "needs --ship SHIP and --loadcase LC",
+                       "name the ship file and the load case");
+    if (f.damping >= 0 || f.zeta >= 0)
+      throw InputError("--model gz", "the damping comes from the ship file's roll: section",
+                       "drop --zeta/--damping");
+    const engine::Ship ship = engine::load_ship(f.ship);
+    print_warnings(ship);
+    m = engine::roll_model_from_ship(ship, ship.loadcase(f.loadcase),
+                                     f.damage.empty() ? nullptr : &ship.damage_case(f.damage), f.omega);
+  } else if (f.model == "cubic") {
     m = dyn::softening_cubic(f.omega0, f.phi_v, beta);
   } else if (f.model == "quintic") {
     m = dyn::quintic_eq15(f.omega0, f.phi1, f.phi2, beta);
@@ -818,8 +834,13 @@ dyn::RollModel make_model(const ModelFlags& f) {
 }
 
 void add_model_flags(CLI::App* c, ModelFlags& f) {
-  c->add_option("--model", f.model, "restoring: linear, cubic (softening, φv) or quintic (Eq. 15, φ1, φ2)")
+  c->add_option(
+       "--model", f.model,
+       "restoring: linear, cubic (softening, φv), quintic (Eq. 15, φ1, φ2) or gz (fitted to a ship's GZ)")
       ->capture_default_str();
+  c->add_option("--ship", f.ship, "ship file for --model gz (GZ, inertia and damping from it)");
+  c->add_option("--loadcase", f.loadcase, "load case for --model gz");
+  c->add_option("--damage", f.damage, "damage case for --model gz: the restoring of the flooded ship");
   c->add_option("--omega0", f.omega0, "natural roll frequency ω0, rad/s")->capture_default_str();
   c->add_option("--phi-v", f.phi_v, "vanishing (capsize) angle, rad, cubic/linear")->capture_default_str();
   c->add_option("--phi1", f.phi1, "first vanishing-angle parameter, rad (quintic)");
@@ -1117,6 +1138,11 @@ int main(int argc, char** argv) {
   chart->add_option("--mu", mp.mu, "damping μ")->capture_default_str();
   chart->add_option("--steps", chart_steps, "RKF78 steps per period")->capture_default_str();
   chart->add_option("--threads", threads, "worker threads (0 = every core)");
+  bool ship_terms = false;
+  double chart_zeta = 0.0;
+  chart->add_flag("--ship-terms", ship_terms,
+                  "axes in ship terms: --alpha gives ω/ω_m, --gamma GM_a/GM_m, damping from --zeta");
+  chart->add_option("--zeta", chart_zeta, "roll damping ratio ζ (ship terms)");
   chart->add_flag("--json", out.json, "one JSON document on stdout");
   auto* gam =
       roll->add_subcommand("gamma", "γ = α·|GM_intact − GM_damaged|/GM_intact per load and damage case");
@@ -1206,7 +1232,8 @@ int main(int argc, char** argv) {
     if (lcmd->parsed()) return run_loadcase(ship_path, loadcase, out);
     if (cases_cmd->parsed()) return run_cases(ship_path, out);
     if (fl->parsed()) return run_floquet(mp, steps, out);
-    if (chart->parsed()) return run_chart(chart_alpha, chart_gamma, mp.mu, chart_steps, threads, out);
+    if (chart->parsed())
+      return run_chart(chart_alpha, chart_gamma, mp.mu, chart_steps, threads, ship_terms, chart_zeta, out);
     if (gam->parsed()) return run_gamma(ship_path, gm_table, gamma_alpha, out);
     if (mat->parsed()) return run_mathieu(ship_path, loadcase, damage, mat_omega, out);
     if (sim->parsed()) return run_simulate(mf, sim_periods, samples, out);

@@ -68,7 +68,10 @@ void ChartGrid::validate() const {
       static_cast<double>(alpha_points) * gamma_points > 1e8)
     throw InputError("chart grid", "needs alpha_min < alpha_max, gamma_min <= gamma_max and 2..1e8 points",
                      "e.g. --alpha 0:0.01:2 --gamma 0:0.01:2");
-  if (!(mu >= 0)) throw InputError("--mu", "negative damping", "give μ >= 0");
+  if (!(mu >= 0) || !(zeta >= 0))
+    throw InputError("--mu/--zeta", "negative damping", "give μ >= 0 and ζ >= 0");
+  if (ship_terms && !(alpha_min > 0))
+    throw InputError("--ratio", "the frequency ratio ω/ω_m must be positive", "start the ratio axis above 0");
   if (steps_per_period < 8) throw InputError("--steps", "too few steps per period", "use at least 8");
   if (threads < 0) throw InputError("--threads", "must not be negative", "0 uses every core");
 }
@@ -113,6 +116,12 @@ double Chart::gamma(int j) const {
              : grid.gamma_min + (grid.gamma_max - grid.gamma_min) * j / (grid.gamma_points - 1);
 }
 
+MathieuParameters Chart::parameters(int i, int j) const {
+  if (!grid.ship_terms) return {alpha(i), gamma(j), grid.mu};
+  const double r = alpha(i), a = 1.0 / (r * r);
+  return {a, a * gamma(j), 2.0 * grid.zeta / r};
+}
+
 Chart ince_strutt_chart(const ChartGrid& grid) {
   grid.validate();
   Chart c;
@@ -123,14 +132,15 @@ Chart ince_strutt_chart(const ChartGrid& grid) {
   std::atomic<int> next_row{0};
   // Exact reduction (verification.md §4): φ = e^{-μτ/2}ψ turns the damped equation into the undamped one
   // with α - μ²/4, so ρ = e^{-πμ}ρ₀ and only the undamped trace is integrated, over half a period.
-  const double decay = std::exp(-0.5 * kTwoPi * grid.mu);
+  // In ship terms μ varies over the grid, so the decay factor is taken per point.
   auto work = [&] {
     for (int j = next_row++; j < grid.gamma_points; j = next_row++)
       for (int i = 0; i < grid.alpha_points; ++i) {
-        const double tr =
-            hill_trace(c.alpha(i) - 0.25 * grid.mu * grid.mu, c.gamma(j), grid.steps_per_period);
+        const MathieuParameters p = c.parameters(i, j);
+        const double tr = hill_trace(p.alpha - 0.25 * p.mu * p.mu, p.gamma, grid.steps_per_period);
         const double rho0 = std::abs(tr) <= 2.0 ? 1.0 : 0.5 * (std::abs(tr) + std::sqrt(tr * tr - 4.0));
-        c.max_modulus[static_cast<std::size_t>(j) * grid.alpha_points + i] = decay * rho0;
+        c.max_modulus[static_cast<std::size_t>(j) * grid.alpha_points + i] =
+            std::exp(-0.5 * kTwoPi * p.mu) * rho0;
       }
   };
   std::vector<std::thread> pool;

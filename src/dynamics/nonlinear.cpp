@@ -105,7 +105,8 @@ RollModel quintic_eq15(double omega0, double phi1, double phi2, double damping) 
   return m;
 }
 
-GzFit fit_gz_quintic(const std::vector<double>& heel, const std::vector<double>& gz, double phi_v) {
+GzFit fit_gz_quintic(const std::vector<double>& heel, const std::vector<double>& gz, double phi_v,
+                     std::optional<double> gm) {
   if (heel.size() != gz.size() || heel.size() < 2)
     throw InputError("GZ curve", "needs at least two points with one GZ per heel", "give the GZ curve");
   if (!(phi_v > 0))
@@ -120,7 +121,15 @@ GzFit fit_gz_quintic(const std::vector<double>& heel, const std::vector<double>&
     a(static_cast<Eigen::Index>(k), 1) = p3 - p5 / v2;
     y(static_cast<Eigen::Index>(k)) = gz[k];
   }
-  const Eigen::Vector2d c = a.colPivHouseholderQr().solve(y);
+  Eigen::Vector2d c;
+  if (gm) {  // a1 fixed: least squares in a3 alone
+    c[0] = *gm;
+    const Eigen::VectorXd rest = y - c[0] * a.col(0);
+    const double n = a.col(1).squaredNorm();
+    c[1] = n > 0 ? a.col(1).dot(rest) / n : 0.0;
+  } else {
+    c = a.colPivHouseholderQr().solve(y);
+  }
   GzFit f;
   f.a1 = c[0];
   f.a3 = c[1];

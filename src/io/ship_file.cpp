@@ -432,6 +432,11 @@ Ship load_ship(const std::string& path) {
     }
     spec.persons_on_board = count(r, "persons_on_board");
     spec.passengers = count(r, "passengers");
+    if (auto m = r.optional_number("survival_craft_moment_tm")) {
+      if (*m < 0)
+        throw InputError(r.where_key("survival_craft_moment_tm"), "must not be negative", "give t·m >= 0");
+      spec.survival_craft_moment_tm = *m;
+    }
     if (YAML::Node wind = r.child("wind", false)) {
       MapReader w(wind, path, "subdivision.wind");
       spec.lateral_area_m2 = w.positive("lateral_area_m2");

@@ -275,3 +275,16 @@ TEST(Cli, RollSimulateAndBasinRun) {
   EXPECT_EQ(run("roll simulate --damping -0.1").status, 2);
   EXPECT_EQ(run("roll simulate --omega 0").status, 2);
 }
+
+TEST(Cli, RollModelFittedToTheShipsGzCurve) {
+  // Box barge LC: GZ vanishes beyond 60° (fitted quintic keeps that angle); small forcing: no capsize.
+  CliRun r = run("roll simulate --model gz --ship " + kBox +
+                 " --loadcase LC --omega 1.2 --forcing 0.02 --periods 5 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_FALSE(json::parse(r.out)["capsized"].get<bool>());
+  r = run("roll simulate --model gz --ship " + kBox +
+          " --loadcase LC --damage D1 --omega 1.2 --forcing 0.02 --periods 5 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(run("roll simulate --model gz --loadcase LC --omega 1").status, 2);  // no ship
+  EXPECT_EQ(run("roll simulate --model gz --ship " + kBox + " --loadcase LC --zeta 0.1").status, 2);
+}

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <tuple>
 
+#include "floodline/engine/analysis.hpp"
 #include "floodline/engine/dynamics/floquet.hpp"
 #include "floodline/engine/dynamics/gm_table.hpp"
 #include "floodline/engine/dynamics/ship_roll.hpp"
@@ -218,4 +219,40 @@ TEST(ShipRoll, MathieuParametersFromTheShip) {
   EXPECT_THROW(dyn::mathieu_from_ship(disp, gm, 0.5, roll, 0.0), floodline::InputError);
   roll.kxx_m = 0;
   EXPECT_THROW(roll.validate(), floodline::InputError);
+}
+
+TEST(Floquet, ChartInShipTermsMapsToMathieuParameters) {
+  // ω/ω_m = 2 (principal resonance), GM_a/GM_m = 0.5, ζ = 0.05: α = ¼, γ = 0.125, μ = 0.05.
+  dyn::ChartGrid g;
+  g.ship_terms = true;
+  g.alpha_min = 1.5;
+  g.alpha_max = 2.5;
+  g.alpha_points = 3;
+  g.gamma_min = 0.0;
+  g.gamma_max = 0.5;
+  g.gamma_points = 3;
+  g.zeta = 0.05;
+  const dyn::Chart c = dyn::ince_strutt_chart(g);
+  const dyn::MathieuParameters p = c.parameters(1, 2);
+  EXPECT_NEAR(p.alpha, 0.25, 1e-15);
+  EXPECT_NEAR(p.gamma, 0.125, 1e-15);
+  EXPECT_NEAR(p.mu, 0.05, 1e-15);
+  EXPECT_NEAR(c.at(1, 2), dyn::floquet(p).max_modulus, 1e-6);
+  EXPECT_GT(c.at(1, 2), 1.0);                                      // parametric roll
+  EXPECT_NEAR(c.at(0, 0), std::exp(-kPi * 2 * 0.05 / 1.5), 1e-9);  // no GM variation: plain decay
+}
+
+TEST(ShipRoll, GzModelOfTheBoxBargeHasItsGmAndVanishingAngle) {
+  const auto ship = floodline::engine::load_ship(FLOODLINE_EXAMPLES "/box-barge/ship.yaml");
+  dyn::GzFit fit;
+  const dyn::RollModel m =
+      floodline::engine::roll_model_from_ship(ship, ship.loadcase("LC"), nullptr, 1.0, &fit);
+  // The fit keeps GM (3.1667 m) as the initial slope and the vanishing angle exactly; ω0² = g·GM/k² with
+  // k = 7 m; the shape between them is least squares (rms error reported).
+  EXPECT_NEAR(fit.a1, 3.0 + 1.0 / 6.0, 1e-9);
+  EXPECT_LT(fit.rms_error_m, 0.5);
+  EXPECT_NEAR(m.c1, 9.80665 * fit.a1 / 49.0, 1e-12);
+  EXPECT_NEAR(m.restoring(fit.vanishing_angle_rad), 0.0, 1e-12);
+  EXPECT_GT(fit.vanishing_angle_rad, 60 * kPi / 180);
+  EXPECT_NEAR(m.damping, 2 * 0.05 * std::sqrt(m.c1), 1e-12);
 }

@@ -169,3 +169,12 @@ TEST(Index, CompartmentOutsideTheZonesIsAnInputError) {
   ship.data.ls_m = 75;
   EXPECT_THROW(ship.index(), floodline::InputError);
 }
+
+TEST(Index, WeathertightOpeningUnderTheFinalWaterlineGivesSZero) {
+  // SOLAS II-1/7-2.5.2.1 counts openings closed only weathertight too; a watertight one never counts.
+  FourZoneShip a(1.0), b(1.0);
+  const fr::IndexResult weathertight = a.index({{"hatch", {50, 0, 1}, fc::OpeningKind::weathertight, -1}});
+  const fr::IndexResult watertight = b.index({{"manhole", {50, 0, 1}, fc::OpeningKind::watertight, -1}});
+  EXPECT_EQ(weathertight.attained_index, 0.0);
+  EXPECT_NEAR(watertight.attained_index, 0.8655003157, 1e-9);
+}

@@ -34,6 +34,8 @@ struct SubdivisionData {
   // Passenger ships (Reg. 6.2.3 and 7-2.4):
   std::optional<int> persons_n1, persons_n2, persons_on_board, passengers;
   double lateral_area_m2 = 0.0, lateral_area_lever_m = 0.0;  // wind moment (A above WL, Z to T/2)
+  double survival_craft_moment_tm =
+      0.0;                // M_survivalcraft of Reg. 7-2.4.1.3 (davit-launched craft swung out)
   void validate() const;  // throws InputError (zones not increasing, Ls <= 0, missing persons...)
 };
 

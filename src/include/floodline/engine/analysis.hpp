@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "floodline/engine/dynamics/nonlinear.hpp"
 #include "floodline/engine/ship.hpp"
 
 namespace floodline::engine {
@@ -42,6 +43,14 @@ std::vector<regulations::GeneratedCase> generated_cases(const Ship& ship);
 // The attained subdivision index against the required one.
 regulations::IndexResult subdivision_index(const Ship& ship, std::optional<regulations::Edition> edition = {},
                                            regulations::IndexOptions options = {});
+
+// A nonlinear roll model of a condition (intact, or after a damage case): its GZ curve from the equilibrium
+// in the direction of the heel fitted by an odd quintic keeping the vanishing angle, with the inertia and
+// damping of the ship file's `roll:` section at the excitation frequency. φ in the model is measured from
+// the equilibrium. Throws InputError without a `roll:` section or without a positive range to fit.
+dynamics::RollModel roll_model_from_ship(const Ship& ship, const LoadCase& lc,
+                                         const compartments::DamageCase* damage, double omega_rad_s,
+                                         dynamics::GzFit* fit = nullptr);
 
 constexpr double kDegPerRad = 57.295779513082320876798;
 constexpr double kRadPerDeg = 1.0 / kDegPerRad;

@@ -39,6 +39,7 @@ struct SubdivisionSpec {
   regulations::SideCombination sides = regulations::SideCombination::mean;
   std::optional<int> persons_n1, persons_n2, persons_on_board, passengers;
   double lateral_area_m2 = 0.0, lateral_area_lever_m = 0.0;
+  double survival_craft_moment_tm = 0.0;
 };
 
 struct Ship {

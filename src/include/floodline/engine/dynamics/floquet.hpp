@@ -45,6 +45,10 @@ struct ChartGrid {
   double alpha_min = 0, alpha_max = 2, gamma_min = 0, gamma_max = 2;
   int alpha_points = 201, gamma_points = 201;
   double mu = 0.0;
+  // Ship terms: the first axis is the frequency ratio ω/ω_m, the second GM_a/GM_m, and the damping a ratio ζ:
+  // α = (ω_m/ω)², γ = α·GM_a/GM_m, μ = 2ζ·ω_m/ω at each point (the first axis must then be positive).
+  bool ship_terms = false;
+  double zeta = 0.0;
   int steps_per_period =
       32;           // over the full period (the chart integrates half of it): |ρ| to ~1e-7 on α, γ ≤ 2
   int threads = 0;  // 0: every core
@@ -53,8 +57,9 @@ struct ChartGrid {
 struct Chart {
   ChartGrid grid;
   std::vector<double> max_modulus;  // row-major: gamma index major, alpha index minor
-  double alpha(int i) const;
-  double gamma(int j) const;
+  double alpha(int i) const;        // the first axis' value (α, or ω/ω_m in ship terms)
+  double gamma(int j) const;        // the second axis' value (γ, or GM_a/GM_m in ship terms)
+  MathieuParameters parameters(int i, int j) const;
   double at(int i, int j) const { return max_modulus[static_cast<std::size_t>(j) * grid.alpha_points + i]; }
 };
 Chart ince_strutt_chart(const ChartGrid& grid);

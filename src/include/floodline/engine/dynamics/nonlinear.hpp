@@ -3,6 +3,7 @@
 // r(φ) = c1 φ + c3 φ³ + c5 φ⁵ (linear, softening cubic, the study's quintic Eq. 15, or fitted to a GZ curve).
 // Capsize = |φ| beyond the model's capsize angle. Histories use an adaptive Dormand–Prince integrator;
 // grids (basins, integrity, boundaries) a fixed-step RK4 that allocates nothing per point.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,8 +41,9 @@ struct GzFit {
   double vanishing_angle_rad = 0;
   double rms_error_m = 0;
 };
+// With `gm_m` the initial slope is kept exactly too (a1 = GM) and only the shape (a3) is fitted.
 GzFit fit_gz_quintic(const std::vector<double>& heel_rad, const std::vector<double>& gz_m,
-                     double vanishing_angle_rad);
+                     double vanishing_angle_rad, std::optional<double> gm_m = std::nullopt);
 RollModel model_from_gz(const GzFit& fit, double gravity, double roll_radius_m, double added_inertia_ratio,
                         double damping);
 
