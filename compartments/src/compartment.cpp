@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "carve.hpp"
@@ -116,7 +117,15 @@ hull::TriangleMesh carve(const hull::Hull& hull, const Box& b) {
 }  // namespace
 
 Compartment carve_compartment(const hull::Hull& hull, const CompartmentDefinition& def) {
-  const Box& r = def.region;
+  Box r = def.region;
+  if (def.mesh) {  // its own closed mesh: its extents stand for the region
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (const auto& v : def.mesh->vertices) {
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+    }
+    r = {{lo[0], hi[0]}, {lo[1], hi[1]}, {lo[2], hi[2]}};
+  }
   for (const auto& range : {r.x_m, r.y_m, r.z_m})
     if (!(range[1] > range[0]) || !std::isfinite(range[0]) || !std::isfinite(range[1]))
       throw InputError(def.where, "compartment '" + def.name + "' has an empty or non-finite box",
@@ -124,7 +133,17 @@ Compartment carve_compartment(const hull::Hull& hull, const CompartmentDefinitio
   if (def.permeability && !(*def.permeability >= 0.0 && *def.permeability <= 1.0))
     throw InputError(def.where, "permeability of '" + def.name + "' is outside [0, 1]",
                      "give the fraction of the volume that water can fill");
-  hull::TriangleMesh mesh = carve(hull, r);
+  hull::TriangleMesh mesh;
+  if (def.mesh) {
+    hull::TriangleMesh own = *def.mesh;
+    hull::validate_hull_mesh(own, def.where,
+                             nullptr);  // closed, no self-intersections; re-oriented if inverted
+    if (!detail::intersect_closed_meshes(hull.mesh(), own, &mesh))
+      throw InputError(def.where, "CGAL could not intersect compartment '" + def.name + "' with the hull",
+                       "check that its mesh is closed and free of self-intersections");
+  } else {
+    mesh = carve(hull, r);
+  }
   const double volume = mesh.triangles.empty() ? 0.0 : hull::enclosed_volume_m3(mesh);
   if (!(volume > 1e-9 * hull.total_volume_m3()))
     throw InputError(
@@ -155,6 +174,19 @@ double overlap_volume_m3(const hull::Hull& hull, const Box& a, const Box& b) {
   return m.triangles.empty() ? 0.0 : hull::enclosed_volume_m3(m);
 }
 
+double overlap_volume_m3(const Compartment& a, const Compartment& b) {
+  for (int k = 0; k < 3; ++k) {
+    const double lo = std::max(a.geometry.box_min()[k], b.geometry.box_min()[k]);
+    const double hi = std::min(a.geometry.box_max()[k], b.geometry.box_max()[k]);
+    if (!(hi - lo > 1e-9 * (1.0 + std::abs(hi)))) return 0.0;  // disjoint or sharing a face
+  }
+  hull::TriangleMesh m;
+  if (!detail::intersect_closed_meshes(a.geometry.mesh(), b.geometry.mesh(), &m))
+    throw InputError("compartments '" + a.name + "' and '" + b.name + "'", "CGAL could not intersect them",
+                     "check their geometry");
+  return m.triangles.empty() ? 0.0 : std::max(0.0, hull::enclosed_volume_m3(m));
+}
+
 std::vector<Compartment> build_compartments(const hull::Hull& hull,
                                             const std::vector<CompartmentDefinition>& defs,
                                             double overlap_tolerance_m3) {
@@ -171,7 +203,8 @@ std::vector<Compartment> build_compartments(const hull::Hull& hull,
   }
   for (std::size_t i = 0; i < defs.size(); ++i)
     for (std::size_t j = 0; j < i; ++j) {
-      const double v = overlap_volume_m3(hull, defs[i].region, defs[j].region);
+      const double v = defs[i].mesh || defs[j].mesh ? overlap_volume_m3(out[i], out[j])
+                                                    : overlap_volume_m3(hull, defs[i].region, defs[j].region);
       if (v > overlap_tolerance_m3)
         throw InputError(
             defs[i].where,

@@ -1049,6 +1049,50 @@ int run_mathieu(const std::string& ship_path, const std::string& loadcase, const
   return kExitOk;
 }
 
+int run_kn(const std::string& ship_path, const std::string& displacements, const std::string& heels,
+           double lcg, bool lcg_given, const OutputFlags& out) {
+  const engine::Ship ship = engine::load_ship(ship_path);
+  print_warnings(ship);
+  const auto ds = engine::parse_range(displacements, "--displacements");
+  const auto hs = engine::parse_range(heels, "--heel");
+  std::vector<double> heels_rad;
+  for (double h : hs) heels_rad.push_back(h * floodline::engine::kRadPerDeg);
+  json doc, arr = json::array();
+  if (!out.json) std::cout << "displacement_t,heel_deg,kn_m,draft_m,trim_m\n";
+  for (double d : ds) {
+    if (!(d > 0)) throw InputError("--displacements", "must be positive", "give tonnes > 0");
+    // Free trim about the centre of buoyancy of the level ship at this displacement unless --lcg is given.
+    double x = lcg;
+    if (!lcg_given) {
+      const hull::Equilibrium level = hull::solve_equilibrium(
+          ship.hull, {d, Eigen::Vector3d(ship.hull.particulars().x_reference_m, 0, 0)}, ship.environment);
+      x = level.centre_of_buoyancy_m[0];
+    }
+    const auto pts = hull::kn_curve(ship.hull, d, x, heels_rad, ship.environment);
+    json row;
+    row["displacement_t"] = d;
+    row["lcg_m"] = x;
+    json kn = json::array();
+    for (const auto& p : pts) {
+      kn.push_back(
+          {{"heel_deg", p.heel_rad * kDegPerRad}, {"kn_m", p.gz_m}, {"status", hull::to_string(p.status)}});
+      if (!out.json)
+        std::cout << fmt::format("{:.6g},{:.6g},{:.10g},{},{}\n", d, p.heel_rad * kDegPerRad,
+                                 shown(p.gz_m, 10),
+                                 p.waterplane_defined ? fmt::format("{:.8g}", p.waterplane.draft_m) : "",
+                                 p.waterplane_defined ? fmt::format("{:.8g}", p.waterplane.trim_m) : "");
+    }
+    row["kn"] = kn;
+    arr.push_back(row);
+  }
+  if (out.json) {
+    doc["ship"] = ship.info.name;
+    doc["cross_curves"] = arr;
+    std::cout << doc.dump(2) << "\n";
+  }
+  return kExitOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -1088,6 +1132,16 @@ int main(int argc, char** argv) {
   flooding_flags(gz);
   gz->add_flag("--json", out.json, "one JSON document on stdout");
   gz->add_flag("--csv", out.csv, "CSV on stdout");
+
+  auto* kn = app.add_subcommand(
+      "kn", "KN cross curves (free trim, G on the baseline) per displacement, CSV or --json");
+  std::string kn_displacements, kn_heels = "0:10:90";
+  double kn_lcg = 0.0;
+  kn->add_option("ship", ship_path, "ship file (YAML)")->required();
+  kn->add_option("--displacements", kn_displacements, "displacements A:STEP:B, t")->required();
+  kn->add_option("--heel", kn_heels, "heels A:STEP:B, degrees")->capture_default_str();
+  auto* kn_lcg_opt = kn->add_option("--lcg", kn_lcg, "LCG for the free trim, m (default: the level LCB)");
+  kn->add_flag("--json", out.json, "one JSON document on stdout");
 
   auto* lcmd = app.add_subcommand("loadcase", "the intact condition of a load case: masses, tanks, GM");
   lcmd->add_option("ship", ship_path, "ship file (YAML)")->required();
@@ -1230,6 +1284,8 @@ int main(int argc, char** argv) {
     if (gz->parsed())
       return run_gz(ship_path, loadcase, heels, damage, flooding_options(method, draught, tanks), out);
     if (lcmd->parsed()) return run_loadcase(ship_path, loadcase, out);
+    if (kn->parsed())
+      return run_kn(ship_path, kn_displacements, kn_heels, kn_lcg, kn_lcg_opt->count() > 0, out);
     if (cases_cmd->parsed()) return run_cases(ship_path, out);
     if (fl->parsed()) return run_floquet(mp, steps, out);
     if (chart->parsed())

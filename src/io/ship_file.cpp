@@ -149,11 +149,20 @@ void read_compartments(MapReader& top, const std::string& path, Ship& ship) {
     compartments::CompartmentDefinition d;
     d.name = c.text("name");
     d.where = c.where_key("name");
-    MapReader b(c.child("box"), path, c.key_path("box"));
-    d.region.x_m = range2(b, "x_m");
-    d.region.y_m = range2(b, "y_m");
-    d.region.z_m = range2(b, "z_m");
-    b.finish();
+    if (c.has("box") == c.has("mesh"))
+      throw InputError(d.where, "compartment '" + d.name + "' needs exactly one of box and mesh",
+                       "give box: {x_m, y_m, z_m} or mesh: FILE (a closed mesh, clipped by the hull)");
+    if (c.has("box")) {
+      MapReader b(c.child("box"), path, c.key_path("box"));
+      d.region.x_m = range2(b, "x_m");
+      d.region.y_m = range2(b, "y_m");
+      d.region.z_m = range2(b, "z_m");
+      b.finish();
+    } else {
+      const std::string file = (fs::path(path).parent_path() / c.text("mesh")).string();
+      d.mesh = hull::read_mesh_file(file);
+      d.where = file + " (compartment " + d.name + ")";
+    }
     d.permeability = c.optional_number("permeability");
     if (d.permeability && (*d.permeability < 0.0 || *d.permeability > 1.0))
       throw InputError(c.where_key("permeability"), "permeability must lie in [0, 1]",

@@ -280,3 +280,28 @@ TEST(Permeability, SolasTable) {
   EXPECT_EQ(fc::solas_permeability(fc::SpaceType::ro_ro).dl, 0.95);
   EXPECT_THROW(fc::parse_space_type("garage", "w"), floodline::InputError);
 }
+
+TEST(Compartments, OwnMeshIsClippedByTheHullAndChecked) {
+  // A box mesh standing out of the hull's side: only hull ∩ mesh counts. The same room as a box gives the
+  // same compartment; an open mesh is rejected.
+  const fh::Hull hull = ft::box_barge();
+  fc::CompartmentDefinition m;
+  m.name = "MESH";
+  m.where = "room.off";
+  m.mesh = ft::translated(fh::make_box_mesh(20, 30, 4), {40, 0, 0});  // x 40–60, y −15…15, z 0–4
+  const auto a = fc::build_compartments(hull, {m});
+  const auto b = fc::build_compartments(hull, {box("BOX", {40, 60}, {-15, 15}, {0, 4})});
+  EXPECT_NEAR(a[0].volume_m3, 20 * 20 * 4, 1e-9);
+  EXPECT_NEAR(a[0].volume_m3, b[0].volume_m3, 1e-9);
+  EXPECT_NEAR(a[0].bounds.y_m[1], 10.0, 1e-12);
+  // Overlap with a box compartment is measured on the geometry.
+  try {
+    fc::build_compartments(hull, {m, box("UP", {50, 70}, {-10, 10}, {2, 10})});
+    FAIL() << "overlap accepted";
+  } catch (const floodline::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("overlap by 400"), std::string::npos) << e.what();
+  }
+  fc::CompartmentDefinition open = m;
+  open.mesh->triangles.pop_back();
+  EXPECT_THROW(fc::build_compartments(hull, {open}), floodline::MeshError);
+}

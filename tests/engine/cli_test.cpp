@@ -288,3 +288,13 @@ TEST(Cli, RollModelFittedToTheShipsGzCurve) {
   EXPECT_EQ(run("roll simulate --model gz --loadcase LC --omega 1").status, 2);  // no ship
   EXPECT_EQ(run("roll simulate --model gz --ship " + kBox + " --loadcase LC --zeta 0.1").status, 2);
 }
+
+TEST(Cli, KnCrossCurvesEqualGzPlusKgSinOnTheBox) {
+  const CliRun r = run("kn " + kBox + " --displacements 10250 --heel 0:20:60 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  const json& kn = j["cross_curves"][0]["kn"];
+  ASSERT_EQ(kn.size(), 4u);
+  EXPECT_NEAR(kn[2]["kn_m"].get<double>(), 2.0957 + 6.0 * std::sin(40 * 3.14159265358979323846 / 180), 5e-5);
+  EXPECT_EQ(run("kn " + kBox + " --displacements 0").status, 2);
+}

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "floodline/hull/hull.hpp"
+#include "floodline/hull/mesh.hpp"
 
 namespace floodline::compartments {
 
@@ -45,7 +46,8 @@ struct Box {
 
 struct CompartmentDefinition {
   std::string name;
-  Box region;  // clipped by the hull
+  Box region;                              // clipped by the hull (ignored when `mesh` is given)
+  std::optional<hull::TriangleMesh> mesh;  // its own closed mesh instead of a box, also clipped by the hull
   SpaceType type = SpaceType::void_space;
   std::optional<double> permeability;  // overrides the SOLAS value at every draught
   std::string where;                   // for messages: "ship.yaml:12 (compartments[3])"
@@ -70,6 +72,9 @@ Compartment carve_compartment(const hull::Hull& hull, const CompartmentDefinitio
 
 // Overlap of two compartments' regions inside the hull (m³): 0 when their boxes do not meet.
 double overlap_volume_m3(const hull::Hull& hull, const Box& a, const Box& b);
+// Overlap of two carved compartments (m³): the volume of their intersection, 0 when their extents only touch.
+struct Compartment;
+double overlap_volume_m3(const Compartment& a, const Compartment& b);
 
 // Carves every compartment and checks them together: names unique, no two overlapping by more than
 // `overlap_tolerance_m3` (the message names both and the overlap volume), the sum of volumes not above the
