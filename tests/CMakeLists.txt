@@ -40,7 +40,8 @@ add_dependencies(test_engine floodline)
 gtest_discover_tests(test_engine PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 add_executable(test_dynamics_slow engine/lyapunov_slow_test.cpp)
-target_link_libraries(test_dynamics_slow PRIVATE floodline::engine GTest::gtest_main floodline_warnings)
+target_link_libraries(test_dynamics_slow PRIVATE floodline::engine floodline_test_support GTest::gtest_main
+                      floodline_warnings)
 gtest_discover_tests(test_dynamics_slow PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)
 
 # Every example ship runs through the command line (examples double as documentation).

@@ -2,17 +2,12 @@
 #include <gtest/gtest.h>
 
 #include "floodline/engine/dynamics/nonlinear.hpp"
+#include "roll_models.hpp"
 
 namespace dyn = floodline::engine::dynamics;
 
 TEST(LyapunovSlow, UedaAttractor) {
-  dyn::RollModel ueda;
-  ueda.damping = 0.05;
-  ueda.c1 = 0;
-  ueda.c3 = 1;
-  ueda.forcing = 7.5;
-  ueda.frequency = 1;
-  const dyn::Lyapunov l = dyn::lyapunov(ueda, {2.5, 0.0}, 1000, 100000, 200);
+    const dyn::Lyapunov l = dyn::lyapunov(floodline::testing::ueda(), {2.5, 0.0}, 1000, 100000, 200);
   EXPECT_NEAR(l.largest, 0.1034, 0.002);
   EXPECT_NEAR(l.sum, -0.05, 1e-6);
 }

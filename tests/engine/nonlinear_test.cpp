@@ -5,6 +5,7 @@
 #include <complex>
 
 #include "floodline/engine/dynamics/nonlinear.hpp"
+#include "roll_models.hpp"
 #include "floodline/hull/error.hpp"
 
 namespace dyn = floodline::engine::dynamics;
@@ -53,13 +54,7 @@ TEST(Melnikov, ClosedFormsEqualTheMelnikovIntegral) {
 }
 
 TEST(Lyapunov, ExponentsSumToMinusTheDamping) {
-  dyn::RollModel ueda;
-  ueda.damping = 0.05;
-  ueda.c1 = 0;
-  ueda.c3 = 1;
-  ueda.forcing = 7.5;
-  ueda.frequency = 1;
-  const dyn::Lyapunov l = dyn::lyapunov(ueda, {2.5, 0.0}, 200, 2000);
+    const dyn::Lyapunov l = dyn::lyapunov(floodline::testing::ueda(), {2.5, 0.0}, 200, 2000);
   EXPECT_NEAR(l.sum, -0.05, 1e-6);
   EXPECT_GT(l.largest, 0.05);  // chaotic
   const dyn::Lyapunov s = dyn::lyapunov(softening(0.1, 0.05, 0.8), {0.0, 0.0}, 200, 500);
