@@ -1,5 +1,5 @@
 // Ueda's attractor x'' + 0.05x' + x³ = 7.5 cos t: λ₁ = 0.1034 per unit time (Sprott 2003), 10⁵ periods at 400 RK4
-// steps each (the λ1 + λ2 = −β check then holds to ~6e-8; at 200 steps RK4's own contraction error is 9e-7).
+// steps each (the λ1 + λ2 = −β check then holds to 2e-8; at 200 steps RK4's own contraction error is 9e-7).
 #include <gtest/gtest.h>
 
 #include "floodline/engine/dynamics/nonlinear.hpp"
