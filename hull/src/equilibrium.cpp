@@ -203,7 +203,6 @@ struct Solution {
 // Newton on (c, t) or (c, t, h) with step limits and backtracking; returns ok = false when it stalls.
 Solution newton(const System& s, const EquilibriumOptions& o, double c, double t, double h, bool free_heel) {
   Solution sol;
-  const int dim = free_heel ? 3 : 2;
   Evaluation e = evaluate(s, c, t, h);
   for (int it = 0; it < o.max_iterations; ++it) {
     sol.iterations = it + 1;
@@ -235,7 +234,6 @@ Solution newton(const System& s, const EquilibriumOptions& o, double c, double t
         break;
       }
     }
-    (void)dim;
     if (!accepted) break;
   }
   sol.c = c;
