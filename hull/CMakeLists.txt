@@ -5,7 +5,8 @@ add_library(floodline_hull
   src/hull.cpp
   src/hydrostatics.cpp
   src/equilibrium.cpp
-  src/mesh_cgal.cpp)
+  src/mesh_cgal.cpp
+  src/parametric.cpp)
 add_library(floodline::hull ALIAS floodline_hull)
 set_target_properties(floodline_hull PROPERTIES EXPORT_NAME hull OUTPUT_NAME floodline_hull)
 target_include_directories(floodline_hull PUBLIC

@@ -10,7 +10,8 @@ add_executable(test_hull
   hull/wigley_test.cpp
   hull/properties_test.cpp
   hull/equilibrium_test.cpp
-  hull/mesh_test.cpp)
+  hull/mesh_test.cpp
+  hull/parametric_test.cpp)
 target_link_libraries(test_hull PRIVATE floodline::hull floodline_test_support GTest::gtest_main floodline_warnings)
 gtest_discover_tests(test_hull PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
@@ -55,9 +56,11 @@ add_test(NAME example.wigley.gz COMMAND floodline gz ${ex}/wigley/ship.yaml --lo
 add_test(NAME example.cargo-ship.loadcase COMMAND floodline loadcase ${ex}/cargo-ship/ship.yaml --loadcase DP --json)
 add_test(NAME example.cargo-ship.damage COMMAND floodline damage ${ex}/cargo-ship/ship.yaml --loadcase DS --all --json)
 add_test(NAME example.cargo-ship.index COMMAND floodline index ${ex}/cargo-ship/ship.yaml --json)
+add_test(NAME example.ro-ro.loadcase COMMAND floodline loadcase ${ex}/ro-ro/ship.yaml --loadcase TABLE2 --json)
+add_test(NAME example.ro-ro.gz COMMAND floodline gz ${ex}/ro-ro/ship.yaml --loadcase TABLE2 --heel 0:5:80 --json)
 set_tests_properties(example.box-barge.hydrostatics example.box-barge.gz example.box-barge.damage example.box-barge.index
                      example.wigley.hydrostatics example.wigley.gz example.cargo-ship.loadcase example.cargo-ship.damage
-                     example.cargo-ship.index PROPERTIES LABELS example)
+                                          example.cargo-ship.index example.ro-ro.loadcase example.ro-ro.gz PROPERTIES LABELS example)
 
 if(FLOODLINE_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

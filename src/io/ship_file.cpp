@@ -9,6 +9,7 @@
 #include "floodline/engine/ship.hpp"
 #include "floodline/hull/error.hpp"
 #include "floodline/hull/mesh.hpp"
+#include "floodline/hull/parametric.hpp"
 #include "yaml_reader.hpp"
 
 namespace floodline::engine {
@@ -31,13 +32,13 @@ struct HullSource {
 
 HullSource read_hull(MapReader& ship_reader, const std::string& file, const fs::path& dir) {
   MapReader r(ship_reader.child("hull"), file, "hull");
-  const char* kinds[] = {"box", "offsets", "mesh", "wigley"};
+  const char* kinds[] = {"box", "offsets", "mesh", "wigley", "parametric"};
   int count = 0;
   for (const char* k : kinds) count += r.has(k) ? 1 : 0;
   if (count != 1)
     throw InputError(ship_reader.where_key("hull"),
                      count == 0 ? "no hull geometry given" : "more than one hull geometry given",
-                     "give exactly one of hull.box, hull.offsets, hull.mesh, hull.wigley");
+                     "give exactly one of hull.box, hull.offsets, hull.mesh, hull.wigley, hull.parametric");
   HullSource h;
   const auto lpp = r.optional_positive("lpp_m");
   const auto x_ref = r.optional_number("x_reference_m");
@@ -70,6 +71,43 @@ HullSource read_hull(MapReader& ship_reader, const std::string& file, const fs::
                     " m (" + std::to_string(p.stations) + " stations, " + std::to_string(p.waterlines) +
                     " waterlines)";
     h.source = w.where_key("length_m");
+  } else if (r.has("parametric")) {
+    MapReader w(r.child("parametric"), file, "hull.parametric");
+    hull::ParametricHullSpec p;
+    p.lpp_m = w.positive("lpp_m");
+    p.breadth_m = w.positive("breadth_m");
+    p.depth_m = w.positive("depth_m");
+    p.draft_m = w.positive("draft_m");
+    p.cb = w.positive("cb");
+    p.cp = w.positive("cp");
+    p.cm = w.positive("cm");
+    p.cwp = w.positive("cwp");
+    p.lcb_m = w.positive("lcb_m");
+    if (auto km = w.optional_positive("km_m")) p.km_m = *km;
+    if (auto t = w.optional_number("transom_area_ratio")) p.transom_area_ratio = *t;
+    if (auto t = w.optional_number("transom_breadth_ratio")) p.transom_breadth_ratio = *t;
+    if (auto t = w.optional_number("parallel_fraction")) p.parallel_fraction = *t;
+    p.stations = w.integer("stations", p.stations);
+    p.waterlines = w.integer("waterlines", p.waterlines);
+    w.finish();
+    hull::ParametricHull g;
+    try {
+      g = hull::generate_parametric_hull(p);
+    } catch (const InputError& e) {
+      throw InputError(w.where_key("lpp_m"), e.problem(), e.fix());
+    }
+    if (!g.converged)
+      throw InputError(w.where_key("lpp_m"),
+                       "the generator could not meet the form coefficients (got Cb " + fixed(g.cb) + ", Cp " +
+                           fixed(g.cp) + ", Cwp " + fixed(g.cwp) + ", LCB " + fixed(g.lcb_m) + " m, KM " +
+                           fixed(g.km_m) + " m)",
+                       "relax km_m or the coefficients, or change transom_* / parallel_fraction");
+    h.mesh = hull::loft_stations(g.stations, "hull.parametric");
+    h.particulars = {p.lpp_m, p.breadth_m, p.depth_m, 0.5 * p.lpp_m};
+    h.description = "parametric " + fixed(p.lpp_m) + " x " + fixed(p.breadth_m) + " x " + fixed(p.depth_m) +
+                    " m (Cb " + fixed(g.cb) + ", Cp " + fixed(g.cp) + ", Cm " + fixed(g.cm) + ", Cwp " +
+                    fixed(g.cwp) + " at T " + fixed(p.draft_m) + " m)";
+    h.source = w.where_key("lpp_m");
   } else if (r.has("offsets")) {
     const std::string rel = r.text("offsets");
     const std::string path = (dir / rel).string();

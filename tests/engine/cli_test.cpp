@@ -298,3 +298,14 @@ TEST(Cli, KnCrossCurvesEqualGzPlusKgSinOnTheBox) {
   EXPECT_NEAR(kn[2]["kn_m"].get<double>(), 2.0957 + 6.0 * std::sin(40 * 3.14159265358979323846 / 180), 5e-5);
   EXPECT_EQ(run("kn " + kBox + " --displacements 0").status, 2);
 }
+
+TEST(Cli, RoRoHullFromTable2FloatsWithTable2sGm) {
+  const CliRun r =
+      run("loadcase " + std::string(FLOODLINE_EXAMPLES) + "/ro-ro/ship.yaml --loadcase TABLE2 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  // Table 2: T = 6.5 m, GM = 3.04 m; the fitted hull's volume is within 0.5 %, so T within a few cm and GM
+  // within KM's 1 % (0.14 m).
+  EXPECT_NEAR(j["equilibrium"]["draft_m"].get<double>(), 6.5, 0.05);
+  EXPECT_NEAR(j["equilibrium"]["gm_m"].get<double>(), 3.04, 0.14);
+}

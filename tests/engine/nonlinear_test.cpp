@@ -5,8 +5,8 @@
 #include <complex>
 
 #include "floodline/engine/dynamics/nonlinear.hpp"
-#include "roll_models.hpp"
 #include "floodline/hull/error.hpp"
+#include "roll_models.hpp"
 
 namespace dyn = floodline::engine::dynamics;
 
@@ -54,7 +54,7 @@ TEST(Melnikov, ClosedFormsEqualTheMelnikovIntegral) {
 }
 
 TEST(Lyapunov, ExponentsSumToMinusTheDamping) {
-    const dyn::Lyapunov l = dyn::lyapunov(floodline::testing::ueda(), {2.5, 0.0}, 200, 2000, 400);
+  const dyn::Lyapunov l = dyn::lyapunov(floodline::testing::ueda(), {2.5, 0.0}, 200, 2000, 400);
   EXPECT_NEAR(l.sum, -0.05, 1e-6);
   EXPECT_GT(l.largest, 0.05);  // chaotic
   const dyn::Lyapunov s = dyn::lyapunov(softening(0.1, 0.05, 0.8), {0.0, 0.0}, 200, 500);
