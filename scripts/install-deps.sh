@@ -16,6 +16,7 @@ packages=(
   libyaml-cpp-dev      # ship files
   nlohmann-json3-dev   # --json output
   libcli11-dev         # command line parsing
+  libnlopt-dev         # calibration: bounded least squares (BOBYQA) fitting tanks to published GMs
   libfmt-dev           # formatting of tables and messages
   libgsl-dev           # test-only oracle: Mathieu characteristic values
 )

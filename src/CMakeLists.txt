@@ -2,7 +2,10 @@
 add_library(floodline_engine
   io/ship_file.cpp
   io/offsets_csv.cpp
+  io/calibration_file.cpp
   analysis.cpp
+  calibration.cpp
+  loadcase.cpp
   dynamics/floquet.cpp
   dynamics/gm_table.cpp
   dynamics/nonlinear.cpp
@@ -14,6 +17,8 @@ target_include_directories(floodline_engine PUBLIC
 target_link_libraries(floodline_engine PUBLIC floodline::regulations floodline::hull
                       PRIVATE yaml-cpp $<BUILD_INTERFACE:floodline_warnings>)
 find_package(Boost REQUIRED)
+find_package(NLopt REQUIRED)  # bounded least squares for calibration (BOBYQA)
+target_link_libraries(floodline_engine PRIVATE NLopt::nlopt)
 target_link_libraries(floodline_engine PRIVATE Boost::boost)
 
 add_executable(floodline cli/main.cpp)

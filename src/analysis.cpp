@@ -1,6 +1,9 @@
 #include "floodline/engine/analysis.hpp"
 
+#include <atomic>
 #include <cmath>
+#include <limits>
+#include <thread>
 #include <sstream>
 
 #include "floodline/hull/error.hpp"
@@ -74,6 +77,92 @@ compartments::DamageResult damage_stability(const Ship& ship, const LoadCase& lc
                                             const compartments::FloodingOptions& options) {
   return compartments::flood(ship.hull, ship.compartments, lc.condition, dc, ship.openings, ship.environment,
                              options);
+}
+
+const char* to_string(DamagedGm g) {
+  switch (g) {
+    case DamagedGm::lost_buoyancy: return "lost_buoyancy";
+    case DamagedGm::intact_displacement: return "intact_displacement";
+    case DamagedGm::added_weight: return "added_weight";
+  }
+  return "?";
+}
+
+DamagedGm parse_damaged_gm(const std::string& text, const std::string& where) {
+  for (DamagedGm g : {DamagedGm::lost_buoyancy, DamagedGm::intact_displacement, DamagedGm::added_weight})
+    if (text == to_string(g)) return g;
+  throw InputError(where, "unknown GM '" + text + "'", "use lost_buoyancy, intact_displacement or added_weight");
+}
+
+double damaged_gm(const compartments::DamageResult& r, DamagedGm which) {
+  switch (which) {
+    case DamagedGm::lost_buoyancy: return r.equilibrium.gm_m;
+    case DamagedGm::intact_displacement: return r.gm_intact_displacement_m;
+    case DamagedGm::added_weight: return r.gm_added_weight_m;
+  }
+  return r.equilibrium.gm_m;
+}
+
+dynamics::GmTable damage_gm_table(const Ship& ship, DamagedGm which, const std::vector<std::string>& loadcases) {
+  std::vector<const LoadCase*> lcs;
+  if (loadcases.empty())
+    for (const auto& lc : ship.loadcases) lcs.push_back(&lc);
+  else
+    for (const auto& n : loadcases) lcs.push_back(&ship.loadcase(n));
+  dynamics::GmTable t;
+  const std::size_t nl = lcs.size(), nd = ship.damage_cases.size();
+  std::vector<double> cells((nd + 1) * nl, std::numeric_limits<double>::quiet_NaN());
+  compartments::FloodingOptions o;
+  o.gz_step_deg = 1.0;  // GM only: the shortest GZ curve
+  o.gz_extent_deg = 1.0;
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t k = next++; k < cells.size(); k = next++) {
+      const std::size_t row = k / nl, col = k % nl;
+      if (row == 0) {
+        const hull::Equilibrium e = loading_summary(ship, *lcs[col]).equilibrium;
+        if (e.status == hull::EquilibriumStatus::converged) cells[k] = e.gm_m;
+      } else {
+        const auto r = damage_stability(ship, *lcs[col], ship.damage_cases[row - 1], o);
+        if (r.status != compartments::DamageStatus::sinks &&
+            r.status != compartments::DamageStatus::no_equilibrium)
+          cells[k] = damaged_gm(r, which);
+      }
+    }
+  };
+  const int threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (int i = 1; i < threads; ++i) pool.emplace_back(work);
+  work();
+  for (auto& th : pool) th.join();
+  for (const LoadCase* lc : lcs) t.loadcases.push_back(lc->name);
+  t.intact_gm_m.assign(cells.begin(), cells.begin() + static_cast<std::ptrdiff_t>(nl));
+  for (std::size_t d = 0; d < nd; ++d) {
+    dynamics::GmTable::Row row;
+    row.damage_case = ship.damage_cases[d].name;
+    for (std::size_t c : ship.damage_cases[d].compartments)
+      row.compartment += (row.compartment.empty() ? "" : "+") + ship.compartments[c].name;
+    row.gm_m.assign(cells.begin() + static_cast<std::ptrdiff_t>((d + 1) * nl),
+                    cells.begin() + static_cast<std::ptrdiff_t>((d + 2) * nl));
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
+std::string gm_table_csv(const dynamics::GmTable& t) {
+  std::ostringstream s;
+  s.precision(10);
+  s << "case,compartment";
+  for (const auto& l : t.loadcases) s << "," << l;
+  s << "\nIntact,";
+  for (double g : t.intact_gm_m) s << "," << g;
+  s << "\n";
+  for (const auto& r : t.rows) {
+    s << r.damage_case << "," << r.compartment;
+    for (double g : r.gm_m) s << "," << g;
+    s << "\n";
+  }
+  return s.str();
 }
 
 regulations::SubdivisionData subdivision_data(const Ship& ship, std::optional<regulations::Edition> edition) {

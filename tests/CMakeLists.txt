@@ -30,7 +30,8 @@ add_executable(test_engine
   engine/ship_file_test.cpp
   engine/cli_test.cpp
   engine/dynamics_test.cpp
-  engine/nonlinear_test.cpp)
+  engine/nonlinear_test.cpp
+  engine/calibration_test.cpp)
 target_link_libraries(test_engine PRIVATE floodline::engine floodline_test_support GTest::gtest_main
                       nlohmann_json::nlohmann_json GSL::gsl floodline_warnings)
 target_compile_definitions(test_engine PRIVATE

@@ -160,6 +160,7 @@ DamageResult flood(const hull::Hull& hull, const std::vector<Compartment>& compa
     // Same righting moment by both methods: Δ·GM_lb = (Δ + w)·GM_aw (verification.md §1).
     r.gm_added_weight_m = e.gm_m * displacement / (displacement + r.flood_water_t);
   }
+  r.gm_intact_displacement_m = e.gm_m * displacement / intact_body(hull, compartments, lc).displacement_t();
 
   // Openings at the equilibrium.
   for (const Opening& o : openings) {

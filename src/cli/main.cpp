@@ -7,10 +7,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <limits>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "floodline/engine/analysis.hpp"
+#include "floodline/engine/calibration.hpp"
 #include "floodline/engine/dynamics/floquet.hpp"
 #include "floodline/engine/dynamics/gm_table.hpp"
 #include "floodline/engine/dynamics/nonlinear.hpp"
@@ -198,6 +201,7 @@ json damage_json(const compartments::DamageResult& r) {
   j["gm_m"] = r.method == compartments::FloodingMethod::added_weight ? r.gm_added_weight_m : e.gm_m;
   j["gm_lost_buoyancy_m"] = e.gm_m;
   j["gm_added_weight_m"] = r.gm_added_weight_m;
+  j["gm_intact_displacement_m"] = r.gm_intact_displacement_m;
   j["flood_water_t"] = r.flood_water_t;
   j["gz_max_m"] = r.gz_max_m;
   j["heel_at_gz_max_deg"] = r.heel_at_gz_max_rad * kDegPerRad;
@@ -261,8 +265,9 @@ void print_damage(const compartments::DamageResult& r) {
   fmt::print("  draft {:.4f} m (aft {:.4f}, fwd {:.4f}), heel {:.3f}°, trim {:.4f} m\n", e.waterplane.draft_m,
              e.draft_aft_m, e.draft_fwd_m, shown(e.attitude.heel_rad * kDegPerRad, 3),
              shown(e.waterplane.trim_m, 4));
-  fmt::print("  GM {:.4f} m (lost buoyancy), {:.4f} m (added weight); flood water {:.1f} t\n", e.gm_m,
-             r.gm_added_weight_m, r.flood_water_t);
+  fmt::print("  GM {:.4f} m (lost buoyancy), {:.4f} m (added weight), {:.4f} m (on the intact displacement);"
+             " flood water {:.1f} t\n",
+             e.gm_m, r.gm_added_weight_m, r.gm_intact_displacement_m, r.flood_water_t);
   fmt::print("  GZmax {:.4f} m at {:.1f}°, θv {:.2f}° ({}), range {:.2f}°\n", r.gz_max_m,
              r.heel_at_gz_max_rad * kDegPerRad, r.theta_v_rad * kDegPerRad,
              r.theta_v_by_opening
@@ -734,8 +739,105 @@ int run_chart(const std::string& alphas, const std::string& gammas, double mu, i
   return kExitOk;
 }
 
+int run_gm_table(const std::string& ship_path, const std::string& which, const OutputFlags& out) {
+  const engine::Ship ship = engine::load_ship(ship_path);
+  print_warnings(ship);
+  if (ship.damage_cases.empty())
+    throw InputError(ship_path, "the ship file lists no damage cases", "add damage_cases");
+  const dyn::GmTable t = engine::damage_gm_table(ship, engine::parse_damaged_gm(which, "--gm " + which));
+  if (out.csv) {
+    std::cout << engine::gm_table_csv(t);
+    return 0;
+  }
+  if (out.json) {
+    json j;
+    j["ship"] = ship.info.name;
+    j["damaged_gm"] = which;
+    j["loadcases"] = t.loadcases;
+    j["intact_gm_m"] = t.intact_gm_m;
+    json rows = json::array();
+    for (const auto& r : t.rows) {
+      json gm = json::array();
+      for (double g : r.gm_m) gm.push_back(std::isfinite(g) ? json(g) : json(nullptr));
+      rows.push_back({{"case", r.damage_case}, {"compartments", r.compartment}, {"gm_m", gm}});
+    }
+    j["rows"] = rows;
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  fmt::print("{}: GM (m) intact and after each damage case ({})\n{:<8}{:<10}", ship.info.name, which, "case",
+             "tanks");
+  for (const auto& l : t.loadcases) fmt::print("{:>9}", l);
+  fmt::print("\n{:<18}", "Intact");
+  for (double g : t.intact_gm_m) fmt::print("{:>9.3f}", g);
+  fmt::print("\n");
+  for (const auto& r : t.rows) {
+    fmt::print("{:<8}{:<10}", r.damage_case, r.compartment);
+    for (double g : r.gm_m) fmt::print("{:>9}", std::isfinite(g) ? fmt::format("{:.3f}", g) : "sinks");
+    fmt::print("\n");
+  }
+  return 0;
+}
+
+int run_calibrate(const std::string& ship_path, const std::string& plan_path, const std::string& output,
+                  bool evaluate_only, const OutputFlags& out) {
+  const engine::Ship ship = engine::load_ship(ship_path);
+  print_warnings(ship);
+  const engine::CalibrationPlan plan = engine::read_calibration_plan(plan_path, ship);
+  const bool tty = isatty(fileno(stderr)) != 0;
+  const auto outcome = engine::run_calibration_plan(ship, plan, evaluate_only, [&](const engine::GroupOutcome& g) {
+    std::cerr << fmt::format("{}sweep {} {:<14} {:>5} evaluations, Σw·r² = {:.3e} ({})", tty ? "\r" : "",
+                             g.sweep, g.name, g.evaluations, g.weighted_sum_of_squares,
+                             engine::to_string(g.status))
+              << (tty ? "   " : "\n") << std::flush;
+  });
+  if (tty && !evaluate_only) std::cerr << "\n";
+  json j;
+  j["ship"] = ship_path;
+  j["plan"] = plan_path;
+  j["damaged_gm"] = engine::to_string(plan.damaged_gm);
+  json params = json::array();
+  for (const auto& [name, value] : outcome.parameters) params.push_back({{"name", name}, {"value", value}});
+  j["parameters"] = params;
+  json targets = json::array();
+  double sum_abs = 0.0, max_abs = 0.0;
+  for (const auto& t : outcome.targets) {
+    const double r = t.computed - t.value;
+    targets.push_back({{"group", t.group}, {"name", t.name}, {"value", t.value},
+                       {"computed", std::isfinite(t.computed) ? json(t.computed) : json(nullptr)},
+                       {"residual", std::isfinite(r) ? json(r) : json(nullptr)}});
+    const double a = std::isfinite(r) ? std::abs(r) : std::numeric_limits<double>::infinity();
+    sum_abs += a;
+    max_abs = std::max(max_abs, a);
+  }
+  j["targets"] = targets;
+  const double mean_abs = outcome.targets.empty() ? 0.0 : sum_abs / static_cast<double>(outcome.targets.size());
+  j["mean_abs_residual"] = mean_abs;
+  j["max_abs_residual"] = max_abs;
+  json groups = json::array();
+  for (const auto& g : outcome.groups)
+    groups.push_back({{"name", g.name}, {"sweep", g.sweep}, {"status", engine::to_string(g.status)},
+                      {"evaluations", g.evaluations}, {"weighted_sum_of_squares", g.weighted_sum_of_squares}});
+  j["groups"] = groups;
+  if (!output.empty()) {
+    std::ofstream f(output);
+    if (!f.good()) throw InputError(output, "cannot write the result", "check the folder exists");
+    f << j.dump(2) << "\n";
+  }
+  if (out.json) {
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  fmt::print("{:<16}{:<18}{:>10}{:>10}{:>10}\n", "group", "target", "value", "computed", "residual");
+  for (const auto& t : outcome.targets)
+    fmt::print("{:<16}{:<18}{:>10.3f}{:>10.4f}{:>+10.4f}\n", t.group, t.name, t.value, t.computed,
+               t.computed - t.value);
+  fmt::print("{} targets: mean |residual| {:.4f}, max {:.4f}\n", outcome.targets.size(), mean_abs, max_abs);
+  return 0;
+}
+
 int run_gamma(const std::string& ship_path, const std::string& table_path, double alpha,
-              const OutputFlags& out) {
+              const std::string& which, const OutputFlags& out) {
   if (ship_path.empty() == table_path.empty())
     throw InputError("roll gamma", "give either a ship file or --gm-table",
                      "e.g. --gm-table table5_gm_damage.csv");
@@ -743,21 +845,12 @@ int run_gamma(const std::string& ship_path, const std::string& table_path, doubl
   if (!table_path.empty()) {
     table = dyn::read_gm_table(table_path);
   } else {
-    // GMs from the damage engine: every load case intact and with every listed damage case (lost buoyancy).
+    // GMs from the damage engine: every load case intact and with every listed damage case.
     const engine::Ship ship = engine::load_ship(ship_path);
     print_warnings(ship);
     if (ship.damage_cases.empty())
       throw InputError(ship_path, "the ship file lists no damage cases", "add damage_cases");
-    for (const auto& lc : ship.loadcases) {
-      table.loadcases.push_back(lc.name);
-      table.intact_gm_m.push_back(engine::loading_summary(ship, lc).equilibrium.gm_m);
-    }
-    for (const auto& d : ship.damage_cases) {
-      dyn::GmTable::Row row{d.name, names_text(ship, d.compartments), {}};
-      for (const auto& lc : ship.loadcases)
-        row.gm_m.push_back(engine::damage_stability(ship, lc, d).equilibrium.gm_m);
-      table.rows.push_back(row);
-    }
+    table = engine::damage_gm_table(ship, engine::parse_damaged_gm(which, "--gm " + which));
   }
   const auto lcs = dyn::gamma_maxima(table, alpha);
   if (out.json) {
@@ -1174,6 +1267,24 @@ int main(int argc, char** argv) {
   index_cmd->add_flag("--json", out.json, "one JSON document on stdout");
   index_cmd->add_flag("--csv", out.csv, "per-case CSV on stdout");
 
+  auto* gmt = app.add_subcommand("gm-table", "GM of every load case intact and after every damage case");
+  std::string gmt_which = "lost_buoyancy";
+  gmt->add_option("ship", ship_path, "ship file (YAML)")->required();
+  gmt->add_option("--gm", gmt_which, "which damaged GM: lost_buoyancy, intact_displacement, added_weight")
+      ->capture_default_str();
+  gmt->add_flag("--json", out.json, "one JSON document on stdout");
+  gmt->add_flag("--csv", out.csv, "CSV shaped like the study's Table 5 on stdout");
+
+  auto* cal = app.add_subcommand(
+      "calibrate", "fit compartment bounds and tank fills to target GMs (bounded least squares, NLopt BOBYQA)");
+  std::string plan_path, cal_output;
+  bool cal_evaluate = false;
+  cal->add_option("ship", ship_path, "ship file (YAML)")->required();
+  cal->add_option("plan", plan_path, "calibration plan (YAML, docs/calibration.md)")->required();
+  cal->add_option("-o,--output", cal_output, "write the fitted parameters and residuals (JSON) here");
+  cal->add_flag("--evaluate", cal_evaluate, "only compute the targets on the ship as it is");
+  cal->add_flag("--json", out.json, "one JSON document on stdout");
+
   auto* roll = app.add_subcommand("roll", "roll dynamics: parametric roll (Floquet), γ from damage");
   roll->require_subcommand(1);
   dyn::MathieuParameters mp;
@@ -1205,6 +1316,10 @@ int main(int argc, char** argv) {
   gam->add_option("ship", ship_path, "ship file (YAML): GMs from the damage engine");
   gam->add_option("--gm-table", gm_table, "CSV shaped like the study's Table 5 instead of a ship");
   gam->add_option("--alpha", gamma_alpha, "α of the excitation")->required();
+  std::string gm_which = "lost_buoyancy";
+  gam->add_option("--gm", gm_which,
+                  "with a ship: which damaged GM (lost_buoyancy, intact_displacement, added_weight)")
+      ->capture_default_str();
   gam->add_flag("--json", out.json, "one JSON document on stdout");
 
   ModelFlags mf;
@@ -1290,7 +1405,7 @@ int main(int argc, char** argv) {
     if (fl->parsed()) return run_floquet(mp, steps, out);
     if (chart->parsed())
       return run_chart(chart_alpha, chart_gamma, mp.mu, chart_steps, threads, ship_terms, chart_zeta, out);
-    if (gam->parsed()) return run_gamma(ship_path, gm_table, gamma_alpha, out);
+    if (gam->parsed()) return run_gamma(ship_path, gm_table, gamma_alpha, gm_which, out);
     if (mat->parsed()) return run_mathieu(ship_path, loadcase, damage, mat_omega, out);
     if (sim->parsed()) return run_simulate(mf, sim_periods, samples, out);
     if (poin->parsed()) return run_poincare(mf, transient, count, out);
@@ -1303,6 +1418,8 @@ int main(int argc, char** argv) {
                            out);
     if (bound->parsed()) return run_boundary(mf, omega_range, p_max, basin_periods, out);
     if (index_cmd->parsed()) return run_index(ship_path, edition, threads, out);
+    if (gmt->parsed()) return run_gm_table(ship_path, gmt_which, out);
+    if (cal->parsed()) return run_calibrate(ship_path, plan_path, cal_output, cal_evaluate, out);
     if (dmg->parsed())
       return run_damage(ship_path, loadcase, case_name, all, flooding_options(method, draught, tanks), out);
   } catch (const InputError& e) {

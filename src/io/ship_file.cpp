@@ -227,8 +227,6 @@ void read_loadcases(MapReader& top, const std::string& path, Ship& ship) {
     if (!names.insert(lc.name).second)
       throw InputError(l.where_key("name"), "load case '" + lc.name + "' is defined twice", "rename one");
     // Tanks first: the simple form's displacement and centre include them.
-    double liquid_mass = 0.0;
-    Eigen::Vector3d liquid_moment = Eigen::Vector3d::Zero();
     if (YAML::Node tanks = l.child("tanks", false)) {
       if (!tanks.IsSequence())
         throw InputError(l.where_key("tanks"), "expected a list of tank fills",
@@ -263,11 +261,6 @@ void read_loadcases(MapReader& top, const std::string& path, Ship& ship) {
         }
         t.finish();
         lc.condition.tanks.push_back(fill);
-        const hull::LiquidLoad liquid{&tank.geometry, fill.volume_m3, fill.density_t_per_m3};
-        liquid_mass += fill.density_t_per_m3 * fill.volume_m3;
-        liquid_moment += fill.density_t_per_m3 * hull::level_liquid(liquid, Eigen::Vector3d(0, 0, 1),
-                                                                    std::numeric_limits<double>::quiet_NaN())
-                                                     .integrals.volume_moment_m4;
       }
     }
     const bool simple = l.has("displacement_t");
@@ -276,17 +269,34 @@ void read_loadcases(MapReader& top, const std::string& path, Ship& ship) {
                        "give either displacement_t with the centre, or lightship/items",
                        "use one form per load case");
     if (simple) {
-      // Displacement and centre of the whole condition, the listed tanks' contents included.
-      const double total = l.positive("displacement_t");
-      const Eigen::Vector3d g = centre(l);
-      const double fixed_mass = total - liquid_mass;
-      if (!(fixed_mass > 0))
-        throw InputError(
-            l.where_key("displacement_t"),
-            "the tanks' contents (" + fixed(liquid_mass) + " t) are not less than the displacement",
-            "the displacement includes the tank contents");
-      lc.condition.items.push_back(
-          {"ship (less tank contents)", fixed_mass, (total * g - liquid_moment) / fixed_mass});
+      // Displacement and centre of the whole condition, the listed tanks' contents included; KG may be given
+      // as the GM it must produce and LCG as the aft draft.
+      LoadCaseTotals t;
+      t.where = l.where_key("displacement_t");
+      t.displacement_t = l.positive("displacement_t");
+      t.tcg_m = l.number("tcg_m");
+      if (l.has("gm_m") == l.has("vcg_m"))
+        throw InputError(l.where_key("displacement_t"),
+                         "load case '" + lc.name + "' needs exactly one of vcg_m and gm_m",
+                         "give the KG, or the intact GM it must produce");
+      if (l.has("draft_aft_m") == l.has("lcg_m"))
+        throw InputError(l.where_key("displacement_t"),
+                         "load case '" + lc.name + "' needs exactly one of lcg_m and draft_aft_m",
+                         "give the LCG, or the intact draft at the aft perpendicular it must produce");
+      t.vcg_m = std::numeric_limits<double>::quiet_NaN();
+      t.lcg_m = std::numeric_limits<double>::quiet_NaN();
+      if (l.has("gm_m")) {
+        t.gm_m = l.positive("gm_m");
+      } else {
+        t.vcg_m = l.number("vcg_m");
+      }
+      if (l.has("draft_aft_m")) {
+        t.draft_aft_m = l.positive("draft_aft_m");
+      } else {
+        t.lcg_m = l.number("lcg_m");
+      }
+      lc.totals = t;
+      resolve_totals(ship, lc);
     } else {
       if (YAML::Node ls = l.child("lightship", false)) {
         MapReader r(ls, path, l.key_path("lightship"));

@@ -17,7 +17,10 @@ namespace floodline::engine::io {
 inline std::string where(const std::string& file, const YAML::Node& node, const std::string& key) {
   const YAML::Mark m = node.Mark();
   std::string w = file;
-  if (m.line >= 0) w += ":" + std::to_string(m.line + 1);
+  if (m.line >= 0) {
+    w += ':';  // appended piecewise: GCC 12 warns falsely (-Wrestrict) on ":" + std::to_string(...)
+    w += std::to_string(m.line + 1);
+  }
   if (!key.empty()) w += " (key " + key + ")";
   return w;
 }

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "floodline/engine/dynamics/gm_table.hpp"
 #include "floodline/engine/dynamics/nonlinear.hpp"
 #include "floodline/engine/ship.hpp"
 
@@ -32,6 +33,22 @@ compartments::LoadingSummary loading_summary(const Ship& ship, const LoadCase& l
 compartments::DamageResult damage_stability(const Ship& ship, const LoadCase& lc,
                                             const compartments::DamageCase& dc,
                                             const compartments::FloodingOptions& options = {});
+
+// Which GM of a damaged condition (flooding.hpp): lost buoyancy on the damaged displacement, lost buoyancy
+// on the intact displacement (they differ only when a breached tank held liquid), or by the added-weight
+// method.
+enum class DamagedGm { lost_buoyancy, intact_displacement, added_weight };
+const char* to_string(DamagedGm g);
+DamagedGm parse_damaged_gm(const std::string& text, const std::string& where);  // the names of to_string
+double damaged_gm(const compartments::DamageResult& r, DamagedGm which);
+
+// GM of every load case intact and after every damage case of the ship file (lost buoyancy, the breached
+// tanks' liquid lost), shaped like the study's Table 5; cells in parallel, the same for any thread count.
+// A case that sinks or finds no equilibrium gives NaN in its cell. Load cases: all when `loadcases` is empty.
+dynamics::GmTable damage_gm_table(const Ship& ship, DamagedGm which,
+                                  const std::vector<std::string>& loadcases = {});
+// The table as CSV in the layout read_gm_table reads (`case,compartment,LC...`, first row `Intact`).
+std::string gm_table_csv(const dynamics::GmTable& table);
 
 // SOLAS II-1 Part B-1 data of the ship (throws InputError if the ship file has no `subdivision`).
 regulations::SubdivisionData subdivision_data(const Ship& ship,

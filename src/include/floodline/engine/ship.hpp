@@ -26,10 +26,22 @@ struct ShipInfo {
   double breadth_m = 0.0;             // B
 };
 
+// The simple form of a load case: the whole condition's displacement and centre of gravity, the tanks'
+// contents included (levelled with the ship upright). The KG may be given instead as the intact GM (fluid)
+// it must produce, and the LCG as the intact draft at the aft perpendicular; resolve_totals() solves for them.
+struct LoadCaseTotals {
+  double displacement_t = 0.0;
+  double lcg_m = 0.0, tcg_m = 0.0, vcg_m = 0.0;  // given, or as resolved for the targets below
+  std::optional<double> gm_m;                     // target intact GM (fluid); vcg_m is solved for
+  std::optional<double> draft_aft_m;              // target draft at the aft perpendicular; lcg_m is solved for
+  std::string where;                              // for messages: the load case in its file
+};
+
 // A load case as the ship file gives it, resolved into masses and tank contents.
 struct LoadCase {
   std::string name;
   compartments::LoadingCondition condition;
+  std::optional<LoadCaseTotals> totals;  // the simple form; then condition.items is the one derived item
 };
 
 struct SubdivisionSpec {
@@ -59,6 +71,12 @@ struct Ship {
   const LoadCase& loadcase(const std::string& name) const;  // throws InputError listing the known names
   const compartments::DamageCase& damage_case(const std::string& name) const;  // likewise
 };
+
+// Derives the fixed item of a simple-form load case ("ship less tank contents") from its totals and the
+// current tank contents, first solving for the KG that gives the target GM and the LCG that gives the target
+// aft draft (to 1e-9 m). Call it again after changing a tank's fill or geometry. Throws InputError (naming
+// totals.where) when the tanks outweigh the displacement or a target cannot be reached.
+void resolve_totals(const Ship& ship, LoadCase& lc);
 
 // Reads and validates a ship file (YAML, interfaces.md). Throws InputError naming the file, the line and
 // the key for anything that is missing, unknown, malformed or out of range.
