@@ -2,7 +2,8 @@
 find_package(Threads REQUIRED)
 add_library(floodline_regulations
   src/solas_b1.cpp
-  src/probabilistic.cpp)
+  src/probabilistic.cpp
+  src/intact.cpp)
 add_library(floodline::regulations ALIAS floodline_regulations)
 set_target_properties(floodline_regulations PROPERTIES EXPORT_NAME regulations OUTPUT_NAME floodline_regulations)
 target_include_directories(floodline_regulations PUBLIC

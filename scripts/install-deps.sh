@@ -19,6 +19,9 @@ packages=(
   libnlopt-dev         # calibration: bounded least squares (BOBYQA) fitting tanks to published GMs
   libfmt-dev           # formatting of tables and messages
   libgsl-dev           # test-only oracle: Mathieu characteristic values
+  gnuplot-nox          # floodline report: every figure (svg terminal)
+  fonts-dejavu-core    # the report's font, in the figures and the page
+  chromium             # test-only: the report opened in a headless browser
 )
 
 missing=()

@@ -9,7 +9,9 @@ add_library(floodline_engine
   dynamics/floquet.cpp
   dynamics/gm_table.cpp
   dynamics/nonlinear.cpp
-  dynamics/ship_roll.cpp)
+  dynamics/ship_roll.cpp
+  report/plot.cpp
+  report/report.cpp)
 add_library(floodline::engine ALIAS floodline_engine)
 set_target_properties(floodline_engine PROPERTIES EXPORT_NAME engine OUTPUT_NAME floodline_engine)
 target_include_directories(floodline_engine PUBLIC
@@ -18,7 +20,7 @@ target_link_libraries(floodline_engine PUBLIC floodline::regulations floodline::
                       PRIVATE yaml-cpp $<BUILD_INTERFACE:floodline_warnings>)
 find_package(Boost REQUIRED)
 find_package(NLopt REQUIRED)  # bounded least squares for calibration (BOBYQA)
-target_link_libraries(floodline_engine PRIVATE NLopt::nlopt)
+target_link_libraries(floodline_engine PRIVATE NLopt::nlopt fmt::fmt nlohmann_json::nlohmann_json)
 target_link_libraries(floodline_engine PRIVATE Boost::boost)
 
 add_executable(floodline cli/main.cpp)

@@ -291,6 +291,8 @@ CalibrationParameter make_parameter(const Ship& ship, const ParameterSpec& spec)
   CalibrationParameter p = spec.compartment.empty()
                                ? tank_fill(ship, spec.loadcase, spec.tank, spec.lower, spec.upper)
                                : compartment_face(ship, spec.compartment, spec.face, spec.lower, spec.upper);
+  const double slack = 1e-9 * (p.upper - p.lower);  // a fitted face sits on its bound up to round-off
+  if (p.start >= p.lower - slack && p.start <= p.upper + slack) p.start = std::clamp(p.start, p.lower, p.upper);
   if (!(p.start >= p.lower && p.start <= p.upper)) {
     if (!spec.compartment.empty())
       throw InputError(spec.where,
@@ -329,7 +331,13 @@ PlanOutcome run_calibration_plan(const Ship& ship, const CalibrationPlan& plan, 
   }
   for (const CalibrationGroup& g : plan.groups) {
     for (const auto& ps : g.parameters) {
-      const CalibrationParameter p = make_parameter(current, ps);
+      ParameterSpec loose = ps;  // report where the value is, even if a ship file moved it off its bounds
+      loose.lower = -std::numeric_limits<double>::max();
+      loose.upper = std::numeric_limits<double>::max();
+      const CalibrationParameter p = ps.compartment.empty()
+                                         ? tank_fill(current, ps.loadcase, ps.tank, 0.0, 1.0)
+                                         : compartment_face(current, ps.compartment, ps.face, loose.lower,
+                                                            loose.upper);
       out.parameters.emplace_back(p.name, p.start);
     }
     std::vector<CalibrationTarget> targets;

@@ -20,7 +20,7 @@ target_link_libraries(test_compartments PRIVATE floodline::compartments floodlin
                       floodline_warnings)
 gtest_discover_tests(test_compartments PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
-add_executable(test_regulations regulations/solas_b1_test.cpp regulations/index_test.cpp)
+add_executable(test_regulations regulations/solas_b1_test.cpp regulations/index_test.cpp regulations/intact_test.cpp)
 target_link_libraries(test_regulations PRIVATE floodline::regulations floodline_test_support GTest::gtest_main
                       floodline_warnings)
 gtest_discover_tests(test_regulations PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
@@ -62,6 +62,16 @@ add_test(NAME example.ro-ro.gz COMMAND floodline gz ${ex}/ro-ro/ship.yaml --load
 set_tests_properties(example.box-barge.hydrostatics example.box-barge.gz example.box-barge.damage example.box-barge.index
                      example.wigley.hydrostatics example.wigley.gz example.cargo-ship.loadcase example.cargo-ship.damage
                                           example.cargo-ship.index example.ro-ro.loadcase example.ro-ro.gz PROPERTIES LABELS example)
+
+# The report in headless Chromium: no console errors, every figure displayed, a screenshot (tests/report).
+add_test(NAME report.browser.box-barge
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report/browser_test.sh $<TARGET_FILE:floodline> ${ex}/box-barge/ship.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/report-box-barge 12 "Intact stability" "passes" "Poincaré map")
+add_test(NAME report.browser.capsizing
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report/browser_test.sh $<TARGET_FILE:floodline>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/report/capsizing-barge.yaml ${CMAKE_CURRENT_BINARY_DIR}/report-capsizing 10
+                 "capsizes" "sinks" "Findings to note")
+set_tests_properties(report.browser.box-barge report.browser.capsizing PROPERTIES LABELS report TIMEOUT 300)
 
 if(FLOODLINE_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

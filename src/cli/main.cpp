@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -14,6 +15,7 @@
 
 #include "floodline/engine/analysis.hpp"
 #include "floodline/engine/calibration.hpp"
+#include "floodline/engine/report.hpp"
 #include "floodline/engine/dynamics/floquet.hpp"
 #include "floodline/engine/dynamics/gm_table.hpp"
 #include "floodline/engine/dynamics/nonlinear.hpp"
@@ -836,6 +838,47 @@ int run_calibrate(const std::string& ship_path, const std::string& plan_path, co
   return 0;
 }
 
+int run_report(const std::string& ship_path, const std::string& dir, const std::string& damage_lc, bool no_index,
+               double omega, double alpha, const std::string& which, const OutputFlags& out) {
+  const engine::Ship ship = engine::load_ship(ship_path);
+  print_warnings(ship);
+  engine::ReportOptions o;
+  o.output_dir = dir;
+  o.damage_loadcase = damage_lc;
+  o.index = !no_index;
+  if (omega > 0) o.omega_rad_s = omega;
+  if (alpha > 0) o.alpha = alpha;
+  o.damaged_gm = engine::parse_damaged_gm(which, "--gm " + which);
+  const bool bar = !out.json && isatty(fileno(stderr)) != 0;
+  const auto start = std::chrono::steady_clock::now();
+  if (bar)
+    o.progress = [&](const std::string& step, int done, int total) {
+      const double f = total > 0 ? static_cast<double>(done - 1) / total : 0.0;
+      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const int w = static_cast<int>(30 * f);
+      std::cerr << fmt::format("\r[{:<30}] {}/{} {:<32.32} {:>5.0f} s left", std::string(w, '#'), done, total, step,
+                               f > 0 ? el * (1 - f) / f : 0.0)
+                << std::flush;
+    };
+  const engine::ReportResult r = engine::write_report(ship, o);
+  if (bar) std::cerr << "\r" << std::string(90, ' ') << "\r";
+  if (out.json) {
+    json j;
+    j["html"] = r.html_path;
+    j["json"] = r.json_path;
+    json f = json::array();
+    for (const auto& x : r.figures) f.push_back({{"id", x.id}, {"title", x.title}, {"svg", x.svg_file}});
+    j["figures"] = f;
+    j["notes"] = r.notes;
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  fmt::print("report: {}\n{} figures, data in {}/data, figures in {}/figures\n", r.html_path, r.figures.size(), dir,
+             dir);
+  for (const auto& n : r.notes) fmt::print("note: {}\n", n);
+  return 0;
+}
+
 int run_gamma(const std::string& ship_path, const std::string& table_path, double alpha,
               const std::string& which, const OutputFlags& out) {
   if (ship_path.empty() == table_path.empty())
@@ -1285,6 +1328,20 @@ int main(int argc, char** argv) {
   cal->add_flag("--evaluate", cal_evaluate, "only compute the targets on the ship as it is");
   cal->add_flag("--json", out.json, "one JSON document on stdout");
 
+  auto* rep = app.add_subcommand("report", "self-contained HTML report with SVG figures and CSV/JSON data");
+  std::string rep_dir, rep_lc, rep_gm = "lost_buoyancy";
+  bool rep_no_index = false;
+  double rep_omega = 0.0, rep_alpha = 0.0;
+  rep->add_option("ship", ship_path, "ship file (YAML)")->required();
+  rep->add_option("-o,--output", rep_dir, "folder to write report.html, report.json, figures/, data/")->required();
+  rep->add_option("--damage-loadcase", rep_lc, "load case of the damage curves and the roll model (default: ds)");
+  rep->add_flag("--no-index", rep_no_index, "skip the SOLAS index");
+  rep->add_option("--omega", rep_omega, "encounter frequency, rad/s (default: twice the natural roll frequency)");
+  rep->add_option("--alpha", rep_alpha, "α for the γ radial plot (default: (ω_m/ω)² per load case)");
+  rep->add_option("--gm", rep_gm, "damaged GM for γ: lost_buoyancy, intact_displacement, added_weight")
+      ->capture_default_str();
+  rep->add_flag("--json", out.json, "one JSON document on stdout");
+
   auto* roll = app.add_subcommand("roll", "roll dynamics: parametric roll (Floquet), γ from damage");
   roll->require_subcommand(1);
   dyn::MathieuParameters mp;
@@ -1419,6 +1476,8 @@ int main(int argc, char** argv) {
     if (bound->parsed()) return run_boundary(mf, omega_range, p_max, basin_periods, out);
     if (index_cmd->parsed()) return run_index(ship_path, edition, threads, out);
     if (gmt->parsed()) return run_gm_table(ship_path, gmt_which, out);
+    if (rep->parsed())
+      return run_report(ship_path, rep_dir, rep_lc, rep_no_index, rep_omega, rep_alpha, rep_gm, out);
     if (cal->parsed()) return run_calibrate(ship_path, plan_path, cal_output, cal_evaluate, out);
     if (dmg->parsed())
       return run_damage(ship_path, loadcase, case_name, all, flooding_options(method, draught, tanks), out);
