@@ -117,8 +117,31 @@ DamageResult flood(const hull::Hull& hull, const std::vector<Compartment>& compa
     return r;
   }
   if (e.status != hull::EquilibriumStatus::converged) {
-    r.status = DamageStatus::no_equilibrium;
-    r.message = e.message;
+    // No floating position found. A stable one is where GZ (positive = a moment towards smaller heel) crosses
+    // zero upwards as the heel increases. If, held at every heel from −89° to 89°, the ship has no such
+    // crossing, there is none to find: it capsizes. A scan that cannot be completed leaves no_equilibrium.
+    bool righting_somewhere = false, every_point_solved = true;
+    hull::GzPoint prev;
+    bool have_prev = false;
+    for (int deg = -89; deg <= 89 && !righting_somewhere; deg += 2) {
+      hull::Attitude guess;
+      const bool warm = have_prev && hull::next_gz_guess(prev, deg * kDeg, &guess);
+      const hull::GzPoint p = hull::gz_at_heel(body, deg * kDeg, env, options.equilibrium, warm ? &guess : nullptr);
+      if (p.status != hull::EquilibriumStatus::converged) {
+        every_point_solved = false;
+        break;
+      }
+      if (have_prev && prev.gz_m <= 0.0 && p.gz_m > 0.0) righting_somewhere = true;
+      prev = p;
+      have_prev = true;
+    }
+    if (!righting_somewhere && every_point_solved) {
+      r.status = DamageStatus::capsizes;
+      r.message = "no stable heel between −90° and 90° after flooding (GZ heels it further everywhere): it capsizes";
+    } else {
+      r.status = DamageStatus::no_equilibrium;
+      r.message = e.message;
+    }
     return r;
   }
 

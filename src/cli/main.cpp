@@ -5,7 +5,9 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <thread>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -227,8 +229,10 @@ json damage_json(const compartments::DamageResult& r) {
 }
 
 bool has_answer(const compartments::DamageResult& r) {
+  // A ship found to capsize without any floating position (no stable heel at all) has no equilibrium to show.
   return r.status != compartments::DamageStatus::sinks &&
-         r.status != compartments::DamageStatus::no_equilibrium;
+         r.status != compartments::DamageStatus::no_equilibrium &&
+         r.equilibrium.status == hull::EquilibriumStatus::converged;
 }
 
 compartments::FloodingOptions flooding_options(const std::string& method, const std::string& draught,
@@ -697,6 +701,32 @@ int run_floquet(const dyn::MathieuParameters& p, int steps, const OutputFlags& o
   return kExitOk;
 }
 
+// Runs `work` while a progress bar with an estimate of the time left is drawn on stderr from `done` out of
+// `total` — on a terminal only, never with --json or --csv output to a pipe.
+template <class F>
+auto with_progress(const char* what, int total, std::atomic<int>& done, bool quiet, F&& work) {
+  const bool bar = !quiet && isatty(fileno(stderr)) != 0 && total > 0;
+  std::atomic<bool> stop{false};
+  std::thread monitor;
+  if (bar)
+    monitor = std::thread([&] {
+      const auto start = std::chrono::steady_clock::now();
+      while (!stop) {
+        const double f = std::min(1.0, static_cast<double>(done) / total);
+        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::cerr << fmt::format("\r[{:<30}] {} {}/{} {:>6.0f} s left", std::string(static_cast<int>(30 * f), '#'),
+                                 what, int(done), total, f > 0 ? el * (1 - f) / f : 0.0)
+                  << std::flush;
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      }
+      std::cerr << "\r" << std::string(80, ' ') << "\r" << std::flush;
+    });
+  auto result = work();
+  stop = true;
+  if (monitor.joinable()) monitor.join();
+  return result;
+}
+
 int run_chart(const std::string& alphas, const std::string& gammas, double mu, int steps, int threads,
               bool ship_terms, double zeta, const OutputFlags& out) {
   const auto a = engine::parse_range(alphas, "--alpha");
@@ -713,7 +743,10 @@ int run_chart(const std::string& alphas, const std::string& gammas, double mu, i
   grid.threads = threads;
   grid.ship_terms = ship_terms;
   grid.zeta = zeta;
-  const dyn::Chart c = dyn::ince_strutt_chart(grid);
+  std::atomic<int> rows_done{0};
+  grid.rows_done = &rows_done;
+  const dyn::Chart c = with_progress("chart rows", grid.gamma_points, rows_done, out.json,
+                                     [&] { return dyn::ince_strutt_chart(grid); });
   const char* x_name = ship_terms ? "frequency_ratio" : "alpha";
   const char* y_name = ship_terms ? "gm_ratio" : "gamma";
   if (out.json) {
@@ -1090,7 +1123,11 @@ dyn::BasinGrid basin_grid(const std::string& phis, const std::string& rates, int
 
 int run_basin(const ModelFlags& f, const dyn::BasinGrid& g, const OutputFlags& out) {
   const dyn::RollModel m = make_model(f);
-  const dyn::Basin b = dyn::safe_basin(m, g);
+  std::atomic<int> rows_done{0};
+  dyn::BasinGrid grid = g;
+  grid.rows_done = &rows_done;
+  const dyn::Basin b =
+      with_progress("basin rows", g.rate_points, rows_done, out.json, [&] { return dyn::safe_basin(m, grid); });
   if (out.json) {
     json rows = json::array();
     for (int j = 0; j < g.rate_points; ++j) {
@@ -1115,7 +1152,13 @@ int run_basin(const ModelFlags& f, const dyn::BasinGrid& g, const OutputFlags& o
 int run_integrity(const ModelFlags& f, const dyn::BasinGrid& g, const std::string& range,
                   const OutputFlags& out) {
   const dyn::RollModel m = make_model(f);
-  const auto curve = dyn::integrity_curve(m, g, engine::parse_range(range, "--forcing-range"));
+  const auto forcings = engine::parse_range(range, "--forcing-range");
+  std::atomic<int> rows{0};
+  dyn::BasinGrid grid = g;
+  grid.rows_done = &rows;
+  const int total = g.rate_points * (static_cast<int>(forcings.size()) + 1);  // + the unforced basin
+  const auto curve = with_progress("basin rows", total, rows, out.json,
+                                   [&] { return dyn::integrity_curve(m, grid, forcings); });
   json doc, arr = json::array();
   for (const auto& p : curve) arr.push_back({{"forcing", p.forcing}, {"integrity", p.integrity}});
   doc["curve"] = arr;

@@ -305,3 +305,16 @@ TEST(Compartments, OwnMeshIsClippedByTheHullAndChecked) {
   open.mesh->triangles.pop_back();
   EXPECT_THROW(fc::build_compartments(hull, {open}), floodline::MeshError);
 }
+
+TEST(Capsize, NoStableHeelAnywhereIsCapsizeNotAFailure) {
+  // The box barge with the port half of a 40 m midship length open to the sea (D 6 m deck, KG 6.5 m,
+  // Δ 8200 t): GZ, held at any heel from −89° to 89°, heels it further to port everywhere but through an
+  // unstable balance at about +39°. There is no floating position to find: the status is capsizes.
+  fh::Hull hull = fh::make_hull(fh::make_box_mesh(100, 20, 6), {100, 20, 6, 50}, "box 100 x 20 x 6");
+  const auto comps = fc::build_compartments(hull, {box("MP", {30, 70}, {0, 10}, {0, 6}, 1.0)});
+  fc::LoadingCondition lc;
+  lc.items.push_back({"barge", 8200.0, {50.0, 0.0, 6.5}});
+  const fc::DamageResult r = fc::flood(hull, comps, lc, {"HALF", {0}}, {}, {});
+  EXPECT_EQ(r.status, fc::DamageStatus::capsizes) << r.message;
+  EXPECT_NE(r.message.find("capsizes"), std::string::npos);
+}
