@@ -279,8 +279,8 @@ void damage(Builder& b) {
     }
     std::vector<std::vector<double>> rows;
     for (const auto& p : r.gz)
-      rows.push_back({p.heel_rad * kDegPerRad * r.heel_direction,
-                      p.status == hull::EquilibriumStatus::converged ? p.gz_m : kNaN});
+      rows.push_back({p.heel_rad * kDegPerRad * r.heel_direction,  // both in the direction of the heel
+                      p.status == hull::EquilibriumStatus::converged ? p.gz_m * r.heel_direction : kNaN});
     const std::string data = report::write_csv(b.dir, id, "heel_deg_in_heel_direction,gz_m", rows);
     const double te = std::abs(e.attitude.heel_rad) * kDegPerRad, tv = r.theta_v_rad * kDegPerRad * r.heel_direction;
     const double tmax = r.heel_at_gz_max_rad * kDegPerRad * r.heel_direction;
@@ -288,11 +288,11 @@ void damage(Builder& b) {
         "set title '{}'\nset xlabel 'heel (deg, in the direction of the equilibrium heel)'\nset ylabel 'GZ (m)'\n"
         "set xzeroaxis lt -1\n"
         "set arrow 1 from {:.5f}, graph 0 to {:.5f}, graph 1 nohead dt 2 lc rgb '#1f77b4'\n"
-        "set label 1 'θ_e {:.1f}°' at {:.5f}, graph 0.92 offset 0.5,0\n"
+        "set label 1 'θ_e {:.1f}°' at {:.5f}, graph 0.92 offset 0.5,0 front\n"
         "set arrow 2 from {:.5f}, graph 0 to {:.5f}, graph 1 nohead dt 2 lc rgb '#d62728'\n"
-        "set label 2 'θ_v {:.1f}°' at {:.5f}, graph 0.85 right offset -0.5,0\nset key bottom center\n"
+        "set label 2 'θ_v {:.1f}°' at {:.5f}, graph 0.80 right offset -0.5,0 front\nset key bottom center\n"
         "set object 1 circle at {:.5f},{:.6f} size char 0.6 fc rgb '#d62728' fs solid front\n"
-        "set label 3 sprintf('GZ_{{max}} %.3f m', {:.6f}) at {:.5f},{:.6f} offset 1,1\n"
+        "set label 3 sprintf('GZ_{{max}} %.3f m', {:.6f}) at {:.5f},{:.6f} offset -3,1.2 front\n"
         "plot '{}' using 1:($1>={:.5f} && $1<={:.5f} && $2>0 ? $2 : 1/0) skip 1 with filledcurves y=0 "
         "fc rgb '#c6dbef' title 'range {:.1f}°', '{}' using 1:2 skip 1 with lines ls 1 title 'GZ'\n",
         gp_text(title), te, te, te, te, tv, tv, tv, tv, tmax, r.gz_max_m, r.gz_max_m, tmax, r.gz_max_m, data, te,
@@ -313,7 +313,7 @@ void damage(Builder& b) {
              : "<span class=\"fail\">" + std::string(compartments::to_string(r.status)) + "</span>",
          num(e.waterplane.draft_m, 3), num(e.attitude.heel_rad * kDegPerRad, 2), num(e.waterplane.trim_m, 3),
          num(e.gm_m, 3), num(r.gz_max_m, 3), num(r.range_rad * kDegPerRad, 1),
-         num(r.theta_v_rad * kDegPerRad, 1) + (r.theta_v_by_opening ? " (" + html_escape(r.theta_v_opening) + ")" : "")});
+         num(r.theta_v_rad * r.heel_direction * kDegPerRad, 1) + (r.theta_v_by_opening ? " (" + html_escape(r.theta_v_opening) + ")" : "")});
     j.update({{"draft_m", e.waterplane.draft_m}, {"heel_deg", e.attitude.heel_rad * kDegPerRad},
               {"trim_m", e.waterplane.trim_m}, {"gm_m", e.gm_m}, {"gm_added_weight_m", r.gm_added_weight_m},
               {"gz_max_m", r.gz_max_m}, {"range_deg", r.range_rad * kDegPerRad},

@@ -22,3 +22,9 @@ target_link_libraries(bench_dynamics PRIVATE floodline::engine benchmark::benchm
 add_test(NAME bench.dynamics.smoke COMMAND bench_dynamics --benchmark_filter=BM_InceStrutt1000x1000/100|BM_Floquet|BM_SafeBasin/50
          --benchmark_min_time=0.01)
 set_tests_properties(bench.dynamics.smoke PROPERTIES LABELS unit)
+
+add_executable(bench_calibration bench_calibration.cpp)
+target_link_libraries(bench_calibration PRIVATE floodline::engine benchmark::benchmark floodline_warnings)
+target_compile_definitions(bench_calibration PRIVATE FLOODLINE_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
+add_test(NAME bench.calibration.smoke COMMAND bench_calibration --benchmark_min_time=0.01)
+set_tests_properties(bench.calibration.smoke PROPERTIES LABELS unit)
