@@ -41,6 +41,15 @@ target_compile_definitions(test_engine PRIVATE
 add_dependencies(test_engine floodline)
 gtest_discover_tests(test_engine PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
+# The reference study reproduced by the reconstructed Ro-Ro ship (label regression).
+add_executable(test_regression regression/reference_study_test.cpp)
+target_link_libraries(test_regression PRIVATE floodline::engine floodline_test_support GTest::gtest_main
+                      floodline_warnings)
+target_compile_definitions(test_regression PRIVATE
+  FLOODLINE_EXAMPLES="${PROJECT_SOURCE_DIR}/examples"
+  FLOODLINE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(test_regression PROPERTIES LABELS regression DISCOVERY_TIMEOUT 60)
+
 add_executable(test_dynamics_slow engine/lyapunov_slow_test.cpp)
 target_link_libraries(test_dynamics_slow PRIVATE floodline::engine floodline_test_support GTest::gtest_main
                       floodline_warnings)
