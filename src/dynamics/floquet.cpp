@@ -134,7 +134,7 @@ Chart ince_strutt_chart(const ChartGrid& grid) {
   // with α - μ²/4, so ρ = e^{-πμ}ρ₀ and only the undamped trace is integrated, over half a period.
   // In ship terms μ varies over the grid, so the decay factor is taken per point.
   auto work = [&] {
-    for (int j = next_row++; j < grid.gamma_points; j = next_row++)
+    for (int j = next_row++; j < grid.gamma_points; j = next_row++) {
       for (int i = 0; i < grid.alpha_points; ++i) {
         const MathieuParameters p = c.parameters(i, j);
         const double tr = hill_trace(p.alpha - 0.25 * p.mu * p.mu, p.gamma, grid.steps_per_period);
@@ -142,6 +142,8 @@ Chart ince_strutt_chart(const ChartGrid& grid) {
         c.max_modulus[static_cast<std::size_t>(j) * grid.alpha_points + i] =
             std::exp(-0.5 * kTwoPi * p.mu) * rho0;
       }
+      if (grid.rows_done) ++*grid.rows_done;
+    }
   };
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t) pool.emplace_back(work);

@@ -295,6 +295,7 @@ Basin safe_basin(const RollModel& m, const BasinGrid& g) {
         b.safe[static_cast<std::size_t>(j) * g.phi_points + i] =
             std::abs(x) <= m.capsize_angle && survives(m, table, x, v, g.periods, g.steps_per_period) ? 1 : 0;
       }
+      if (g.rows_done) ++*g.rows_done;
     }
   };
   std::vector<std::thread> pool;

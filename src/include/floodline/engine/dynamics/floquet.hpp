@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <complex>
 #include <string>
+#include <atomic>
 #include <vector>
 
 namespace floodline::engine::dynamics {
@@ -52,6 +53,7 @@ struct ChartGrid {
   int steps_per_period =
       32;           // over the full period (the chart integrates half of it): |ρ| to ~1e-7 on α, γ ≤ 2
   int threads = 0;  // 0: every core
+  std::atomic<int>* rows_done = nullptr;  // optional: counts finished γ rows, for a progress display
   void validate() const;
 };
 struct Chart {

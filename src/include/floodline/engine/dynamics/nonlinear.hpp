@@ -3,6 +3,7 @@
 // r(φ) = c1 φ + c3 φ³ + c5 φ⁵ (linear, softening cubic, the study's quintic Eq. 15, or fitted to a GZ curve).
 // Capsize = |φ| beyond the model's capsize angle. Histories use an adaptive Dormand–Prince integrator;
 // grids (basins, integrity, boundaries) a fixed-step RK4 that allocates nothing per point.
+#include <atomic>
 #include <optional>
 #include <string>
 #include <vector>
@@ -92,6 +93,7 @@ struct BasinGrid {
   int periods = 16, steps_per_period = 100;
   double start_phase = 0.0;  // ωt at the start
   int threads = 0;
+  std::atomic<int>* rows_done = nullptr;  // optional: counts finished rate rows (over every basin of a curve)
   void validate() const;
 };
 struct Basin {
