@@ -557,14 +557,62 @@ void roll(Builder& b, double omega_e) {
                                             : "does not capsize in 40 periods";
   if (hist.capsized) b.notes.push_back("roll: " + verdict);
   jr["history_capsized"] = hist.capsized;
-  b.figure("roll_history", "Roll time history", "From upright at rest; " + verdict + " (the study's Fig. 4).", 760,
-           360,
-           "set title 'Roll from rest, excitation at resonance'\nset xlabel 't (s)'\nset ylabel 'φ (deg)'\nplot '" +
-               hd + "' using 1:2 skip 1 with lines ls 1\n",
+  // The same sea on the ship after the damage case that changes GM most (of those it survives).
+  std::string dd, dname, dverdict;
+  if (!s.damage_cases.empty()) {
+    compartments::FloodingOptions fo;
+    fo.gz_step_deg = 1.0;
+    fo.gz_extent_deg = 1.0;
+    const double gi = loading_summary(s, lc).equilibrium.gm_m;
+    const compartments::DamageCase* worst = nullptr;
+    double worst_change = -1.0;
+    for (const auto& dc : s.damage_cases) {
+      const auto r = damage_stability(s, lc, dc, fo);
+      if (r.status != compartments::DamageStatus::survives) continue;
+      const double change = std::abs(damaged_gm(r, b.opt.damaged_gm) - gi);
+      if (change > worst_change) {
+        worst_change = change;
+        worst = &dc;
+      }
+    }
+    if (worst) {
+      dname = worst->name;
+      try {
+        dynamics::RollModel md = roll_model_from_ship(s, lc, worst, w0);
+        md.frequency = m.frequency;
+        md.forcing = m.forcing;
+        const auto h2 = dynamics::simulate(md, {0.0, 0.0}, 40, 60);
+        std::vector<std::vector<double>> r2;
+        for (const auto& p : h2.points) r2.push_back({p.t, p.phi * kDegPerRad, p.rate * kDegPerRad});
+        dd = report::write_csv(b.dir, "roll_history_damaged", "t_s,phi_deg_from_equilibrium,rate_deg_per_s", r2);
+        dverdict = h2.capsized ? fmt::format("after {} it capsizes at t = {:.1f} s", dname, h2.capsize_time)
+                               : fmt::format("after {} it does not capsize", dname);
+        if (h2.capsized) b.notes.push_back("roll: " + dverdict);
+        jr["damaged_case"] = dname;
+        jr["damaged_history_capsized"] = h2.capsized;
+      } catch (const InputError& e) {
+        dverdict = "after " + dname + " there is no roll model (" + e.what() + ")";
+        b.notes.push_back("roll: " + dverdict);
+      }
+    }
+  }
+  const std::string damaged_plot =
+      dd.empty() ? std::string() : ", '" + dd + "' using 1:2 skip 1 with lines ls 2 title 'after " + gp_text(dname) + "'";
+  const std::string damaged_phase =
+      dd.empty() ? std::string() : ", '" + dd + "' using 2:3 skip 1 with lines ls 2 title 'after " + gp_text(dname) + "'";
+  b.figure("roll_history", "Roll time history",
+           "From upright at rest, the same excitation intact and after the damage case that changes GM most; intact "
+           "it " + verdict + (dverdict.empty() ? "" : "; " + dverdict) +
+               " (the study's Fig. 4; after damage φ is measured from the equilibrium heel).",
+           760, 360,
+           "set title 'Roll from rest, excitation at resonance'\nset xlabel 't (s)'\nset ylabel 'φ (deg)'\n"
+           "set key outside bottom center horizontal\nset offsets 0, 0, graph 0.05, graph 0.05\nplot '" +
+               hd + "' using 1:2 skip 1 with lines ls 1 title 'intact'" + damaged_plot + "\n",
            hd);
-  b.figure("roll_phase", "Phase portrait", "φ against φ' over the same history (Figs. 5–6).", 520, 480,
-           "set title 'Phase portrait'\nset xlabel 'φ (deg)'\nset ylabel 'dφ/dt (deg/s)'\nplot '" + hd +
-               "' using 2:3 skip 1 with lines ls 4\n",
+  b.figure("roll_phase", "Phase portrait", "φ against φ' over the same histories (Figs. 5–6).", 520, 480,
+           "set title 'Phase portrait'\nset xlabel 'φ (deg)'\nset ylabel 'dφ/dt (deg/s)'\n"
+           "set key outside bottom center horizontal\nplot '" +
+               hd + "' using 2:3 skip 1 with lines ls 4 title 'intact'" + damaged_phase + "\n",
            hd);
   // Poincaré map.
   b.progress("Poincaré map");
