@@ -26,29 +26,11 @@ bool has_compartment(const Ship& ship, const std::string& name) {
 }  // namespace
 
 CalibrationPlan read_calibration_plan(const std::string& path, const Ship& ship) {
-  std::ifstream in(path);
-  if (!in.good()) throw InputError(path, "calibration plan cannot be read", "check the path");
-  YAML::Node root;
-  try {
-    root = YAML::Load(in);
-  } catch (const YAML::Exception& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1), "malformed YAML: " + e.msg,
-                     "fix the YAML syntax on that line");
-  }
+  const YAML::Node root = io::load_yaml_file(path, "calibration plan");
   if (!root || !root.IsMap()) throw InputError(path, "the plan is empty", "see docs/calibration.md");
   MapReader top(root, path, "");
   CalibrationPlan plan;
-  if (auto g = top.optional_text("damaged_gm")) {
-    if (*g == "lost_buoyancy")
-      plan.damaged_gm = DamagedGm::lost_buoyancy;
-    else if (*g == "intact_displacement")
-      plan.damaged_gm = DamagedGm::intact_displacement;
-    else if (*g == "added_weight")
-      plan.damaged_gm = DamagedGm::added_weight;
-    else
-      throw InputError(top.where_key("damaged_gm"), "unknown GM '" + *g + "'",
-                       "use lost_buoyancy, intact_displacement or added_weight");
-  }
+  if (auto g = top.optional_text("damaged_gm")) plan.damaged_gm = parse_damaged_gm(*g, top.where_key("damaged_gm"));
   plan.sweeps = top.integer("sweeps", 1);
   if (plan.sweeps < 1) throw InputError(top.where_key("sweeps"), "must be at least 1", "give 1 or more");
   plan.options.max_evaluations = top.integer("max_evaluations", plan.options.max_evaluations);

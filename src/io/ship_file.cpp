@@ -384,15 +384,7 @@ void read_openings(MapReader& top, const std::string& path, Ship& ship) {
 Ship load_ship(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path, "ship file does not exist", "check the path");
-  std::ifstream in(path);
-  if (!in.good()) throw InputError(path, "ship file cannot be read", "check its permissions");
-  YAML::Node root;
-  try {
-    root = YAML::Load(in);
-  } catch (const YAML::Exception& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1), "malformed YAML: " + e.msg,
-                     "fix the YAML syntax on that line (indentation, colons, brackets)");
-  }
+  const YAML::Node root = io::load_yaml_file(path, "ship file");
   if (!root || root.IsNull())
     throw InputError(path, "the ship file is empty", "see examples/box-barge/ship.yaml");
   MapReader top(root, path, "");

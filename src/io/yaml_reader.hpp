@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <fstream>
 #include <optional>
 #include <set>
 #include <string>
@@ -13,6 +14,20 @@
 #include "text.hpp"
 
 namespace floodline::engine::io {
+
+// Parses a YAML file; a syntax error is an InputError naming the file and line. `what` names the file's role
+// in the messages ("ship file", "calibration plan").
+inline YAML::Node load_yaml_file(const std::string& path, const std::string& what) {
+  std::ifstream in(path);
+  if (!in.good()) throw InputError(path, what + " cannot be read", "check the path and its permissions");
+  try {
+    return YAML::Load(in);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1), "malformed YAML: " + e.msg,
+                     "fix the YAML syntax on that line (indentation, colons, brackets)");
+  }
+}
+
 
 inline std::string where(const std::string& file, const YAML::Node& node, const std::string& key) {
   const YAML::Mark m = node.Mark();
