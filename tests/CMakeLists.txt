@@ -75,7 +75,7 @@ set_tests_properties(example.box-barge.hydrostatics example.box-barge.gz example
 # The report in headless Chromium: no console errors, every figure displayed, a screenshot (tests/report).
 add_test(NAME report.browser.box-barge
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report/browser_test.sh $<TARGET_FILE:floodline> ${ex}/box-barge/ship.yaml
-                 ${CMAKE_CURRENT_BINARY_DIR}/report-box-barge 12 "Intact stability" "passes" "Poincaré map")
+                 ${CMAKE_CURRENT_BINARY_DIR}/report-box-barge 12 "Intact stability" "passes" "Poincaré map" "Every damage case")
 add_test(NAME report.browser.capsizing
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report/browser_test.sh $<TARGET_FILE:floodline>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/report/capsizing-barge.yaml ${CMAKE_CURRENT_BINARY_DIR}/report-capsizing 10

@@ -413,6 +413,38 @@ void index(Builder& b) {
                        "'' using 1:3:(0.3) skip 1 with xerrorbars pt 0 lw 3 lc rgb '#d62728' title 'required / floor'\n",
                        r.attained_index, r.required_index, bdata),
            bdata);
+  // The per-case bookkeeping a class society asks for: every case at every draught.
+  std::vector<std::vector<double>> cases;
+  std::string case_rows;
+  const char* side_name[3] = {"port", "starboard", "both"};
+  for (std::size_t k = 0; k < r.results.size(); ++k) {
+    const auto& cr = r.results[k];
+    const auto& gc = r.cases[cr.case_index];
+    const int d = static_cast<int>(k / std::max<std::size_t>(1, nc));
+    const int side = gc.side == regulations::DamageSide::port ? 0 : gc.side == regulations::DamageSide::starboard ? 1 : 2;
+    cases.push_back({static_cast<double>(d), static_cast<double>(gc.first_zone), static_cast<double>(gc.last_zone),
+                     static_cast<double>(side), static_cast<double>(gc.barrier), gc.b_m, gc.p, gc.r, cr.v, cr.s,
+                     cr.contribution, cr.theta_e_deg, cr.gz_max_m, cr.range_deg});
+    std::string names;
+    for (std::size_t c : gc.compartments) names += (names.empty() ? "" : ", ") + s.compartments[c].name;
+    case_rows += fmt::format(
+        "<tr><td>{}</td><td>{}–{}</td><td>{}</td><td>{}</td><td>{:.3f}</td><td>{:.6f}</td><td>{:.4f}</td>"
+        "<td>{:.4f}</td><td>{:.6f}</td><td>{:.2f}</td><td>{}{:.3f}</td><td>{}{:.1f}</td><td>{}</td></tr>\n",
+        dn[std::min(d, 2)], gc.first_zone, gc.last_zone, side_name[side], gc.barrier, gc.b_m, gc.p, cr.v, cr.s,
+        cr.contribution, cr.theta_e_deg, cr.gz_stopped_at_targets ? "≥ " : "", cr.gz_max_m,
+        cr.gz_stopped_at_targets ? "≥ " : "", cr.range_deg, html_escape(names));
+  }
+  const std::string cdata = report::write_csv(
+      b.dir, "index_cases",
+      "draught(0=ds;1=dp;2=dl),first_zone,last_zone,side(0=port;1=starboard;2=both),barrier,b_m,p,r,v,s,"
+      "contribution,theta_e_deg,gz_max_m,range_deg",
+      cases);
+  b.html += fmt::format(
+      "<details><summary>Every damage case ({} rows: zone group, side, barrier, p, v, s and p·s at each draught; "
+      "<a href=\"{}\">CSV</a>)</summary>\n<table><thead><tr><th>draught</th><th>zones</th><th>side</th>"
+      "<th>barrier</th><th>b (m)</th><th>p</th><th>v</th><th>s</th><th>contribution</th><th>θe (deg)</th>"
+      "<th>GZmax (m)</th><th>range (deg)</th><th>breached</th></tr></thead><tbody>\n{}</tbody></table></details>\n",
+      r.results.size(), cdata, case_rows);
   b.html += "</section>\n";
 }
 
