@@ -267,7 +267,8 @@ void damage(Builder& b) {
       b.notes.push_back(msg);
       const std::string save = b.html;
       b.html.clear();
-      b.figure(id, title, html_escape(msg), 560, 340, report::message_plot(title, msg), "");
+      b.figure(id, title, html_escape(msg), 560, 340,
+               report::message_plot(title, "the ship " + std::string(compartments::to_string(r.status))), "");
       figures_html += b.html;
       b.html = save;
       rows_html.push_back({html_escape(dc.name), html_escape(names),
