@@ -29,4 +29,4 @@ echo
 echo "=== the SOLAS II-1 Part B-1 index"
 $fl index "$ship"
 echo
-$fl report "$ship" -o build/report-ro-ro --no-index --alpha 3.783 --gm added_weight
+$fl report "$ship" -o build/report-ro-ro --alpha 3.783 --gm added_weight

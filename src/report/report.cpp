@@ -339,7 +339,7 @@ void index(Builder& b) {
     return;
   }
   if (!b.opt.index) {
-    b.note("The index was not computed (--no-index).");
+    b.html += "<p>The index was not computed (--no-index).</p>\n";  // a choice, not a finding
     b.html += "</section>\n";
     return;
   }

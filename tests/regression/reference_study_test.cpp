@@ -186,7 +186,7 @@ TEST(ReferenceStudy, Table3VerdictsOfTheFloquetEngine) {
 TEST(ReferenceStudy, SubdivisionIndexOfTheReconstructedShip) {
   // SOLAS 2009 cargo ship, Ls = 173 m (the hull spans exactly Lpp: no overhangs), ds = LC8, dp = LC4, dl = LC1.
   // R = 1 − 128/(Ls + 152) = 0.606154 (the study prints 0.512, which no SOLAS formula gives for this ship).
-  // With the study's GMs of 6.3–7.1 m every damage up to three zones keeps s = 1: A = 1 (the study: 0.799).
+  // With the study's GMs of 6.3–7.1 m every damage case (zone groups of up to six zones) keeps s = 1: A = 1 (the study: 0.799).
   const auto r = fe::subdivision_index(ship());
   EXPECT_NEAR(r.required_index, 1.0 - 128.0 / (173.0 + 152.0), 1e-12);
   EXPECT_NEAR(r.attained_index, 1.0, 1e-9);
