@@ -3,6 +3,8 @@
 #include <benchmark/benchmark.h>
 
 #include "floodline/compartments/flooding.hpp"
+#include "floodline/compartments/progressive.hpp"
+#include "floodline/hull/mesh.hpp"
 #include "test_hulls.hpp"
 
 namespace fc = floodline::compartments;
@@ -49,5 +51,51 @@ static void BM_ThreeCompartmentDamage20k(benchmark::State& state) {
   state.counters["gz_points"] = 61;
 }
 BENCHMARK(BM_ThreeCompartmentDamage20k)->Unit(benchmark::kMillisecond);
+
+// Progressive flooding (issue budget: 1000 rooms, 3000 openings, 1 s of flooding at 0.1 s steps ≤ 1 s on one
+// core): a 10 × 10 × 10 block of 2 m box rooms, each joined to its neighbours in x, y and z by 0.05 m² openings,
+// the 300 rooms of the bottom layer and the two sides open to the sea through 0.1 m² openings; the sea 9 m up.
+static void BM_ProgressiveFlooding1000Rooms(benchmark::State& state) {
+  std::vector<fc::Compartment> rooms;
+  auto index = [](int i, int j, int k) { return (k * 10 + j) * 10 + i; };
+  for (int k = 0; k < 10; ++k)
+    for (int j = 0; j < 10; ++j)
+      for (int i = 0; i < 10; ++i) {
+        fh::TriangleMesh m = fh::make_box_mesh(2, 2, 2);
+        for (auto& v : m.vertices) v += Eigen::Vector3d(2.0 * i, 2.0 * j - 10.0, 2.0 * k);
+        std::string name = "R";
+        name += std::to_string(index(i, j, k));
+        fc::Compartment c{name, fc::SpaceType::void_space, {1.0, 1.0, 1.0},
+                          {}, {}, 8.0, fh::make_hull(std::move(m), {2, 2, 2, 1}, "room")};
+        c.region = c.bounds = {{2.0 * i, 2.0 * i + 2}, {2.0 * j - 10, 2.0 * j - 8}, {2.0 * k, 2.0 * k + 2}};
+        rooms.push_back(std::move(c));
+      }
+  fc::FloodingNetwork net;
+  for (std::size_t r = 0; r < rooms.size(); ++r) net.rooms.push_back(r);
+  for (int k = 0; k < 10; ++k)
+    for (int j = 0; j < 10; ++j)
+      for (int i = 0; i < 10; ++i) {
+        const int r = index(i, j, k);
+        const double z = 2.0 * k;
+        if (i < 9) net.openings.push_back({"x", r, index(i + 1, j, k), 0.05, 0.6, z, z + 0.5});
+        if (j < 9) net.openings.push_back({"y", r, index(i, j + 1, k), 0.05, 0.6, z, z + 0.5});
+        if (k < 9) net.openings.push_back({"z", r, index(i, j, k + 1), 0.05, 0.6, z + 2.0, z + 2.0});
+        if (k == 0 || j == 0 || j == 9) net.openings.push_back({"sea", -1, r, 0.1, 0.6, z, z});
+      }
+  fc::FixedShipFloodingOptions o;
+  o.sea_level_m = 9.0;
+  o.duration_s = 1.0;
+  o.dt_s = 0.1;
+  state.counters["rooms"] = static_cast<double>(net.rooms.size());
+  state.counters["openings"] = static_cast<double>(net.openings.size());
+  int iterations = 0;
+  for (auto _ : state) {
+    const auto h = fc::flood_fixed_ship(rooms, net, o);
+    iterations = h.newton_iterations;
+    benchmark::DoNotOptimize(h);
+  }
+  state.counters["newton_iterations"] = iterations;
+}
+BENCHMARK(BM_ProgressiveFlooding1000Rooms)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();
