@@ -3,8 +3,8 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
-#include <thread>
 #include <sstream>
+#include <thread>
 
 #include "floodline/hull/error.hpp"
 #include "io/text.hpp"
@@ -81,9 +81,12 @@ compartments::DamageResult damage_stability(const Ship& ship, const LoadCase& lc
 
 const char* to_string(DamagedGm g) {
   switch (g) {
-    case DamagedGm::lost_buoyancy: return "lost_buoyancy";
-    case DamagedGm::intact_displacement: return "intact_displacement";
-    case DamagedGm::added_weight: return "added_weight";
+    case DamagedGm::lost_buoyancy:
+      return "lost_buoyancy";
+    case DamagedGm::intact_displacement:
+      return "intact_displacement";
+    case DamagedGm::added_weight:
+      return "added_weight";
   }
   return "?";
 }
@@ -91,19 +94,24 @@ const char* to_string(DamagedGm g) {
 DamagedGm parse_damaged_gm(const std::string& text, const std::string& where) {
   for (DamagedGm g : {DamagedGm::lost_buoyancy, DamagedGm::intact_displacement, DamagedGm::added_weight})
     if (text == to_string(g)) return g;
-  throw InputError(where, "unknown GM '" + text + "'", "use lost_buoyancy, intact_displacement or added_weight");
+  throw InputError(where, "unknown GM '" + text + "'",
+                   "use lost_buoyancy, intact_displacement or added_weight");
 }
 
 double damaged_gm(const compartments::DamageResult& r, DamagedGm which) {
   switch (which) {
-    case DamagedGm::lost_buoyancy: return r.equilibrium.gm_m;
-    case DamagedGm::intact_displacement: return r.gm_intact_displacement_m;
-    case DamagedGm::added_weight: return r.gm_added_weight_m;
+    case DamagedGm::lost_buoyancy:
+      return r.equilibrium.gm_m;
+    case DamagedGm::intact_displacement:
+      return r.gm_intact_displacement_m;
+    case DamagedGm::added_weight:
+      return r.gm_added_weight_m;
   }
   return r.equilibrium.gm_m;
 }
 
-dynamics::GmTable damage_gm_table(const Ship& ship, DamagedGm which, const std::vector<std::string>& loadcases) {
+dynamics::GmTable damage_gm_table(const Ship& ship, DamagedGm which,
+                                  const std::vector<std::string>& loadcases) {
   std::vector<const LoadCase*> lcs;
   if (loadcases.empty())
     for (const auto& lc : ship.loadcases) lcs.push_back(&lc);

@@ -16,21 +16,30 @@ namespace floodline::engine {
 
 const char* to_string(BoxFace f) {
   switch (f) {
-    case BoxFace::x_min: return "x_min";
-    case BoxFace::x_max: return "x_max";
-    case BoxFace::y_min: return "y_min";
-    case BoxFace::y_max: return "y_max";
-    case BoxFace::z_min: return "z_min";
-    case BoxFace::z_max: return "z_max";
+    case BoxFace::x_min:
+      return "x_min";
+    case BoxFace::x_max:
+      return "x_max";
+    case BoxFace::y_min:
+      return "y_min";
+    case BoxFace::y_max:
+      return "y_max";
+    case BoxFace::z_min:
+      return "z_min";
+    case BoxFace::z_max:
+      return "z_max";
   }
   return "?";
 }
 
 const char* to_string(CalibrationStatus s) {
   switch (s) {
-    case CalibrationStatus::converged: return "converged";
-    case CalibrationStatus::max_evaluations: return "max_evaluations";
-    case CalibrationStatus::failed: return "failed";
+    case CalibrationStatus::converged:
+      return "converged";
+    case CalibrationStatus::max_evaluations:
+      return "max_evaluations";
+    case CalibrationStatus::failed:
+      return "failed";
   }
   return "?";
 }
@@ -52,12 +61,18 @@ std::size_t loadcase_index(const Ship& ship, const std::string& name) {
 
 double& face_ref(compartments::Box& b, BoxFace f) {
   switch (f) {
-    case BoxFace::x_min: return b.x_m[0];
-    case BoxFace::x_max: return b.x_m[1];
-    case BoxFace::y_min: return b.y_m[0];
-    case BoxFace::y_max: return b.y_m[1];
-    case BoxFace::z_min: return b.z_m[0];
-    case BoxFace::z_max: return b.z_m[1];
+    case BoxFace::x_min:
+      return b.x_m[0];
+    case BoxFace::x_max:
+      return b.x_m[1];
+    case BoxFace::y_min:
+      return b.y_m[0];
+    case BoxFace::y_max:
+      return b.y_m[1];
+    case BoxFace::z_min:
+      return b.z_m[0];
+    case BoxFace::z_max:
+      return b.z_m[1];
   }
   return b.x_m[0];
 }
@@ -229,14 +244,14 @@ double objective(unsigned n, const double* x, double*, void* data) {
 }  // namespace
 
 CalibrationResult calibrate(const Ship& base, const std::vector<CalibrationParameter>& parameters,
-                            const std::vector<CalibrationTarget>& targets, const CalibrationOptions& options) {
+                            const std::vector<CalibrationTarget>& targets,
+                            const CalibrationOptions& options) {
   if (parameters.empty()) throw InputError("calibration", "no parameters", "give at least one parameter");
   if (targets.empty()) throw InputError("calibration", "no targets", "give at least one target");
   std::vector<double> lo, hi, x, step;
   for (const auto& p : parameters) {
     if (!(p.lower < p.upper) || !std::isfinite(p.lower) || !std::isfinite(p.upper))
-      throw InputError("calibration parameter " + p.name, "empty or non-finite bounds",
-                       "give lower < upper");
+      throw InputError("calibration parameter " + p.name, "empty or non-finite bounds", "give lower < upper");
     if (!(p.start >= p.lower && p.start <= p.upper))
       throw InputError("calibration parameter " + p.name,
                        "start " + std::to_string(p.start) + " lies outside [" + std::to_string(p.lower) +
@@ -292,7 +307,8 @@ CalibrationParameter make_parameter(const Ship& ship, const ParameterSpec& spec)
                                ? tank_fill(ship, spec.loadcase, spec.tank, spec.lower, spec.upper)
                                : compartment_face(ship, spec.compartment, spec.face, spec.lower, spec.upper);
   const double slack = 1e-9 * (p.upper - p.lower);  // a fitted face sits on its bound up to round-off
-  if (p.start >= p.lower - slack && p.start <= p.upper + slack) p.start = std::clamp(p.start, p.lower, p.upper);
+  if (p.start >= p.lower - slack && p.start <= p.upper + slack)
+    p.start = std::clamp(p.start, p.lower, p.upper);
   if (!(p.start >= p.lower && p.start <= p.upper)) {
     if (!spec.compartment.empty())
       throw InputError(spec.where,
@@ -305,9 +321,9 @@ CalibrationParameter make_parameter(const Ship& ship, const ParameterSpec& spec)
 }
 
 CalibrationTarget make_target(const TargetSpec& spec, DamagedGm which) {
-  return spec.damage_case.empty() ? intact_gm_target(spec.loadcase, spec.gm_m, spec.weight)
-                                  : damage_gm_target(spec.loadcase, spec.damage_case, spec.gm_m, which,
-                                                     spec.weight);
+  return spec.damage_case.empty()
+             ? intact_gm_target(spec.loadcase, spec.gm_m, spec.weight)
+             : damage_gm_target(spec.loadcase, spec.damage_case, spec.gm_m, which, spec.weight);
 }
 
 PlanOutcome run_calibration_plan(const Ship& ship, const CalibrationPlan& plan, bool evaluate_only,
@@ -334,10 +350,10 @@ PlanOutcome run_calibration_plan(const Ship& ship, const CalibrationPlan& plan, 
       ParameterSpec loose = ps;  // report where the value is, even if a ship file moved it off its bounds
       loose.lower = -std::numeric_limits<double>::max();
       loose.upper = std::numeric_limits<double>::max();
-      const CalibrationParameter p = ps.compartment.empty()
-                                         ? tank_fill(current, ps.loadcase, ps.tank, 0.0, 1.0)
-                                         : compartment_face(current, ps.compartment, ps.face, loose.lower,
-                                                            loose.upper);
+      const CalibrationParameter p =
+          ps.compartment.empty()
+              ? tank_fill(current, ps.loadcase, ps.tank, 0.0, 1.0)
+              : compartment_face(current, ps.compartment, ps.face, loose.lower, loose.upper);
       out.parameters.emplace_back(p.name, p.start);
     }
     std::vector<CalibrationTarget> targets;

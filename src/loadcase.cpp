@@ -57,7 +57,8 @@ void resolve_totals(const Ship& ship, LoadCase& lc) {
   // Starting KG for a GM target: any value works (GM is linear in KG with slope −1 while the ship floats
   // upright); start from the hull's depth midway.
   if (t.gm_m && !std::isfinite(t.vcg_m)) t.vcg_m = 0.5 * (ship.hull.box_min()[2] + ship.hull.box_max()[2]);
-  if (t.draft_aft_m && !std::isfinite(t.lcg_m)) t.lcg_m = 0.5 * (ship.hull.box_min()[0] + ship.hull.box_max()[0]);
+  if (t.draft_aft_m && !std::isfinite(t.lcg_m))
+    t.lcg_m = 0.5 * (ship.hull.box_min()[0] + ship.hull.box_max()[0]);
   const double depth = ship.hull.box_max()[2] - ship.hull.box_min()[2];
   if (t.draft_aft_m && !(*t.draft_aft_m < depth))
     throw InputError(t.where,

@@ -126,7 +126,8 @@ DamageResult flood(const hull::Hull& hull, const std::vector<Compartment>& compa
     for (int deg = -89; deg <= 89 && !righting_somewhere; deg += 2) {
       hull::Attitude guess;
       const bool warm = have_prev && hull::next_gz_guess(prev, deg * kDeg, &guess);
-      const hull::GzPoint p = hull::gz_at_heel(body, deg * kDeg, env, options.equilibrium, warm ? &guess : nullptr);
+      const hull::GzPoint p =
+          hull::gz_at_heel(body, deg * kDeg, env, options.equilibrium, warm ? &guess : nullptr);
       if (p.status != hull::EquilibriumStatus::converged) {
         every_point_solved = false;
         break;
@@ -137,7 +138,8 @@ DamageResult flood(const hull::Hull& hull, const std::vector<Compartment>& compa
     }
     if (!righting_somewhere && every_point_solved) {
       r.status = DamageStatus::capsizes;
-      r.message = "no stable heel between −90° and 90° after flooding (GZ heels it further everywhere): it capsizes";
+      r.message =
+          "no stable heel between −90° and 90° after flooding (GZ heels it further everywhere): it capsizes";
     } else {
       r.status = DamageStatus::no_equilibrium;
       r.message = e.message;

@@ -37,7 +37,8 @@ void FixedShipFloodingOptions::validate() const {
   if (!(dt_s > 0.0) || !(duration_s >= 0.0) || !std::isfinite(dt_s) || !std::isfinite(duration_s))
     throw InputError("flooding time", "the step must be positive and the duration non-negative",
                      "give --dt > 0 and --time >= 0");
-  if (!(linear_head_m > 0.0)) throw InputError("linear_head_m", "must be positive", "keep the default 1e-6 m");
+  if (!(linear_head_m > 0.0))
+    throw InputError("linear_head_m", "must be positive", "keep the default 1e-6 m");
   if (record_every < 1) throw InputError("record_every", "must be at least 1", "give 1 or more");
 }
 
@@ -166,7 +167,10 @@ Level level_of(const Room& r, double w, double guess) {
     r.at(h, &v, &slope);
     const double f = v - w;
     if (std::abs(f) <= 1e-14 * std::max(1.0, r.full_m3) || hi - lo < 1e-14) break;
-    if (f > 0) hi = h; else lo = h;
+    if (f > 0)
+      hi = h;
+    else
+      lo = h;
     double next = slope > 0 ? h - f / slope : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     h = next;
@@ -185,11 +189,13 @@ FloodingHistory flood_fixed_ship(const std::vector<Compartment>& compartments, c
     throw InputError("initial water", "expected one value per room", "give " + std::to_string(n) + " values");
   std::vector<Room> rooms;
   rooms.reserve(n);
-  for (std::size_t i : net.rooms) rooms.push_back(make_room(compartments[i], compartments[i].permeability.at(opt.draught)));
+  for (std::size_t i : net.rooms)
+    rooms.push_back(make_room(compartments[i], compartments[i].permeability.at(opt.draught)));
   Eigen::VectorXd w = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
   for (std::size_t i = 0; i < initial.size(); ++i) w[static_cast<Eigen::Index>(i)] = initial[i];
   std::vector<Level> lv(n);
-  for (std::size_t i = 0; i < n; ++i) lv[i] = level_of(rooms[i], w[static_cast<Eigen::Index>(i)], rooms[i].z_min);
+  for (std::size_t i = 0; i < n; ++i)
+    lv[i] = level_of(rooms[i], w[static_cast<Eigen::Index>(i)], rooms[i].z_min);
 
   // The Jacobian's pattern: the diagonal and, per opening between rooms, the four couplings.
   std::vector<Eigen::Triplet<double>> pattern;
@@ -242,7 +248,8 @@ FloodingHistory flood_fixed_ship(const std::vector<Compartment>& compartments, c
       for (std::size_t i = 0; i < n; ++i) t.emplace_back(static_cast<int>(i), static_cast<int>(i), 1.0);
       for (std::size_t k = 0; k < net.openings.size(); ++k) {
         const auto& o = net.openings[k];
-        const double dq_from = o.from >= 0 ? q[k].dq_dh_from * lv[static_cast<std::size_t>(o.from)].dh_dw : 0.0;
+        const double dq_from =
+            o.from >= 0 ? q[k].dq_dh_from * lv[static_cast<std::size_t>(o.from)].dh_dw : 0.0;
         const double dq_to = o.to >= 0 ? q[k].dq_dh_to * lv[static_cast<std::size_t>(o.to)].dh_dw : 0.0;
         if (o.from >= 0) {
           r[o.from] += dt * q[k].q_m3_per_s;

@@ -39,8 +39,8 @@ std::vector<IntactCriterion> is_code_general_criteria(const std::vector<double>&
     out.push_back({clause, what, unit, v, req, shown && v >= req});
   };
   const bool n = heel_deg.size() >= 2;
-  add("IS Code 2008, A 2.2.1", "area under GZ, 0° to 30°", "m·rad", n ? area(heel_deg, gz_m, 0, 30) : 0, 0.055,
-      last >= 30);
+  add("IS Code 2008, A 2.2.1", "area under GZ, 0° to 30°", "m·rad", n ? area(heel_deg, gz_m, 0, 30) : 0,
+      0.055, last >= 30);
   add("IS Code 2008, A 2.2.1", "area under GZ, 0° to 40° (or θf)", "m·rad",
       n ? area(heel_deg, gz_m, 0, limit40) : 0, 0.09, last >= limit40);
   add("IS Code 2008, A 2.2.1", "area under GZ, 30° to 40° (or θf)", "m·rad",

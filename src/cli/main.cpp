@@ -7,21 +7,21 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <thread>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <limits>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "floodline/engine/analysis.hpp"
 #include "floodline/engine/calibration.hpp"
-#include "floodline/engine/report.hpp"
 #include "floodline/engine/dynamics/floquet.hpp"
 #include "floodline/engine/dynamics/gm_table.hpp"
 #include "floodline/engine/dynamics/nonlinear.hpp"
 #include "floodline/engine/dynamics/ship_roll.hpp"
+#include "floodline/engine/report.hpp"
 #include "floodline/engine/ship.hpp"
 #include "floodline/hull/error.hpp"
 
@@ -271,9 +271,10 @@ void print_damage(const compartments::DamageResult& r) {
   fmt::print("  draft {:.4f} m (aft {:.4f}, fwd {:.4f}), heel {:.3f}°, trim {:.4f} m\n", e.waterplane.draft_m,
              e.draft_aft_m, e.draft_fwd_m, shown(e.attitude.heel_rad * kDegPerRad, 3),
              shown(e.waterplane.trim_m, 4));
-  fmt::print("  GM {:.4f} m (lost buoyancy), {:.4f} m (added weight), {:.4f} m (on the intact displacement);"
-             " flood water {:.1f} t\n",
-             e.gm_m, r.gm_added_weight_m, r.gm_intact_displacement_m, r.flood_water_t);
+  fmt::print(
+      "  GM {:.4f} m (lost buoyancy), {:.4f} m (added weight), {:.4f} m (on the intact displacement);"
+      " flood water {:.1f} t\n",
+      e.gm_m, r.gm_added_weight_m, r.gm_intact_displacement_m, r.flood_water_t);
   fmt::print("  GZmax {:.4f} m at {:.1f}°, θv {:.2f}° ({}), range {:.2f}°\n", r.gz_max_m,
              r.heel_at_gz_max_rad * kDegPerRad, r.theta_v_rad * kDegPerRad,
              r.theta_v_by_opening
@@ -714,8 +715,9 @@ auto with_progress(const char* what, int total, std::atomic<int>& done, bool qui
       while (!stop) {
         const double f = std::min(1.0, static_cast<double>(done) / total);
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        std::cerr << fmt::format("\r[{:<30}] {} {}/{} {:>6.0f} s left", std::string(static_cast<int>(30 * f), '#'),
-                                 what, int(done), total, f > 0 ? el * (1 - f) / f : 0.0)
+        std::cerr << fmt::format("\r[{:<30}] {} {}/{} {:>6.0f} s left",
+                                 std::string(static_cast<int>(30 * f), '#'), what, int(done), total,
+                                 f > 0 ? el * (1 - f) / f : 0.0)
                   << std::flush;
         std::this_thread::sleep_for(std::chrono::milliseconds(200));
       }
@@ -820,12 +822,13 @@ int run_calibrate(const std::string& ship_path, const std::string& plan_path, co
   print_warnings(ship);
   const engine::CalibrationPlan plan = engine::read_calibration_plan(plan_path, ship);
   const bool tty = isatty(fileno(stderr)) != 0;
-  const auto outcome = engine::run_calibration_plan(ship, plan, evaluate_only, [&](const engine::GroupOutcome& g) {
-    std::cerr << fmt::format("{}sweep {} {:<14} {:>5} evaluations, Σw·r² = {:.3e} ({})", tty ? "\r" : "",
-                             g.sweep, g.name, g.evaluations, g.weighted_sum_of_squares,
-                             engine::to_string(g.status))
-              << (tty ? "   " : "\n") << std::flush;
-  });
+  const auto outcome =
+      engine::run_calibration_plan(ship, plan, evaluate_only, [&](const engine::GroupOutcome& g) {
+        std::cerr << fmt::format("{}sweep {} {:<14} {:>5} evaluations, Σw·r² = {:.3e} ({})", tty ? "\r" : "",
+                                 g.sweep, g.name, g.evaluations, g.weighted_sum_of_squares,
+                                 engine::to_string(g.status))
+                  << (tty ? "   " : "\n") << std::flush;
+      });
   if (tty && !evaluate_only) std::cerr << "\n";
   json j;
   j["ship"] = ship_path;
@@ -838,7 +841,9 @@ int run_calibrate(const std::string& ship_path, const std::string& plan_path, co
   double sum_abs = 0.0, max_abs = 0.0;
   for (const auto& t : outcome.targets) {
     const double r = t.computed - t.value;
-    targets.push_back({{"group", t.group}, {"name", t.name}, {"value", t.value},
+    targets.push_back({{"group", t.group},
+                       {"name", t.name},
+                       {"value", t.value},
                        {"computed", std::isfinite(t.computed) ? json(t.computed) : json(nullptr)},
                        {"residual", std::isfinite(r) ? json(r) : json(nullptr)}});
     const double a = std::isfinite(r) ? std::abs(r) : std::numeric_limits<double>::infinity();
@@ -846,13 +851,17 @@ int run_calibrate(const std::string& ship_path, const std::string& plan_path, co
     max_abs = std::max(max_abs, a);
   }
   j["targets"] = targets;
-  const double mean_abs = outcome.targets.empty() ? 0.0 : sum_abs / static_cast<double>(outcome.targets.size());
+  const double mean_abs =
+      outcome.targets.empty() ? 0.0 : sum_abs / static_cast<double>(outcome.targets.size());
   j["mean_abs_residual"] = mean_abs;
   j["max_abs_residual"] = max_abs;
   json groups = json::array();
   for (const auto& g : outcome.groups)
-    groups.push_back({{"name", g.name}, {"sweep", g.sweep}, {"status", engine::to_string(g.status)},
-                      {"evaluations", g.evaluations}, {"weighted_sum_of_squares", g.weighted_sum_of_squares}});
+    groups.push_back({{"name", g.name},
+                      {"sweep", g.sweep},
+                      {"status", engine::to_string(g.status)},
+                      {"evaluations", g.evaluations},
+                      {"weighted_sum_of_squares", g.weighted_sum_of_squares}});
   j["groups"] = groups;
   if (!output.empty()) {
     std::ofstream f(output);
@@ -871,8 +880,8 @@ int run_calibrate(const std::string& ship_path, const std::string& plan_path, co
   return 0;
 }
 
-int run_report(const std::string& ship_path, const std::string& dir, const std::string& damage_lc, bool no_index,
-               double omega, double alpha, const std::string& which, const OutputFlags& out) {
+int run_report(const std::string& ship_path, const std::string& dir, const std::string& damage_lc,
+               bool no_index, double omega, double alpha, const std::string& which, const OutputFlags& out) {
   const engine::Ship ship = engine::load_ship(ship_path);
   print_warnings(ship);
   engine::ReportOptions o;
@@ -889,8 +898,8 @@ int run_report(const std::string& ship_path, const std::string& dir, const std::
       const double f = total > 0 ? static_cast<double>(done - 1) / total : 0.0;
       const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const int w = static_cast<int>(30 * f);
-      std::cerr << fmt::format("\r[{:<30}] {}/{} {:<32.32} {:>5.0f} s left", std::string(w, '#'), done, total, step,
-                               f > 0 ? el * (1 - f) / f : 0.0)
+      std::cerr << fmt::format("\r[{:<30}] {}/{} {:<32.32} {:>5.0f} s left", std::string(w, '#'), done, total,
+                               step, f > 0 ? el * (1 - f) / f : 0.0)
                 << std::flush;
     };
   const engine::ReportResult r = engine::write_report(ship, o);
@@ -906,8 +915,8 @@ int run_report(const std::string& ship_path, const std::string& dir, const std::
     std::cout << j.dump(2) << "\n";
     return 0;
   }
-  fmt::print("report: {}\n{} figures, data in {}/data, figures in {}/figures\n", r.html_path, r.figures.size(), dir,
-             dir);
+  fmt::print("report: {}\n{} figures, data in {}/data, figures in {}/figures\n", r.html_path,
+             r.figures.size(), dir, dir);
   for (const auto& n : r.notes) fmt::print("note: {}\n", n);
   return 0;
 }
@@ -1126,8 +1135,8 @@ int run_basin(const ModelFlags& f, const dyn::BasinGrid& g, const OutputFlags& o
   std::atomic<int> rows_done{0};
   dyn::BasinGrid grid = g;
   grid.rows_done = &rows_done;
-  const dyn::Basin b =
-      with_progress("basin rows", g.rate_points, rows_done, out.json, [&] { return dyn::safe_basin(m, grid); });
+  const dyn::Basin b = with_progress("basin rows", g.rate_points, rows_done, out.json,
+                                     [&] { return dyn::safe_basin(m, grid); });
   if (out.json) {
     json rows = json::array();
     for (int j = 0; j < g.rate_points; ++j) {
@@ -1362,7 +1371,8 @@ int main(int argc, char** argv) {
   gmt->add_flag("--csv", out.csv, "CSV shaped like the study's Table 5 on stdout");
 
   auto* cal = app.add_subcommand(
-      "calibrate", "fit compartment bounds and tank fills to target GMs (bounded least squares, NLopt BOBYQA)");
+      "calibrate",
+      "fit compartment bounds and tank fills to target GMs (bounded least squares, NLopt BOBYQA)");
   std::string plan_path, cal_output;
   bool cal_evaluate = false;
   cal->add_option("ship", ship_path, "ship file (YAML)")->required();
@@ -1376,10 +1386,13 @@ int main(int argc, char** argv) {
   bool rep_no_index = false;
   double rep_omega = 0.0, rep_alpha = 0.0;
   rep->add_option("ship", ship_path, "ship file (YAML)")->required();
-  rep->add_option("-o,--output", rep_dir, "folder to write report.html, report.json, figures/, data/")->required();
-  rep->add_option("--damage-loadcase", rep_lc, "load case of the damage curves and the roll model (default: ds)");
+  rep->add_option("-o,--output", rep_dir, "folder to write report.html, report.json, figures/, data/")
+      ->required();
+  rep->add_option("--damage-loadcase", rep_lc,
+                  "load case of the damage curves and the roll model (default: ds)");
   rep->add_flag("--no-index", rep_no_index, "skip the SOLAS index");
-  rep->add_option("--omega", rep_omega, "encounter frequency, rad/s (default: twice the natural roll frequency)");
+  rep->add_option("--omega", rep_omega,
+                  "encounter frequency, rad/s (default: twice the natural roll frequency)");
   rep->add_option("--alpha", rep_alpha, "α for the γ radial plot (default: (ω_m/ω)² per load case)");
   rep->add_option("--gm", rep_gm, "damaged GM for γ: lost_buoyancy, intact_displacement, added_weight")
       ->capture_default_str();

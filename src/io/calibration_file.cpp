@@ -11,8 +11,8 @@ using io::MapReader;
 namespace {
 
 BoxFace parse_face(const std::string& s, const std::string& where) {
-  for (BoxFace f : {BoxFace::x_min, BoxFace::x_max, BoxFace::y_min, BoxFace::y_max, BoxFace::z_min,
-                    BoxFace::z_max})
+  for (BoxFace f :
+       {BoxFace::x_min, BoxFace::x_max, BoxFace::y_min, BoxFace::y_max, BoxFace::z_min, BoxFace::z_max})
     if (s == to_string(f)) return f;
   throw InputError(where, "unknown face '" + s + "'", "use x_min, x_max, y_min, y_max, z_min or z_max");
 }
@@ -30,7 +30,8 @@ CalibrationPlan read_calibration_plan(const std::string& path, const Ship& ship)
   if (!root || !root.IsMap()) throw InputError(path, "the plan is empty", "see docs/calibration.md");
   MapReader top(root, path, "");
   CalibrationPlan plan;
-  if (auto g = top.optional_text("damaged_gm")) plan.damaged_gm = parse_damaged_gm(*g, top.where_key("damaged_gm"));
+  if (auto g = top.optional_text("damaged_gm"))
+    plan.damaged_gm = parse_damaged_gm(*g, top.where_key("damaged_gm"));
   plan.sweeps = top.integer("sweeps", 1);
   if (plan.sweeps < 1) throw InputError(top.where_key("sweeps"), "must be at least 1", "give 1 or more");
   plan.options.max_evaluations = top.integer("max_evaluations", plan.options.max_evaluations);
@@ -55,7 +56,8 @@ CalibrationPlan read_calibration_plan(const std::string& path, const Ship& ship)
       spec.upper = b[1];
       spec.where = p.where_key("bounds");
       if (!(spec.lower < spec.upper))
-        throw InputError(spec.where, "bounds must be [lower, upper] with lower < upper", "swap or widen them");
+        throw InputError(spec.where, "bounds must be [lower, upper] with lower < upper",
+                         "swap or widen them");
       if (p.has("compartment")) {
         spec.compartment = p.text("compartment");
         spec.face = parse_face(p.text("face"), p.where_key("face"));

@@ -28,7 +28,6 @@ inline YAML::Node load_yaml_file(const std::string& path, const std::string& wha
   }
 }
 
-
 inline std::string where(const std::string& file, const YAML::Node& node, const std::string& key) {
   const YAML::Mark m = node.Mark();
   std::string w = file;

@@ -73,8 +73,7 @@ std::string message_plot(const std::string& title, const std::string& message) {
   return "set title '" + gp_text(title) +
          "'\nunset key\nunset xtics\nunset ytics\nset border 0\nset xrange [0:1]\nset yrange [0:1]\n"
          "set label 1 '" +
-         gp_text(message) +
-         "' at 0.5,0.5 center font ',14' textcolor rgb '#b00020'\nplot 2 notitle\n";
+         gp_text(message) + "' at 0.5,0.5 center font ',14' textcolor rgb '#b00020'\nplot 2 notitle\n";
 }
 
 std::string render_svg(const fs::path& dir, const std::string& gnuplot, const std::string& name, int width,
@@ -115,11 +114,20 @@ std::string html_escape(const std::string& s) {
   std::string o;
   for (char c : s) {
     switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
     }
   }
   return o;
@@ -131,8 +139,8 @@ std::string base64(const std::string& in) {
   out.reserve((in.size() + 2) / 3 * 4);
   std::size_t i = 0;
   for (; i + 2 < in.size(); i += 3) {
-    const unsigned v = (static_cast<unsigned char>(in[i]) << 16) | (static_cast<unsigned char>(in[i + 1]) << 8) |
-                       static_cast<unsigned char>(in[i + 2]);
+    const unsigned v = (static_cast<unsigned char>(in[i]) << 16) |
+                       (static_cast<unsigned char>(in[i + 1]) << 8) | static_cast<unsigned char>(in[i + 2]);
     out += t[(v >> 18) & 63];
     out += t[(v >> 12) & 63];
     out += t[(v >> 6) & 63];

@@ -12,8 +12,8 @@ std::string write_csv(const std::filesystem::path& dir, const std::string& name,
                       const std::vector<std::vector<double>>& rows);
 
 // Runs gnuplot on `body` (commands after the terminal and output are set; the working folder is `dir`, so
-// data files are `data/<name>.csv`). Writes `dir/figures/<name>.gp`, `.svg` and on failure `.log`; returns the
-// SVG text. Throws std::runtime_error naming the script when gnuplot is missing or fails.
+// data files are `data/<name>.csv`). Writes `dir/figures/<name>.gp`, `.svg` and on failure `.log`; returns
+// the SVG text. Throws std::runtime_error naming the script when gnuplot is missing or fails.
 std::string render_svg(const std::filesystem::path& dir, const std::string& gnuplot, const std::string& name,
                        int width, int height, const std::string& body);
 

@@ -35,7 +35,9 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 std::string num(double v, int decimals) {
   return std::isfinite(v) ? fmt::format("{:.{}f}", v, decimals) : std::string("–");
 }
-json jnum(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+json jnum(double v) {
+  return std::isfinite(v) ? json(v) : json(nullptr);
+}
 
 // File-safe id of a name.
 std::string slug(const std::string& s) {
@@ -68,8 +70,9 @@ struct Builder {
         "<figure id=\"fig-{0}\"><img alt=\"{1}\" width=\"{2}\" height=\"{3}\" "
         "src=\"data:image/svg+xml;base64,{4}\"><figcaption><b>{1}.</b> {5}{6}</figcaption></figure>\n",
         id, html_escape(title), w, h, report::base64(svg), caption,
-        data_file.empty() ? std::string()
-                          : " <a href=\"" + data_file + "\">data</a> · <a href=\"figures/" + id + ".svg\">svg</a>");
+        data_file.empty()
+            ? std::string()
+            : " <a href=\"" + data_file + "\">data</a> · <a href=\"figures/" + id + ".svg\">svg</a>");
   }
 
   void note(const std::string& text) {
@@ -91,7 +94,8 @@ struct Builder {
   }
 };
 
-// ---- particulars and hydrostatic curves --------------------------------------------------------------------
+// ---- particulars and hydrostatic curves
+// --------------------------------------------------------------------
 
 void particulars(Builder& b) {
   b.progress("hydrostatic curves");
@@ -120,28 +124,34 @@ void particulars(Builder& b) {
   for (const auto& h : table) {
     rows.push_back({h.waterplane.draft_m, h.displacement_t, h.volume_m3, h.kb_m, h.kmt_m, h.lcb_m, h.lcf_m,
                     h.waterplane_area_m2, h.tpc_t_per_cm, h.mct_tm_per_cm, h.cb, h.cwp});
-    jh.push_back({{"draft_m", h.waterplane.draft_m}, {"displacement_t", h.displacement_t},
-                  {"kb_m", h.kb_m}, {"kmt_m", h.kmt_m}, {"lcb_m", h.lcb_m}, {"lcf_m", h.lcf_m},
+    jh.push_back({{"draft_m", h.waterplane.draft_m},
+                  {"displacement_t", h.displacement_t},
+                  {"kb_m", h.kb_m},
+                  {"kmt_m", h.kmt_m},
+                  {"lcb_m", h.lcb_m},
+                  {"lcf_m", h.lcf_m},
                   {"waterplane_area_m2", h.waterplane_area_m2}});
   }
   b.doc["hydrostatics"] = jh;
-  const std::string data = report::write_csv(
-      b.dir, "hydrostatics",
-      "draft_m,displacement_t,volume_m3,kb_m,kmt_m,lcb_m,lcf_m,waterplane_area_m2,tpc_t_per_cm,mct_tm_per_cm,cb,cwp",
-      rows);
+  const std::string data = report::write_csv(b.dir, "hydrostatics",
+                                             "draft_m,displacement_t,volume_m3,kb_m,kmt_m,lcb_m,lcf_m,"
+                                             "waterplane_area_m2,tpc_t_per_cm,mct_tm_per_cm,cb,cwp",
+                                             rows);
   const std::string f = "'" + data + "'";
   b.figure("hydrostatics", "Hydrostatic curves",
            "Upright, even keel; drafts amidships. KM<sub>t</sub> = KB + BM<sub>t</sub>.", 900, 640,
            "set multiplot layout 2,2\nset ylabel 'draft (m)'\n"
-           "set xlabel 'displacement (t)'\nplot " + f + " using 2:1 skip 1 with lines ls 1\n"
-           "set xlabel 'height above keel (m)'\nset key bottom right\nplot " + f +
-               " using 4:1 skip 1 with lines ls 1 title 'KB', " + f +
+           "set xlabel 'displacement (t)'\nplot " +
+               f +
+               " using 2:1 skip 1 with lines ls 1\n"
+               "set xlabel 'height above keel (m)'\nset key bottom right\nplot " +
+               f + " using 4:1 skip 1 with lines ls 1 title 'KB', " + f +
                " using 5:1 skip 1 with lines ls 2 title 'KM_t'\n"
-               "set xlabel 'from AP (m)'\nplot " + f +
-               " using 6:1 skip 1 with lines ls 1 title 'LCB', " + f +
+               "set xlabel 'from AP (m)'\nplot " +
+               f + " using 6:1 skip 1 with lines ls 1 title 'LCB', " + f +
                " using 7:1 skip 1 with lines ls 2 title 'LCF'\n"
-               "set xlabel 'waterplane area (m^2)'\nunset key\nplot " + f +
-               " using 8:1 skip 1 with lines ls 3\nunset multiplot\n",
+               "set xlabel 'waterplane area (m^2)'\nunset key\nplot " +
+               f + " using 8:1 skip 1 with lines ls 3\nunset multiplot\n",
            data);
   b.html += "</section>\n";
 }
@@ -150,9 +160,11 @@ void particulars(Builder& b) {
 
 void intact(Builder& b) {
   const Ship& s = b.ship;
-  b.html += "<section id=\"intact\"><h2>Intact stability</h2>\n<p>Free-trim GZ curves at constant displacement, "
-            "liquids levelled at each heel. Marks: the GM tangent (to 1 rad), 30° and 40°, GZ = 0.20 m, GZ<sub>max</sub>; "
-            "criteria of the 2008 IS Code, Part A 2.2 (no downflooding angle given).</p>\n";
+  b.html +=
+      "<section id=\"intact\"><h2>Intact stability</h2>\n<p>Free-trim GZ curves at constant displacement, "
+      "liquids levelled at each heel. Marks: the GM tangent (to 1 rad), 30° and 40°, GZ = 0.20 m, "
+      "GZ<sub>max</sub>; "
+      "criteria of the 2008 IS Code, Part A 2.2 (no downflooding angle given).</p>\n";
   json jl = json::array();
   std::vector<double> heels;
   for (int d = 0; d <= 80; ++d) heels.push_back(d);
@@ -193,30 +205,43 @@ void intact(Builder& b) {
         "set label 3 'GZ = 0.20 m' at 78,0.2 right offset 0,0.6 textcolor rgb '#2ca02c'\n"
         "set object 1 circle at {:.6f},{:.6f} size char 0.6 fc rgb '#d62728' fs solid front\n"
         "set label 4 sprintf('GZ_{{max}} %.3f m at %.0f°', {:.6f}, {:.6f}) at {:.6f},{:.6f} offset 1,1\n"
-        "plot '{}' using 1:2 skip 1 with lines ls 1 title 'GZ', [0:57.2958] x*{:.8f}/57.2958 with lines ls 2 dt 4 "
+        "plot '{}' using 1:2 skip 1 with lines ls 1 title 'GZ', [0:57.2958] x*{:.8f}/57.2958 with lines ls 2 "
+        "dt 4 "
         "title 'GM tangent'\n",
-        gp_text(lc.name), gm, e.waterplane.draft_m, e.waterplane.trim_m, st.gz.heel_at_gz_max_rad * kDegPerRad,
-        st.gz.gz_max_m, st.gz.gz_max_m, st.gz.heel_at_gz_max_rad * kDegPerRad,
-        st.gz.heel_at_gz_max_rad * kDegPerRad, st.gz.gz_max_m, data, gm);
-    b.figure(id, "Intact GZ, " + lc.name,
-             fmt::format("Δ {:.1f} t, KG {:.3f} m, GM {:.3f} m (fluid), GZ<sub>max</sub> {:.3f} m at {:.0f}°, "
-                         "range {:.1f}°.",
-                         e.displacement_t, e.centre_of_gravity_m[2], gm, st.gz.gz_max_m,
-                         st.gz.heel_at_gz_max_rad * kDegPerRad, st.gz.range_rad * kDegPerRad),
-             760, 420, body, data);
+        gp_text(lc.name), gm, e.waterplane.draft_m, e.waterplane.trim_m,
+        st.gz.heel_at_gz_max_rad * kDegPerRad, st.gz.gz_max_m, st.gz.gz_max_m,
+        st.gz.heel_at_gz_max_rad * kDegPerRad, st.gz.heel_at_gz_max_rad * kDegPerRad, st.gz.gz_max_m, data,
+        gm);
+    b.figure(
+        id, "Intact GZ, " + lc.name,
+        fmt::format("Δ {:.1f} t, KG {:.3f} m, GM {:.3f} m (fluid), GZ<sub>max</sub> {:.3f} m at {:.0f}°, "
+                    "range {:.1f}°.",
+                    e.displacement_t, e.centre_of_gravity_m[2], gm, st.gz.gz_max_m,
+                    st.gz.heel_at_gz_max_rad * kDegPerRad, st.gz.range_rad * kDegPerRad),
+        760, 420, body, data);
     std::vector<std::vector<std::string>> rows_html;
     json jc = json::array();
     for (const auto& c : crit) {
-      rows_html.push_back({html_escape(c.clause), html_escape(c.description), num(c.value, 4) + " " + c.unit,
-                           "≥ " + num(c.required, 3) + " " + c.unit,
-                           c.passes ? "<span class=\"pass\">pass</span>" : "<span class=\"fail\">fail</span>"});
-      jc.push_back({{"clause", c.clause}, {"description", c.description}, {"value", c.value},
-                    {"required", c.required}, {"unit", c.unit}, {"passes", c.passes}});
+      rows_html.push_back(
+          {html_escape(c.clause), html_escape(c.description), num(c.value, 4) + " " + c.unit,
+           "≥ " + num(c.required, 3) + " " + c.unit,
+           c.passes ? "<span class=\"pass\">pass</span>" : "<span class=\"fail\">fail</span>"});
+      jc.push_back({{"clause", c.clause},
+                    {"description", c.description},
+                    {"value", c.value},
+                    {"required", c.required},
+                    {"unit", c.unit},
+                    {"passes", c.passes}});
     }
     b.table({"clause", "criterion", "value", "required", ""}, rows_html, "criteria");
-    jl.push_back({{"name", lc.name}, {"status", "converged"}, {"gm_m", gm}, {"draft_m", e.waterplane.draft_m},
-                  {"trim_m", e.waterplane.trim_m}, {"gz_max_m", st.gz.gz_max_m},
-                  {"range_deg", st.gz.range_rad * kDegPerRad}, {"criteria", jc}});
+    jl.push_back({{"name", lc.name},
+                  {"status", "converged"},
+                  {"gm_m", gm},
+                  {"draft_m", e.waterplane.draft_m},
+                  {"trim_m", e.waterplane.trim_m},
+                  {"gz_max_m", st.gz.gz_max_m},
+                  {"range_deg", st.gz.range_rad * kDegPerRad},
+                  {"criteria", jc}});
   }
   b.doc["intact"] = jl;
   b.html += "</section>\n";
@@ -227,7 +252,8 @@ void intact(Builder& b) {
 const LoadCase& damage_loadcase(const Ship& s, const ReportOptions& o) {
   if (!o.damage_loadcase.empty()) return s.loadcase(o.damage_loadcase);
   if (s.subdivision && !s.subdivision->ds.empty()) return s.loadcase(s.subdivision->ds);
-  if (s.loadcases.empty()) throw InputError(s.source_path, "the ship file has no load cases", "add loadcases");
+  if (s.loadcases.empty())
+    throw InputError(s.source_path, "the ship file has no load cases", "add loadcases");
   return s.loadcases.front();
 }
 
@@ -240,10 +266,12 @@ void damage(Builder& b) {
     return;
   }
   const LoadCase& lc = damage_loadcase(s, b.opt);
-  b.html += "<p>Lost buoyancy (SOLAS II-1/7-2), load case " + html_escape(lc.name) +
-            "; a breached tank loses its liquid. GZ from the equilibrium heel θ<sub>e</sub> in the direction of the "
-            "heel; marked: θ<sub>e</sub>, GZ<sub>max</sub>, θ<sub>v</sub> (GZ vanishes or an unprotected opening "
-            "immerses) and the positive range (shaded).</p>\n";
+  b.html +=
+      "<p>Lost buoyancy (SOLAS II-1/7-2), load case " + html_escape(lc.name) +
+      "; a breached tank loses its liquid. GZ from the equilibrium heel θ<sub>e</sub> in the direction of "
+      "the "
+      "heel; marked: θ<sub>e</sub>, GZ<sub>max</sub>, θ<sub>v</sub> (GZ vanishes or an unprotected opening "
+      "immerses) and the positive range (shaded).</p>\n";
   std::vector<std::vector<std::string>> rows_html;
   json jd = json::array();
   std::string figures_html;
@@ -260,7 +288,8 @@ void damage(Builder& b) {
                         r.status != compartments::DamageStatus::no_equilibrium &&
                         r.status != compartments::DamageStatus::capsizes;
     const auto& e = r.equilibrium;
-    json j = {{"name", dc.name}, {"compartments", r.compartments}, {"status", compartments::to_string(r.status)}};
+    json j = {
+        {"name", dc.name}, {"compartments", r.compartments}, {"status", compartments::to_string(r.status)}};
     if (!answer) {
       const std::string msg = "damage " + dc.name + " (" + names + "): " + compartments::to_string(r.status) +
                               (r.message.empty() ? "" : " — " + r.message);
@@ -271,9 +300,10 @@ void damage(Builder& b) {
                report::message_plot(title, "the ship " + std::string(compartments::to_string(r.status))), "");
       figures_html += b.html;
       b.html = save;
-      rows_html.push_back({html_escape(dc.name), html_escape(names),
-                           "<span class=\"fail\">" + std::string(compartments::to_string(r.status)) + "</span>", "–",
-                           "–", "–", "–", "–", "–", "–"});
+      rows_html.push_back(
+          {html_escape(dc.name), html_escape(names),
+           "<span class=\"fail\">" + std::string(compartments::to_string(r.status)) + "</span>", "–", "–",
+           "–", "–", "–", "–", "–"});
       j["message"] = r.message;
       jd.push_back(j);
       continue;
@@ -283,10 +313,12 @@ void damage(Builder& b) {
       rows.push_back({p.heel_rad * kDegPerRad * r.heel_direction,  // both in the direction of the heel
                       p.status == hull::EquilibriumStatus::converged ? p.gz_m * r.heel_direction : kNaN});
     const std::string data = report::write_csv(b.dir, id, "heel_deg_in_heel_direction,gz_m", rows);
-    const double te = std::abs(e.attitude.heel_rad) * kDegPerRad, tv = r.theta_v_rad * kDegPerRad * r.heel_direction;
+    const double te = std::abs(e.attitude.heel_rad) * kDegPerRad,
+                 tv = r.theta_v_rad * kDegPerRad * r.heel_direction;
     const double tmax = r.heel_at_gz_max_rad * kDegPerRad * r.heel_direction;
     const std::string body = fmt::format(
-        "set title '{}'\nset xlabel 'heel (deg, in the direction of the equilibrium heel)'\nset ylabel 'GZ (m)'\n"
+        "set title '{}'\nset xlabel 'heel (deg, in the direction of the equilibrium heel)'\nset ylabel 'GZ "
+        "(m)'\n"
         "set xzeroaxis lt -1\n"
         "set arrow 1 from {:.5f}, graph 0 to {:.5f}, graph 1 nohead dt 2 lc rgb '#1f77b4'\n"
         "set label 1 'θ_e {:.1f}°' at {:.5f}, graph 0.92 offset 0.5,0 front\n"
@@ -296,14 +328,14 @@ void damage(Builder& b) {
         "set label 3 sprintf('GZ_{{max}} %.3f m', {:.6f}) at {:.5f},{:.6f} offset -3,1.2 front\n"
         "plot '{}' using 1:($1>={:.5f} && $1<={:.5f} && $2>0 ? $2 : 1/0) skip 1 with filledcurves y=0 "
         "fc rgb '#c6dbef' title 'range {:.1f}°', '{}' using 1:2 skip 1 with lines ls 1 title 'GZ'\n",
-        gp_text(title), te, te, te, te, tv, tv, tv, tv, tmax, r.gz_max_m, r.gz_max_m, tmax, r.gz_max_m, data, te,
-        tv, r.range_rad * kDegPerRad, data);
+        gp_text(title), te, te, te, te, tv, tv, tv, tv, tmax, r.gz_max_m, r.gz_max_m, tmax, r.gz_max_m, data,
+        te, tv, r.range_rad * kDegPerRad, data);
     const std::string save = b.html;
     b.html.clear();
     b.figure(id, title,
              fmt::format("{}: heel {:.2f}°, GM {:.3f} m, GZ<sub>max</sub> {:.3f} m, range {:.1f}°.",
-                         compartments::to_string(r.status), e.attitude.heel_rad * kDegPerRad, e.gm_m, r.gz_max_m,
-                         r.range_rad * kDegPerRad),
+                         compartments::to_string(r.status), e.attitude.heel_rad * kDegPerRad, e.gm_m,
+                         r.gz_max_m, r.range_rad * kDegPerRad),
              560, 340, body, data);
     figures_html += b.html;
     b.html = save;
@@ -314,10 +346,15 @@ void damage(Builder& b) {
              : "<span class=\"fail\">" + std::string(compartments::to_string(r.status)) + "</span>",
          num(e.waterplane.draft_m, 3), num(e.attitude.heel_rad * kDegPerRad, 2), num(e.waterplane.trim_m, 3),
          num(e.gm_m, 3), num(r.gz_max_m, 3), num(r.range_rad * kDegPerRad, 1),
-         num(r.theta_v_rad * r.heel_direction * kDegPerRad, 1) + (r.theta_v_by_opening ? " (" + html_escape(r.theta_v_opening) + ")" : "")});
-    j.update({{"draft_m", e.waterplane.draft_m}, {"heel_deg", e.attitude.heel_rad * kDegPerRad},
-              {"trim_m", e.waterplane.trim_m}, {"gm_m", e.gm_m}, {"gm_added_weight_m", r.gm_added_weight_m},
-              {"gz_max_m", r.gz_max_m}, {"range_deg", r.range_rad * kDegPerRad},
+         num(r.theta_v_rad * r.heel_direction * kDegPerRad, 1) +
+             (r.theta_v_by_opening ? " (" + html_escape(r.theta_v_opening) + ")" : "")});
+    j.update({{"draft_m", e.waterplane.draft_m},
+              {"heel_deg", e.attitude.heel_rad * kDegPerRad},
+              {"trim_m", e.waterplane.trim_m},
+              {"gm_m", e.gm_m},
+              {"gm_added_weight_m", r.gm_added_weight_m},
+              {"gz_max_m", r.gz_max_m},
+              {"range_deg", r.range_rad * kDegPerRad},
               {"theta_v_deg", r.theta_v_rad * kDegPerRad}});
     jd.push_back(j);
   }
@@ -351,17 +388,26 @@ void index(Builder& b) {
   json jp = json::array();
   for (int k = 0; k < 3; ++k) {
     const auto& p = r.partial[k];
-    rows.push_back({dn[k], html_escape(p.loadcase), num(p.draft_m, 3), num(p.index, 5), num(p.floor, 5),
-                    p.index >= p.floor ? "<span class=\"pass\">≥ floor</span>" : "<span class=\"fail\">below</span>"});
-    jp.push_back({{"draught", dn[k]}, {"loadcase", p.loadcase}, {"draft_m", p.draft_m}, {"index", p.index},
+    rows.push_back(
+        {dn[k], html_escape(p.loadcase), num(p.draft_m, 3), num(p.index, 5), num(p.floor, 5),
+         p.index >= p.floor ? "<span class=\"pass\">≥ floor</span>" : "<span class=\"fail\">below</span>"});
+    jp.push_back({{"draught", dn[k]},
+                  {"loadcase", p.loadcase},
+                  {"draft_m", p.draft_m},
+                  {"index", p.index},
                   {"floor", p.floor}});
   }
-  b.html += fmt::format("<p class=\"verdict {}\">A = {:.5f} {} R = {:.5f}: {}{}</p>\n", r.passes ? "pass" : "fail",
-                        r.attained_index, r.attained_index >= r.required_index ? "≥" : "<", r.required_index,
-                        r.passes ? "passes" : "fails", r.reason.empty() ? "" : " — " + html_escape(r.reason));
+  b.html +=
+      fmt::format("<p class=\"verdict {}\">A = {:.5f} {} R = {:.5f}: {}{}</p>\n", r.passes ? "pass" : "fail",
+                  r.attained_index, r.attained_index >= r.required_index ? "≥" : "<", r.required_index,
+                  r.passes ? "passes" : "fails", r.reason.empty() ? "" : " — " + html_escape(r.reason));
   b.table({"draught", "load case", "draft (m)", "partial index", "floor", ""}, rows);
-  b.doc["index"] = {{"attained", r.attained_index}, {"required", r.required_index}, {"passes", r.passes},
-                    {"reason", r.reason}, {"partial", jp}, {"cases", r.cases.size()}};
+  b.doc["index"] = {{"attained", r.attained_index},
+                    {"required", r.required_index},
+                    {"passes", r.passes},
+                    {"reason", r.reason},
+                    {"partial", jp},
+                    {"cases", r.cases.size()}};
   // Per zone group: Σ p·s and Σ p over its cases (sides, barriers), weighted over the draughts.
   std::map<std::pair<int, int>, std::pair<double, double>> groups;  // (first,last) -> (Σ w p s, Σ w p)
   const std::size_t nc = r.cases.size();
@@ -377,43 +423,50 @@ void index(Builder& b) {
   std::vector<std::vector<double>> tri;
   for (const auto& [key, v] : groups)
     tri.push_back({0.5 * (key.first + key.second), static_cast<double>(key.second - key.first + 1),
-                   static_cast<double>(key.first), static_cast<double>(key.second), v.second > 0 ? v.first / v.second : kNaN,
-                   v.first, v.second});
+                   static_cast<double>(key.first), static_cast<double>(key.second),
+                   v.second > 0 ? v.first / v.second : kNaN, v.first, v.second});
   const std::string data =
       report::write_csv(b.dir, "index_zone_groups", "centre_zone,zones,first_zone,last_zone,s,ps,p", tri);
   const int nz = static_cast<int>(s.subdivision->zones_x_m.size()) - 1;
   const std::string common = fmt::format(
-      "set xrange [0.5:{0}.5]\nset yrange [0.5:{0}.5]\nset xtics 1\nset ytics 1\nset xlabel 'zone (from aft)'\n"
+      "set xrange [0.5:{0}.5]\nset yrange [0.5:{0}.5]\nset xtics 1\nset ytics 1\nset xlabel 'zone (from "
+      "aft)'\n"
       "set ylabel 'zones damaged together'\nset style fill solid 1.0 border lc rgb 'white'\nset grid front\n",
       nz);
   b.figure("index_triangle", "Damage-case map: s per zone group",
            "Each cell one group of adjacent zones (single zones at the bottom), coloured by the group's s "
            "(Σp·s/Σp over its sides and barriers, draughts weighted 0.4/0.4/0.2), as in the study's Fig. 8.",
            760, 560,
-           common + "set title 'Survival probability s of each zone group'\nset cbrange [0:1]\nset cblabel 's'\n"
-                    "set palette defined (0 '#b2182b', 0.5 '#fddbc7', 0.8 '#d1e5f0', 1 '#2166ac')\n"
-                    "plot '" + data + "' using 1:2:(0.5):(0.5):5 skip 1 with boxxyerror fc palette\n",
+           common +
+               "set title 'Survival probability s of each zone group'\nset cbrange [0:1]\nset cblabel 's'\n"
+               "set palette defined (0 '#b2182b', 0.5 '#fddbc7', 0.8 '#d1e5f0', 1 '#2166ac')\n"
+               "plot '" +
+               data + "' using 1:2:(0.5):(0.5):5 skip 1 with boxxyerror fc palette\n",
            data);
   b.figure("index_contribution", "Damage-case map: contribution p·s",
-           "The same cells coloured by the group's contribution to A (Σ p·s, weighted over the draughts).", 760,
-           560,
-           common + "set title 'Contribution p·s of each zone group'\nset cblabel 'p·s'\n"
-                    "set palette defined (0 '#f7fbff', 1 '#08306b')\n"
-                    "plot '" + data + "' using 1:2:(0.5):(0.5):6 skip 1 with boxxyerror fc palette\n",
+           "The same cells coloured by the group's contribution to A (Σ p·s, weighted over the draughts).",
+           760, 560,
+           common +
+               "set title 'Contribution p·s of each zone group'\nset cblabel 'p·s'\n"
+               "set palette defined (0 '#f7fbff', 1 '#08306b')\n"
+               "plot '" +
+               data + "' using 1:2:(0.5):(0.5):6 skip 1 with boxxyerror fc palette\n",
            data);
   std::vector<std::vector<double>> bars = {{0, r.partial[0].index, r.partial[0].floor},
                                            {1, r.partial[1].index, r.partial[1].floor},
                                            {2, r.partial[2].index, r.partial[2].floor},
                                            {3, r.attained_index, r.required_index}};
   const std::string bdata = report::write_csv(b.dir, "index_summary", "bar,index,required", bars);
-  b.figure("index_summary", "Attained against required index",
-           "A_s, A_p, A_l against their floors, and A against R (SOLAS II-1/6 and 7).", 640, 400,
-           fmt::format("set title 'A = {:.4f}, R = {:.4f}'\nset yrange [0:1.05]\nset boxwidth 0.6\n"
-                       "set style fill solid 0.8\nset xtics ('A_s' 0, 'A_p' 1, 'A_l' 2, 'A' 3)\nset xrange [-0.6:3.6]\n"
-                       "set key top left\nplot '{}' using 1:2 skip 1 with boxes lc rgb '#4a90d9' title 'attained', "
-                       "'' using 1:3:(0.3) skip 1 with xerrorbars pt 0 lw 3 lc rgb '#d62728' title 'required / floor'\n",
-                       r.attained_index, r.required_index, bdata),
-           bdata);
+  b.figure(
+      "index_summary", "Attained against required index",
+      "A_s, A_p, A_l against their floors, and A against R (SOLAS II-1/6 and 7).", 640, 400,
+      fmt::format(
+          "set title 'A = {:.4f}, R = {:.4f}'\nset yrange [0:1.05]\nset boxwidth 0.6\n"
+          "set style fill solid 0.8\nset xtics ('A_s' 0, 'A_p' 1, 'A_l' 2, 'A' 3)\nset xrange [-0.6:3.6]\n"
+          "set key top left\nplot '{}' using 1:2 skip 1 with boxes lc rgb '#4a90d9' title 'attained', "
+          "'' using 1:3:(0.3) skip 1 with xerrorbars pt 0 lw 3 lc rgb '#d62728' title 'required / floor'\n",
+          r.attained_index, r.required_index, bdata),
+      bdata);
   // The per-case bookkeeping a class society asks for: every case at every draught.
   std::vector<std::vector<double>> cases;
   std::string case_rows;
@@ -422,17 +475,20 @@ void index(Builder& b) {
     const auto& cr = r.results[k];
     const auto& gc = r.cases[cr.case_index];
     const int d = static_cast<int>(k / std::max<std::size_t>(1, nc));
-    const int side = gc.side == regulations::DamageSide::port ? 0 : gc.side == regulations::DamageSide::starboard ? 1 : 2;
-    cases.push_back({static_cast<double>(d), static_cast<double>(gc.first_zone), static_cast<double>(gc.last_zone),
-                     static_cast<double>(side), static_cast<double>(gc.barrier), gc.b_m, gc.p, gc.r, cr.v, cr.s,
-                     cr.contribution, cr.theta_e_deg, cr.gz_max_m, cr.range_deg});
+    const int side = gc.side == regulations::DamageSide::port        ? 0
+                     : gc.side == regulations::DamageSide::starboard ? 1
+                                                                     : 2;
+    cases.push_back({static_cast<double>(d), static_cast<double>(gc.first_zone),
+                     static_cast<double>(gc.last_zone), static_cast<double>(side),
+                     static_cast<double>(gc.barrier), gc.b_m, gc.p, gc.r, cr.v, cr.s, cr.contribution,
+                     cr.theta_e_deg, cr.gz_max_m, cr.range_deg});
     std::string names;
     for (std::size_t c : gc.compartments) names += (names.empty() ? "" : ", ") + s.compartments[c].name;
     case_rows += fmt::format(
         "<tr><td>{}</td><td>{}–{}</td><td>{}</td><td>{}</td><td>{:.3f}</td><td>{:.6f}</td><td>{:.4f}</td>"
         "<td>{:.4f}</td><td>{:.6f}</td><td>{:.2f}</td><td>{}{:.3f}</td><td>{}{:.1f}</td><td>{}</td></tr>\n",
-        dn[std::min(d, 2)], gc.first_zone, gc.last_zone, side_name[side], gc.barrier, gc.b_m, gc.p, cr.v, cr.s,
-        cr.contribution, cr.theta_e_deg, cr.gz_stopped_at_targets ? "≥ " : "", cr.gz_max_m,
+        dn[std::min(d, 2)], gc.first_zone, gc.last_zone, side_name[side], gc.barrier, gc.b_m, gc.p, cr.v,
+        cr.s, cr.contribution, cr.theta_e_deg, cr.gz_stopped_at_targets ? "≥ " : "", cr.gz_max_m,
         cr.gz_stopped_at_targets ? "≥ " : "", cr.range_deg, html_escape(names));
   }
   const std::string cdata = report::write_csv(
@@ -441,10 +497,12 @@ void index(Builder& b) {
       "contribution,theta_e_deg,gz_max_m,range_deg",
       cases);
   b.html += fmt::format(
-      "<details><summary>Every damage case ({} rows: zone group, side, barrier, p, v, s and p·s at each draught; "
+      "<details><summary>Every damage case ({} rows: zone group, side, barrier, p, v, s and p·s at each "
+      "draught; "
       "<a href=\"{}\">CSV</a>)</summary>\n<table><thead><tr><th>draught</th><th>zones</th><th>side</th>"
       "<th>barrier</th><th>b (m)</th><th>p</th><th>v</th><th>s</th><th>contribution</th><th>θe (deg)</th>"
-      "<th>GZmax (m)</th><th>range (deg)</th><th>breached</th></tr></thead><tbody>\n{}</tbody></table></details>\n",
+      "<th>GZmax (m)</th><th>range "
+      "(deg)</th><th>breached</th></tr></thead><tbody>\n{}</tbody></table></details>\n",
       r.results.size(), cdata, case_rows);
   b.html += "</section>\n";
 }
@@ -494,8 +552,9 @@ void gamma_radial(Builder& b, double omega_e) {
     std::vector<double> row = {360.0 * static_cast<double>(k) / static_cast<double>(n)};
     for (std::size_t l = 0; l < t.loadcases.size(); ++l) {
       const double gd = t.rows[i].gm_m[l], gi = t.intact_gm_m[l];
-      row.push_back(std::isfinite(gd) && std::isfinite(gi) && gi > 0 ? dynamics::gamma_from_gm(alpha[l], gi, gd)
-                                                                       : kNaN);
+      row.push_back(std::isfinite(gd) && std::isfinite(gi) && gi > 0
+                        ? dynamics::gamma_from_gm(alpha[l], gi, gd)
+                        : kNaN);
     }
     rows.push_back(row);
   }
@@ -516,27 +575,30 @@ void gamma_radial(Builder& b, double omega_e) {
   std::string labels;
   for (std::size_t i = 0; i < n; ++i) {
     const double th = 2.0 * M_PI * static_cast<double>(i) / static_cast<double>(n);
-    labels += fmt::format("set label {} '{}' at {:.6g},{:.6g} center font ',9'\n", i + 1,
-                          gp_text(t.rows[i].damage_case), 1.12 * rmax * std::sin(th), 1.12 * rmax * std::cos(th));
+    labels +=
+        fmt::format("set label {} '{}' at {:.6g},{:.6g} center font ',9'\n", i + 1,
+                    gp_text(t.rows[i].damage_case), 1.12 * rmax * std::sin(th), 1.12 * rmax * std::cos(th));
   }
   std::string plot = "plot ";
   for (std::size_t l = 0; l < t.loadcases.size(); ++l)
-    plot += fmt::format("{}'{}' using 1:{} skip 1 with linespoints ls {} pt 7 ps 0.5 title '{}'", l ? ", " : "", data,
-                        l + 2, l % 8 + 1, gp_text(t.loadcases[l]));
-  b.figure("gamma_radial", "γ per load case and damage case",
-           fmt::format("γ = α·|GM<sub>intact</sub> − GM<sub>damaged</sub>|/GM<sub>intact</sub> ({} GM), {}; one "
-                       "curve per load case, one spoke per damage case (the study's Fig. 9).",
-                       to_string(b.opt.damaged_gm),
-                       b.opt.alpha ? fmt::format("α = {:.4g}", *b.opt.alpha)
-                                   : fmt::format("α = (ω<sub>m</sub>/ω)² at ω = {:.4f} rad/s", omega_e)),
-           760, 640,
-           fmt::format("set polar\nset angles degrees\nset theta clockwise top\nunset xtics\nunset ytics\n"
-                       "unset border\nset rrange [0:{0:.6g}]\nset xrange [-{1:.6g}:{1:.6g}]\nset yrange [-{1:.6g}:{1:.6g}]\n"
-                       "set grid polar {2:.6g} lc rgb '#cccccc'\nset rtics axis scale 0.5\nset size square\n"
-                       "set key outside right\nset title 'γ per damage case'\n",
-                       rmax, 1.25 * rmax, 360.0 / static_cast<double>(n)) +
-               labels + plot + "\n",
-           data);
+    plot += fmt::format("{}'{}' using 1:{} skip 1 with linespoints ls {} pt 7 ps 0.5 title '{}'",
+                        l ? ", " : "", data, l + 2, l % 8 + 1, gp_text(t.loadcases[l]));
+  b.figure(
+      "gamma_radial", "γ per load case and damage case",
+      fmt::format("γ = α·|GM<sub>intact</sub> − GM<sub>damaged</sub>|/GM<sub>intact</sub> ({} GM), {}; one "
+                  "curve per load case, one spoke per damage case (the study's Fig. 9).",
+                  to_string(b.opt.damaged_gm),
+                  b.opt.alpha ? fmt::format("α = {:.4g}", *b.opt.alpha)
+                              : fmt::format("α = (ω<sub>m</sub>/ω)² at ω = {:.4f} rad/s", omega_e)),
+      760, 640,
+      fmt::format("set polar\nset angles degrees\nset theta clockwise top\nunset xtics\nunset ytics\n"
+                  "unset border\nset rrange [0:{0:.6g}]\nset xrange [-{1:.6g}:{1:.6g}]\nset yrange "
+                  "[-{1:.6g}:{1:.6g}]\n"
+                  "set grid polar {2:.6g} lc rgb '#cccccc'\nset rtics axis scale 0.5\nset size square\n"
+                  "set key outside right\nset title 'γ per damage case'\n",
+                  rmax, 1.25 * rmax, 360.0 / static_cast<double>(n)) +
+          labels + plot + "\n",
+      data);
   b.doc["gamma"] = jg;
   b.html += "</section>\n";
 }
@@ -573,12 +635,17 @@ void roll(Builder& b, double omega_e) {
   m.frequency = w0;
   m.forcing = 15.0 * kRadPerDeg * std::max(m.damping * w0, 1e-6);
   b.html += fmt::format(
-      "<p>Load case {}: GZ fitted by an odd quintic keeping GM and the vanishing angle ({:.1f}°, rms {:.4f} m); "
-      "ω<sub>0</sub> = {:.4f} rad/s, β = {:.4f} s⁻¹. Excitation P cos ωt at ω = ω<sub>0</sub> with P = {:.5f} "
+      "<p>Load case {}: GZ fitted by an odd quintic keeping GM and the vanishing angle ({:.1f}°, rms {:.4f} "
+      "m); "
+      "ω<sub>0</sub> = {:.4f} rad/s, β = {:.4f} s⁻¹. Excitation P cos ωt at ω = ω<sub>0</sub> with P = "
+      "{:.5f} "
       "s⁻² (a 15° linear response).</p>\n",
       html_escape(lc.name), fit.vanishing_angle_rad * kDegPerRad, fit.rms_error_m, w0, m.damping, m.frequency,
       m.forcing);
-  json jr = {{"loadcase", lc.name}, {"omega0_rad_s", w0}, {"damping_per_s", m.damping}, {"forcing", m.forcing},
+  json jr = {{"loadcase", lc.name},
+             {"omega0_rad_s", w0},
+             {"damping_per_s", m.damping},
+             {"forcing", m.forcing},
              {"vanishing_angle_deg", fit.vanishing_angle_rad * kDegPerRad}};
   // Time history and phase portrait from rest.
   b.progress("roll time history");
@@ -617,7 +684,8 @@ void roll(Builder& b, double omega_e) {
         const auto h2 = dynamics::simulate(md, {0.0, 0.0}, 40, 60);
         std::vector<std::vector<double>> r2;
         for (const auto& p : h2.points) r2.push_back({p.t, p.phi * kDegPerRad, p.rate * kDegPerRad});
-        dd = report::write_csv(b.dir, "roll_history_damaged", "t_s,phi_deg_from_equilibrium,rate_deg_per_s", r2);
+        dd = report::write_csv(b.dir, "roll_history_damaged", "t_s,phi_deg_from_equilibrium,rate_deg_per_s",
+                               r2);
         dverdict = h2.capsized ? fmt::format("after {} it capsizes at t = {:.1f} s", dname, h2.capsize_time)
                                : fmt::format("after {} it does not capsize", dname);
         if (h2.capsized) b.notes.push_back("roll: " + dverdict);
@@ -630,12 +698,16 @@ void roll(Builder& b, double omega_e) {
     }
   }
   const std::string damaged_plot =
-      dd.empty() ? std::string() : ", '" + dd + "' using 1:2 skip 1 with lines ls 2 title 'after " + gp_text(dname) + "'";
+      dd.empty() ? std::string()
+                 : ", '" + dd + "' using 1:2 skip 1 with lines ls 2 title 'after " + gp_text(dname) + "'";
   const std::string damaged_phase =
-      dd.empty() ? std::string() : ", '" + dd + "' using 2:3 skip 1 with lines ls 2 title 'after " + gp_text(dname) + "'";
+      dd.empty() ? std::string()
+                 : ", '" + dd + "' using 2:3 skip 1 with lines ls 2 title 'after " + gp_text(dname) + "'";
   b.figure("roll_history", "Roll time history",
-           "From upright at rest, the same excitation intact and after the damage case that changes GM most; intact "
-           "it " + verdict + (dverdict.empty() ? "" : "; " + dverdict) +
+           "From upright at rest, the same excitation intact and after the damage case that changes GM most; "
+           "intact "
+           "it " +
+               verdict + (dverdict.empty() ? "" : "; " + dverdict) +
                " (the study's Fig. 4; after damage φ is measured from the equilibrium heel).",
            760, 360,
            "set title 'Roll from rest, excitation at resonance'\nset xlabel 't (s)'\nset ylabel 'φ (deg)'\n"
@@ -655,15 +727,16 @@ void roll(Builder& b, double omega_e) {
   const std::string pd = report::write_csv(b.dir, "poincare", "phi_deg,rate_deg_per_s", rows);
   const int period = dynamics::detect_period(pts, 16, 1e-6);
   jr["poincare_period"] = period;
-  b.figure("poincare", "Poincaré map",
-           fmt::format("The state once per excitation period after 60 periods of transient: {} (Figs. 11–12).",
-                       pts.size() < 300 ? std::string("the ship capsizes")
-                       : period > 0    ? fmt::format("period-{} motion", period)
-                                       : std::string("no period up to 16 (quasi-periodic or chaotic)")),
-           520, 480,
-           "set title 'Poincaré map'\nset xlabel 'φ (deg)'\nset ylabel 'dφ/dt (deg/s)'\nplot '" + pd +
-               "' using 1:2 skip 1 with points pt 7 ps 0.5 lc rgb '#d62728'\n",
-           pd);
+  b.figure(
+      "poincare", "Poincaré map",
+      fmt::format("The state once per excitation period after 60 periods of transient: {} (Figs. 11–12).",
+                  pts.size() < 300 ? std::string("the ship capsizes")
+                  : period > 0     ? fmt::format("period-{} motion", period)
+                                   : std::string("no period up to 16 (quasi-periodic or chaotic)")),
+      520, 480,
+      "set title 'Poincaré map'\nset xlabel 'φ (deg)'\nset ylabel 'dφ/dt (deg/s)'\nplot '" + pd +
+          "' using 1:2 skip 1 with points pt 7 ps 0.5 lc rgb '#d62728'\n",
+      pd);
   // Ince–Strutt chart in ship terms with the operating points of every load and damage case.
   b.progress("Ince–Strutt chart");
   dynamics::ChartGrid g;
@@ -691,18 +764,21 @@ void roll(Builder& b, double omega_e) {
     }
   }
   const std::string od = report::write_csv(b.dir, "operating_points", "omega_ratio,gm_ratio", op);
-  b.figure("ince_strutt", "Ince–Strutt chart with the operating points",
-           fmt::format("Largest Floquet multiplier |ρ| of φ'' + μφ' + (α + γ cos τ)φ = 0 in ship terms (ζ = {:.3f}); "
-                       "|ρ| &gt; 1 (dark) is parametric roll. Points: each load case × damage case at ω = {:.4f} rad/s, "
-                       "GM<sub>a</sub>/GM<sub>m</sub> = |ΔGM|/GM.",
-                       g.zeta, omega_e),
-           760, 520,
-           "set title 'max |ρ| (white: decaying, dark: parametric roll)'\nset xlabel 'ω/ω_m'\n"
-           "set ylabel 'GM_a/GM_m'\nset xrange [0.4:3]\nset yrange [0:1]\nset cbrange [0:2]\n"
-           "set palette defined (0 '#ffffff', 0.999 '#deebf7', 1.0 '#fdae6b', 2 '#7f2704')\n"
-           "plot '" + cd + "' using 1:2:3 skip 1 with image, '" + od +
-               "' using 1:2 skip 1 with points pt 7 ps 0.7 lc rgb '#08519c' title 'operating points'\n",
-           cd);
+  b.figure(
+      "ince_strutt", "Ince–Strutt chart with the operating points",
+      fmt::format(
+          "Largest Floquet multiplier |ρ| of φ'' + μφ' + (α + γ cos τ)φ = 0 in ship terms (ζ = {:.3f}); "
+          "|ρ| &gt; 1 (dark) is parametric roll. Points: each load case × damage case at ω = {:.4f} rad/s, "
+          "GM<sub>a</sub>/GM<sub>m</sub> = |ΔGM|/GM.",
+          g.zeta, omega_e),
+      760, 520,
+      "set title 'max |ρ| (white: decaying, dark: parametric roll)'\nset xlabel 'ω/ω_m'\n"
+      "set ylabel 'GM_a/GM_m'\nset xrange [0.4:3]\nset yrange [0:1]\nset cbrange [0:2]\n"
+      "set palette defined (0 '#ffffff', 0.999 '#deebf7', 1.0 '#fdae6b', 2 '#7f2704')\n"
+      "plot '" +
+          cd + "' using 1:2:3 skip 1 with image, '" + od +
+          "' using 1:2 skip 1 with points pt 7 ps 0.7 lc rgb '#08519c' title 'operating points'\n",
+      cd);
   // Safe basin and integrity curve.
   b.progress("safe basin");
   dynamics::BasinGrid bg;
@@ -725,14 +801,15 @@ void roll(Builder& b, double omega_e) {
     }
   const std::string sd = report::write_csv(b.dir, "safe_basin", "phi0_deg,rate0_deg_per_s,safe", rows);
   jr["safe_fraction"] = basin.safe_fraction;
-  b.figure("safe_basin", "Safe basin",
-           fmt::format("Initial conditions that do not capsize within 16 periods (blue): {:.1f} % of the grid.",
-                       100 * basin.safe_fraction),
-           560, 480,
-           "set title 'Safe basin'\nset xlabel 'φ_0 (deg)'\nset ylabel 'dφ_0/dt (deg/s)'\nunset colorbox\n"
-           "set palette defined (0 '#fee0d2', 1 '#3182bd')\nset cbrange [0:1]\nplot '" + sd +
-               "' using 1:2:3 skip 1 with image\n",
-           sd);
+  b.figure(
+      "safe_basin", "Safe basin",
+      fmt::format("Initial conditions that do not capsize within 16 periods (blue): {:.1f} % of the grid.",
+                  100 * basin.safe_fraction),
+      560, 480,
+      "set title 'Safe basin'\nset xlabel 'φ_0 (deg)'\nset ylabel 'dφ_0/dt (deg/s)'\nunset colorbox\n"
+      "set palette defined (0 '#fee0d2', 1 '#3182bd')\nset cbrange [0:1]\nplot '" +
+          sd + "' using 1:2:3 skip 1 with image\n",
+      sd);
   b.progress("integrity curve");
   dynamics::BasinGrid ig = bg;
   ig.phi_points = 41;
@@ -743,19 +820,22 @@ void roll(Builder& b, double omega_e) {
   rows.clear();
   for (const auto& p : curve) rows.push_back({p.forcing, p.integrity});
   const std::string id = report::write_csv(b.dir, "integrity", "forcing,integrity", rows);
-  b.figure("integrity", "Integrity curve",
-           "Safe fraction of the basin against the excitation amplitude, relative to the unforced basin (GIM).", 560,
-           400,
-           fmt::format("set title 'Integrity'\nset xlabel 'P (s^{{-2}})'\nset ylabel 'integrity'\nset yrange [0:1.05]\n"
-                       "set arrow 1 from {0:.6f}, graph 0 to {0:.6f}, graph 1 nohead dt 2 lc rgb '#888888'\n"
-                       "plot '{1}' using 1:2 skip 1 with linespoints ls 2 pt 7\n",
-                       m.forcing, id),
-           id);
+  b.figure(
+      "integrity", "Integrity curve",
+      "Safe fraction of the basin against the excitation amplitude, relative to the unforced basin (GIM).",
+      560, 400,
+      fmt::format(
+          "set title 'Integrity'\nset xlabel 'P (s^{{-2}})'\nset ylabel 'integrity'\nset yrange [0:1.05]\n"
+          "set arrow 1 from {0:.6f}, graph 0 to {0:.6f}, graph 1 nohead dt 2 lc rgb '#888888'\n"
+          "plot '{1}' using 1:2 skip 1 with linespoints ls 2 pt 7\n",
+          m.forcing, id),
+      id);
   b.doc["roll"] = jr;
   b.html += "</section>\n";
 }
 
-const char* kStyle = R"(body{font-family:'DejaVu Sans',Arial,sans-serif;margin:2em auto;max-width:1200px;color:#222}
+const char* kStyle =
+    R"(body{font-family:'DejaVu Sans',Arial,sans-serif;margin:2em auto;max-width:1200px;color:#222}
 h1{font-size:1.6em}h2{border-bottom:2px solid #4a90d9;padding-bottom:.2em;margin-top:2em}
 table{border-collapse:collapse;margin:1em 0;font-size:.92em}th,td{border:1px solid #ccc;padding:.25em .6em;text-align:right}
 th{background:#eef3fa}td:first-child,th:first-child{text-align:left}figure{margin:1em 0}
@@ -813,14 +893,16 @@ ReportResult write_report(const Ship& ship, const ReportOptions& options) {
     jf.push_back({{"id", f.id}, {"title", f.title}, {"svg", f.svg_file}, {"data", f.data_file}});
   b.doc["figures"] = jf;
 
-  std::string page = "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>floodline report: " +
-                     html_escape(ship.info.name) + "</title><style>" + kStyle + "</style></head><body>\n";
-  page += "<h1>floodline report: " + html_escape(ship.info.name) + "</h1>\n<p>From " +
-          html_escape(ship.source_path) +
-          ". Every figure's data is in data/ (CSV) and report.json; figures/ has each as SVG with the gnuplot "
-          "script that drew it.</p>\n<nav><a href=\"#particulars\">ship</a><a href=\"#intact\">intact</a>"
-          "<a href=\"#damage\">damage</a><a href=\"#index\">index</a><a href=\"#gamma\">γ</a>"
-          "<a href=\"#roll\">roll</a></nav>\n";
+  std::string page =
+      "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>floodline report: " +
+      html_escape(ship.info.name) + "</title><style>" + kStyle + "</style></head><body>\n";
+  page +=
+      "<h1>floodline report: " + html_escape(ship.info.name) + "</h1>\n<p>From " +
+      html_escape(ship.source_path) +
+      ". Every figure's data is in data/ (CSV) and report.json; figures/ has each as SVG with the gnuplot "
+      "script that drew it.</p>\n<nav><a href=\"#particulars\">ship</a><a href=\"#intact\">intact</a>"
+      "<a href=\"#damage\">damage</a><a href=\"#index\">index</a><a href=\"#gamma\">γ</a>"
+      "<a href=\"#roll\">roll</a></nav>\n";
   if (!b.notes.empty()) {
     page += "<div class=\"notes\"><h2>Findings to note</h2><ul>";
     for (const auto& n : b.notes) page += "<li class=\"note\">" + html_escape(n) + "</li>";

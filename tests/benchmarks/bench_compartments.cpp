@@ -53,8 +53,9 @@ static void BM_ThreeCompartmentDamage20k(benchmark::State& state) {
 BENCHMARK(BM_ThreeCompartmentDamage20k)->Unit(benchmark::kMillisecond);
 
 // Progressive flooding (issue budget: 1000 rooms, 3000 openings, 1 s of flooding at 0.1 s steps ≤ 1 s on one
-// core): a 10 × 10 × 10 block of 2 m box rooms, each joined to its neighbours in x, y and z by 0.05 m² openings,
-// the 300 rooms of the bottom layer and the two sides open to the sea through 0.1 m² openings; the sea 9 m up.
+// core): a 10 × 10 × 10 block of 2 m box rooms, each joined to its neighbours in x, y and z by 0.05 m²
+// openings, the 300 rooms of the bottom layer and the two sides open to the sea through 0.1 m² openings; the
+// sea 9 m up.
 static void BM_ProgressiveFlooding1000Rooms(benchmark::State& state) {
   std::vector<fc::Compartment> rooms;
   auto index = [](int i, int j, int k) { return (k * 10 + j) * 10 + i; };
@@ -65,8 +66,13 @@ static void BM_ProgressiveFlooding1000Rooms(benchmark::State& state) {
         for (auto& v : m.vertices) v += Eigen::Vector3d(2.0 * i, 2.0 * j - 10.0, 2.0 * k);
         std::string name = "R";
         name += std::to_string(index(i, j, k));
-        fc::Compartment c{name, fc::SpaceType::void_space, {1.0, 1.0, 1.0},
-                          {}, {}, 8.0, fh::make_hull(std::move(m), {2, 2, 2, 1}, "room")};
+        fc::Compartment c{name,
+                          fc::SpaceType::void_space,
+                          {1.0, 1.0, 1.0},
+                          {},
+                          {},
+                          8.0,
+                          fh::make_hull(std::move(m), {2, 2, 2, 1}, "room")};
         c.region = c.bounds = {{2.0 * i, 2.0 * i + 2}, {2.0 * j - 10, 2.0 * j - 8}, {2.0 * k, 2.0 * k + 2}};
         rooms.push_back(std::move(c));
       }

@@ -29,7 +29,8 @@ fc::CompartmentDefinition box(const std::string& name, std::array<double, 2> x, 
 struct Rooms {
   fh::Hull hull = floodline::testing::box_barge();  // 100 x 20 x 10 m
   std::vector<fc::Compartment> comps;
-  explicit Rooms(const std::vector<fc::CompartmentDefinition>& defs) : comps(fc::build_compartments(hull, defs)) {}
+  explicit Rooms(const std::vector<fc::CompartmentDefinition>& defs)
+      : comps(fc::build_compartments(hull, defs)) {}
 };
 
 // Time at which the head of the closed form has fallen to `head`: t = 2S(√H0 − √H)/(Cd·A·√(2g)·c), with
@@ -84,12 +85,13 @@ TEST(ProgressiveFlooding, TwoRoomsEqualiseThroughAPipeAsTheClosedForm) {
   const double s_eff = 1.0 / (1.0 / 100.0 + 1.0 / 200.0);
   const double exact = closed_form_time(s_eff, 5.0, 5.0 / 9.0, 0.7, 0.02);
   fc::FixedShipFloodingOptions o;
-  o.sea_level_m = -1.0;  // no sea opening
+  o.sea_level_m = -1.0;                                               // no sea opening
   o.duration_s = 1.3 * closed_form_time(s_eff, 5.0, 0.0, 0.7, 0.02);  // past full equalisation
   o.dt_s = 0.05;
   const auto h = fc::flood_fixed_ship(r.comps, net, o, {500.0, 0.0});
   ASSERT_TRUE(h.converged) << h.message;
-  const double t = time_at_head(h, 5.0 / 9.0, [](const fc::FloodingState& s) { return s.level_m[0] - s.level_m[1]; });
+  const double t =
+      time_at_head(h, 5.0 / 9.0, [](const fc::FloodingState& s) { return s.level_m[0] - s.level_m[1]; });
   EXPECT_NEAR(t, exact, 5e-4 * exact);
   for (const auto& s : h.states) EXPECT_NEAR(s.water_m3[0] + s.water_m3[1], 500.0, 1e-9 * 500.0);
   // At the end the levels meet at 500/300 m.
@@ -132,10 +134,14 @@ TEST(ProgressiveFlooding, PartlySubmergedOpeningIntegratesItsHeight) {
   // Derivatives against central differences.
   const double d = 1e-6;
   EXPECT_NEAR(f.dq_dh_from,
-              (fc::opening_flow(o, 3 + d, 1, kG, 1e-6).q_m3_per_s - fc::opening_flow(o, 3 - d, 1, kG, 1e-6).q_m3_per_s) / (2 * d),
+              (fc::opening_flow(o, 3 + d, 1, kG, 1e-6).q_m3_per_s -
+               fc::opening_flow(o, 3 - d, 1, kG, 1e-6).q_m3_per_s) /
+                  (2 * d),
               1e-5);
   EXPECT_NEAR(f.dq_dh_to,
-              (fc::opening_flow(o, 3, 1 + d, kG, 1e-6).q_m3_per_s - fc::opening_flow(o, 3, 1 - d, kG, 1e-6).q_m3_per_s) / (2 * d),
+              (fc::opening_flow(o, 3, 1 + d, kG, 1e-6).q_m3_per_s -
+               fc::opening_flow(o, 3, 1 - d, kG, 1e-6).q_m3_per_s) /
+                  (2 * d),
               1e-5);
 }
 
@@ -174,7 +180,8 @@ TEST(ProgressiveFlooding, LevelsInAShapedRoomMatchItsVolume) {
   int checked = 0;
   for (const auto& s : h.states) {
     if (s.water_m3[0] <= 1.0) continue;
-    const double v = fh::integrate_immersed(comps[0].geometry, Eigen::Vector3d(0, 0, 1), s.level_m[0]).volume_m3;
+    const double v =
+        fh::integrate_immersed(comps[0].geometry, Eigen::Vector3d(0, 0, 1), s.level_m[0]).volume_m3;
     EXPECT_NEAR(v, s.water_m3[0], 1e-6 * s.water_m3[0]) << "t " << s.time_s;
     ++checked;
   }

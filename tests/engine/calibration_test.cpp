@@ -57,7 +57,9 @@ std::string write(const std::string& name, const std::string& text) {
   return path.string();
 }
 
-fe::Ship barge() { return fe::load_ship(write("barge.yaml", kShip)); }
+fe::Ship barge() {
+  return fe::load_ship(write("barge.yaml", kShip));
+}
 
 }  // namespace
 

@@ -1,6 +1,7 @@
-// Regression against the reference study (tests/data/reference-study, docs/reproduction.md): the reconstructed
-// Ro-Ro ship of examples/ro-ro must keep reproducing Tables 4, 5 and 7 within the reference-ship issue's
-// tolerances, and the engine's own numbers for it (index, γ maxima, Floquet verdicts) must not move.
+// Regression against the reference study (tests/data/reference-study, docs/reproduction.md): the
+// reconstructed Ro-Ro ship of examples/ro-ro must keep reproducing Tables 4, 5 and 7 within the
+// reference-ship issue's tolerances, and the engine's own numbers for it (index, γ maxima, Floquet verdicts)
+// must not move.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -48,7 +49,9 @@ const dyn::GmTable& study_table() {
 
 // LC6: the study's intact row repeats LC5's 7.052 while every tank that takes no water reads 7.051 there; the
 // ship takes 7.051 (docs/reproduction.md). This is the unaffected value each cell is compared with.
-double study_intact(std::size_t lc) { return lc == 5 ? 7.051 : study_table().intact_gm_m[lc]; }
+double study_intact(std::size_t lc) {
+  return lc == 5 ? 7.051 : study_table().intact_gm_m[lc];
+}
 
 // Cells where the study's GM moves one way and no tank of the layout can move it that way
 // (docs/reproduction.md, "Cells against the study's direction"): damage case, load case index.
@@ -58,9 +61,10 @@ const std::set<std::pair<std::string, std::size_t>> kAgainstDirection = {
     {"D18", 4},
 };
 
-// Cells beyond the 0.10 m, pinned at the engine's value so that any change shows (docs/reproduction.md,
-// "The cells beyond 0.10 m"): D17 (T52) and D19 (T21A) print identical GMs in all eight load cases — one row is
-// a copy of the other — and in LC7/LC8 neither tank, within its zone, reaches the study's +0.21 m.
+// Cells beyond the 0.10 m, pinned at the engine's value so that any change shows
+// (docs/reproduction.md, "The cells beyond 0.10 m"): D17 (T52) and D19 (T21A) print identical GMs in all
+// eight load cases — one row is a copy of the other — and in LC7/LC8 neither tank, within its zone, reaches
+// the study's +0.21 m.
 struct Pinned {
   const char* dc;
   std::size_t lc;
@@ -122,11 +126,11 @@ TEST(ReferenceStudy, Table5WithinTheCalibrationTolerances) {
         EXPECT_LT(std::abs(shift), 1e-9) << s.rows[d].damage_case << " LC" << l + 1;
         ++unchanged;
       } else if (!kAgainstDirection.count({s.rows[d].damage_case, l})) {
-        EXPECT_GT(shift * study_shift, 0.0)
-            << s.rows[d].damage_case << " LC" << l + 1 << ": study " << study_shift << ", floodline " << shift;
+        EXPECT_GT(shift * study_shift, 0.0) << s.rows[d].damage_case << " LC" << l + 1 << ": study "
+                                            << study_shift << ", floodline " << shift;
       } else {
-        EXPECT_LE(shift * study_shift, 0.0)
-            << s.rows[d].damage_case << " LC" << l + 1 << " now moves the study's way: drop it from the exceptions";
+        EXPECT_LE(shift * study_shift, 0.0) << s.rows[d].damage_case << " LC" << l + 1
+                                            << " now moves the study's way: drop it from the exceptions";
       }
     }
   }
@@ -146,8 +150,9 @@ TEST(ReferenceStudy, Table7FromTheEnginesGms) {
     const char *dc, *comp;
     double gamma;
   };
-  const Row table7[8] = {{"D7", "T4B", 0.18},  {"D7", "T4B", 0.18},  {"D10", "T33", 0.16}, {"D10", "T33", 0.1988},
-                         {"D10", "T33", 0.19}, {"D11", "T1B", 0.18}, {"D11", "T1B", 0.22}, {"D11", "T1B", 0.22}};
+  const Row table7[8] = {{"D7", "T4B", 0.18},    {"D7", "T4B", 0.18},  {"D10", "T33", 0.16},
+                         {"D10", "T33", 0.1988}, {"D10", "T33", 0.19}, {"D11", "T1B", 0.18},
+                         {"D11", "T1B", 0.22},   {"D11", "T1B", 0.22}};
   ASSERT_EQ(g.size(), 8u);
   for (std::size_t l = 0; l < 8; ++l) {
     EXPECT_EQ(g[l].max.damage_case, table7[l].dc) << g[l].loadcase;
@@ -184,9 +189,10 @@ TEST(ReferenceStudy, Table3VerdictsOfTheFloquetEngine) {
 }
 
 TEST(ReferenceStudy, SubdivisionIndexOfTheReconstructedShip) {
-  // SOLAS 2009 cargo ship, Ls = 173 m (the hull spans exactly Lpp: no overhangs), ds = LC8, dp = LC4, dl = LC1.
-  // R = 1 − 128/(Ls + 152) = 0.606154 (the study prints 0.512, which no SOLAS formula gives for this ship).
-  // With the study's GMs of 6.3–7.1 m every damage case (zone groups of up to six zones) keeps s = 1: A = 1 (the study: 0.799).
+  // SOLAS 2009 cargo ship, Ls = 173 m (the hull spans exactly Lpp: no overhangs), ds = LC8, dp = LC4, dl =
+  // LC1. R = 1 − 128/(Ls + 152) = 0.606154 (the study prints 0.512, which no SOLAS formula gives for this
+  // ship). With the study's GMs of 6.3–7.1 m every damage case (zone groups of up to six zones) keeps s = 1:
+  // A = 1 (the study: 0.799).
   const auto r = fe::subdivision_index(ship());
   EXPECT_NEAR(r.required_index, 1.0 - 128.0 / (173.0 + 152.0), 1e-12);
   EXPECT_NEAR(r.attained_index, 1.0, 1e-9);

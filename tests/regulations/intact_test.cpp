@@ -25,7 +25,7 @@ TEST(IsCode, AreasOfASineCurveMatchTheirClosedForms) {
   EXPECT_NEAR(c[0].value, a30, 1.5e-4 * a30);
   EXPECT_NEAR(c[1].value, a40, 1.5e-4 * a40);
   EXPECT_NEAR(c[2].value, a40 - a30, 1.5e-4 * a40);
-  EXPECT_NEAR(c[3].value, a, 1e-12);   // the largest GZ at 30° or beyond is the maximum at 45°
+  EXPECT_NEAR(c[3].value, a, 1e-12);  // the largest GZ at 30° or beyond is the maximum at 45°
   EXPECT_NEAR(c[4].value, 45.0, 1e-12);
   for (const auto& x : c) EXPECT_TRUE(x.passes) << x.description;
 }

@@ -77,10 +77,11 @@ struct DamageResult {
   FloodingMethod method = FloodingMethod::lost_buoyancy;
   hull::Equilibrium equilibrium;  // drafts aft/fwd/amidships, heel θe, trim, GM (fluid, lost buoyancy)
   double gm_added_weight_m =
-      0.0;                     // GM by the added-weight method (flood water as weight, its free surface in)
+      0.0;  // GM by the added-weight method (flood water as weight, its free surface in)
   // GM referred to the intact displacement (liquids included): the same righting moment divided by the
-  // displacement before damage, Δ_intact·GM = Δ_damaged·GM_lb. Equal to the lost-buoyancy GM unless a breached
-  // tank held liquid; a full tank of sea water wholly below the waterline then gives exactly the intact GM.
+  // displacement before damage, Δ_intact·GM = Δ_damaged·GM_lb. Equal to the lost-buoyancy GM unless a
+  // breached tank held liquid; a full tank of sea water wholly below the waterline then gives exactly the
+  // intact GM.
   double gm_intact_displacement_m = 0.0;
   double flood_water_t = 0.0;  // sea water in the breached compartments at equilibrium
   // GZ from θe in the direction of the heel: heel values are absolute, GZ positive = righting against it.

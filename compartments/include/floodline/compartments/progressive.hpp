@@ -15,10 +15,11 @@ namespace floodline::compartments {
 // An opening between two rooms of the network, or a room and the sea (index −1).
 struct FloodOpening {
   std::string name;
-  int from = -1, to = -1;              // room indices in the network (−1: the sea); flow positive from → to
+  int from = -1, to = -1;  // room indices in the network (−1: the sea); flow positive from → to
   double area_m2 = 0.0;
   double discharge_coefficient = 0.6;  // Cd in (0, 1]
-  double z_bottom_m = 0.0, z_top_m = 0.0;  // vertical extent in ship axes; equal: a small opening at that height
+  double z_bottom_m = 0.0,
+         z_top_m = 0.0;  // vertical extent in ship axes; equal: a small opening at that height
 };
 
 struct FloodingNetwork {
@@ -45,9 +46,9 @@ struct FixedShipFloodingOptions {
 
 struct FloodingState {
   double time_s = 0.0;
-  std::vector<double> water_m3;        // per room (already net of permeability)
-  std::vector<double> level_m;         // per room: the water surface z
-  std::vector<double> flow_m3_per_s;   // per opening, positive from → to
+  std::vector<double> water_m3;       // per room (already net of permeability)
+  std::vector<double> level_m;        // per room: the water surface z
+  std::vector<double> flow_m3_per_s;  // per opening, positive from → to
 };
 
 struct FloodingHistory {

@@ -44,7 +44,6 @@ CalibrationParameter compartment_face(const Ship& ship, const std::string& compa
 CalibrationParameter tank_fill(const Ship& ship, const std::string& loadcase, const std::string& tank,
                                double lower, double upper, double density_t_per_m3 = 1.025);
 
-
 CalibrationTarget intact_gm_target(const std::string& loadcase, double value, double weight = 1.0);
 CalibrationTarget damage_gm_target(const std::string& loadcase, const std::string& damage_case, double value,
                                    DamagedGm which, double weight = 1.0);

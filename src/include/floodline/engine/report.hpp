@@ -14,10 +14,11 @@ namespace floodline::engine {
 
 struct ReportOptions {
   std::string output_dir;
-  std::string damage_loadcase;  // load case of the damage GZ curves; empty: the subdivision's ds, else the first
-  bool index = true;            // the SOLAS index (when the ship file has `subdivision:`)
-  // Encounter frequency (rad/s) for γ, the Mathieu operating points and the roll simulations; empty: twice the
-  // intact natural roll frequency of the damage load case (principal parametric resonance).
+  std::string
+      damage_loadcase;  // load case of the damage GZ curves; empty: the subdivision's ds, else the first
+  bool index = true;    // the SOLAS index (when the ship file has `subdivision:`)
+  // Encounter frequency (rad/s) for γ, the Mathieu operating points and the roll simulations; empty: twice
+  // the intact natural roll frequency of the damage load case (principal parametric resonance).
   std::optional<double> omega_rad_s;
   std::optional<double> alpha;  // α for the γ radial plot (the study's 3.783); empty: (ω_m/ω)² per load case
   DamagedGm damaged_gm = DamagedGm::lost_buoyancy;  // which damaged GM γ is computed from

@@ -28,13 +28,14 @@ struct ShipInfo {
 
 // The simple form of a load case: the whole condition's displacement and centre of gravity, the tanks'
 // contents included (levelled with the ship upright). The KG may be given instead as the intact GM (fluid)
-// it must produce, and the LCG as the intact draft at the aft perpendicular; resolve_totals() solves for them.
+// it must produce, and the LCG as the intact draft at the aft perpendicular; resolve_totals() solves for
+// them.
 struct LoadCaseTotals {
   double displacement_t = 0.0;
   double lcg_m = 0.0, tcg_m = 0.0, vcg_m = 0.0;  // given, or as resolved for the targets below
-  std::optional<double> gm_m;                     // target intact GM (fluid); vcg_m is solved for
-  std::optional<double> draft_aft_m;              // target draft at the aft perpendicular; lcg_m is solved for
-  std::string where;                              // for messages: the load case in its file
+  std::optional<double> gm_m;                    // target intact GM (fluid); vcg_m is solved for
+  std::optional<double> draft_aft_m;             // target draft at the aft perpendicular; lcg_m is solved for
+  std::string where;                             // for messages: the load case in its file
 };
 
 // A load case as the ship file gives it, resolved into masses and tank contents.

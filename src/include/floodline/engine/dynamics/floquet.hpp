@@ -4,9 +4,9 @@
 // Follows odeint's split (conventions.md §8): the system is a small callable, the stepper fixed here is an
 // 8th-order Runge–Kutta–Fehlberg method, the result a value.
 #include <Eigen/Core>
+#include <atomic>
 #include <complex>
 #include <string>
-#include <atomic>
 #include <vector>
 
 namespace floodline::engine::dynamics {
