@@ -110,6 +110,13 @@ double damaged_gm(const compartments::DamageResult& r, DamagedGm which) {
   return r.equilibrium.gm_m;
 }
 
+compartments::FloodingOptions gm_only_flooding_options() {
+  compartments::FloodingOptions o;
+  o.gz_step_deg = 1.0;
+  o.gz_extent_deg = 1.0;
+  return o;
+}
+
 dynamics::GmTable damage_gm_table(const Ship& ship, DamagedGm which,
                                   const std::vector<std::string>& loadcases) {
   std::vector<const LoadCase*> lcs;
@@ -120,9 +127,7 @@ dynamics::GmTable damage_gm_table(const Ship& ship, DamagedGm which,
   dynamics::GmTable t;
   const std::size_t nl = lcs.size(), nd = ship.damage_cases.size();
   std::vector<double> cells((nd + 1) * nl, std::numeric_limits<double>::quiet_NaN());
-  compartments::FloodingOptions o;
-  o.gz_step_deg = 1.0;  // GM only: the shortest GZ curve
-  o.gz_extent_deg = 1.0;
+  const compartments::FloodingOptions o = gm_only_flooding_options();
   std::atomic<std::size_t> next{0};
   auto work = [&] {
     for (std::size_t k = next++; k < cells.size(); k = next++) {

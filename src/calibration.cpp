@@ -77,13 +77,6 @@ double& face_ref(compartments::Box& b, BoxFace f) {
   return b.x_m[0];
 }
 
-compartments::FloodingOptions gm_only_options() {
-  compartments::FloodingOptions o;
-  o.gz_step_deg = 1.0;  // the GM comes from the equilibrium; one GZ step keeps the curve short
-  o.gz_extent_deg = 1.0;
-  return o;
-}
-
 }  // namespace
 
 CalibrationParameter compartment_face(const Ship& ship, const std::string& compartment, BoxFace face,
@@ -144,7 +137,7 @@ CalibrationTarget damage_gm_target(const std::string& loadcase, const std::strin
   t.weight = weight;
   t.compute = [loadcase, damage_case, which](const Ship& s) {
     const compartments::DamageResult r =
-        damage_stability(s, s.loadcase(loadcase), s.damage_case(damage_case), gm_only_options());
+        damage_stability(s, s.loadcase(loadcase), s.damage_case(damage_case), gm_only_flooding_options());
     const bool ok = r.status != compartments::DamageStatus::sinks &&
                     r.status != compartments::DamageStatus::no_equilibrium;
     return ok ? damaged_gm(r, which) : std::numeric_limits<double>::quiet_NaN();

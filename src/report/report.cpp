@@ -525,7 +525,7 @@ double natural_frequency(const Ship& s, const LoadCase& lc) {
   return omega;
 }
 
-void gamma_radial(Builder& b, double omega_e) {
+void gamma_radial(Builder& b, double omega_e, const dynamics::GmTable& t) {
   const Ship& s = b.ship;
   b.html += "<section id=\"gamma\"><h2>Parametric excitation added by damage</h2>\n";
   if (s.damage_cases.empty()) {
@@ -534,7 +534,6 @@ void gamma_radial(Builder& b, double omega_e) {
     return;
   }
   b.progress("γ per load case and damage case");
-  const dynamics::GmTable t = damage_gm_table(s, b.opt.damaged_gm);
   std::vector<double> alpha(t.loadcases.size(), kNaN);
   for (std::size_t l = 0; l < t.loadcases.size(); ++l) {
     if (b.opt.alpha) {
@@ -605,7 +604,7 @@ void gamma_radial(Builder& b, double omega_e) {
 
 // ---- roll dynamics ---------------------------------------------------------------------------------------
 
-void roll(Builder& b, double omega_e) {
+void roll(Builder& b, double omega_e, const dynamics::GmTable& t) {
   const Ship& s = b.ship;
   b.html += "<section id=\"roll\"><h2>Roll dynamics</h2>\n";
   if (!s.roll) {
@@ -660,9 +659,7 @@ void roll(Builder& b, double omega_e) {
   // The same sea on the ship after the damage case that changes GM most (of those it survives).
   std::string dd, dname, dverdict;
   if (!s.damage_cases.empty()) {
-    compartments::FloodingOptions fo;
-    fo.gz_step_deg = 1.0;
-    fo.gz_extent_deg = 1.0;
+    const compartments::FloodingOptions fo = gm_only_flooding_options();
     const double gi = loading_summary(s, lc).equilibrium.gm_m;
     const compartments::DamageCase* worst = nullptr;
     double worst_change = -1.0;
@@ -755,7 +752,6 @@ void roll(Builder& b, double omega_e) {
   const std::string cd = report::write_csv(b.dir, "ince_strutt", "omega_ratio,gm_ratio,max_modulus", rows);
   std::vector<std::vector<double>> op;
   if (!s.damage_cases.empty()) {
-    const auto t = damage_gm_table(s, b.opt.damaged_gm);
     for (std::size_t l = 0; l < t.loadcases.size(); ++l) {
       const double w = natural_frequency(s, s.loadcase(t.loadcases[l]));
       for (const auto& r : t.rows)
@@ -885,8 +881,11 @@ ReportResult write_report(const Ship& ship, const ReportOptions& options) {
   intact(b);
   damage(b);
   index(b);
-  gamma_radial(b, omega_e);
-  roll(b, omega_e);
+  // GM after every damage case in every load case, once: for the γ plot and the Mathieu operating points.
+  const dynamics::GmTable gm =
+      ship.damage_cases.empty() ? dynamics::GmTable{} : damage_gm_table(ship, options.damaged_gm);
+  gamma_radial(b, omega_e, gm);
+  roll(b, omega_e, gm);
   b.doc["notes"] = b.notes;
   json jf = json::array();
   for (const auto& f : b.figures)

@@ -42,6 +42,9 @@ const char* to_string(DamagedGm g);
 DamagedGm parse_damaged_gm(const std::string& text, const std::string& where);  // the names of to_string
 double damaged_gm(const compartments::DamageResult& r, DamagedGm which);
 
+// Flooding options for a damaged GM alone: the GM comes from the equilibrium, so the GZ curve is one step.
+compartments::FloodingOptions gm_only_flooding_options();
+
 // GM of every load case intact and after every damage case of the ship file (lost buoyancy, the breached
 // tanks' liquid lost), shaped like the study's Table 5; cells in parallel, the same for any thread count.
 // A case that sinks or finds no equilibrium gives NaN in its cell. Load cases: all when `loadcases` is empty.
