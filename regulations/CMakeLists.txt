@@ -3,6 +3,7 @@ find_package(Threads REQUIRED)
 add_library(floodline_regulations
   src/solas_b1.cpp
   src/probabilistic.cpp
+  src/intermediate.cpp
   src/intact.cpp)
 add_library(floodline::regulations ALIAS floodline_regulations)
 set_target_properties(floodline_regulations PROPERTIES EXPORT_NAME regulations OUTPUT_NAME floodline_regulations)

@@ -15,12 +15,14 @@ add_executable(test_hull
 target_link_libraries(test_hull PRIVATE floodline::hull floodline_test_support GTest::gtest_main floodline_warnings)
 gtest_discover_tests(test_hull PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
-add_executable(test_compartments compartments/flooding_test.cpp compartments/progressive_test.cpp)
+add_executable(test_compartments compartments/flooding_test.cpp compartments/progressive_test.cpp
+                                 compartments/progressive_floating_test.cpp)
 target_link_libraries(test_compartments PRIVATE floodline::compartments floodline_test_support GTest::gtest_main
                       floodline_warnings)
 gtest_discover_tests(test_compartments PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
-add_executable(test_regulations regulations/solas_b1_test.cpp regulations/index_test.cpp regulations/intact_test.cpp)
+add_executable(test_regulations regulations/solas_b1_test.cpp regulations/index_test.cpp regulations/intact_test.cpp
+                                regulations/intermediate_test.cpp)
 target_link_libraries(test_regulations PRIVATE floodline::regulations floodline_test_support GTest::gtest_main
                       floodline_warnings)
 gtest_discover_tests(test_regulations PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

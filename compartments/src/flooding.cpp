@@ -97,24 +97,19 @@ hull::FloatingBody stage_body(const hull::Hull& hull, const std::vector<Compartm
   return b;
 }
 
-DamageResult flood(const hull::Hull& hull, const std::vector<Compartment>& compartments,
-                   const LoadingCondition& lc, const DamageCase& damage, const std::vector<Opening>& openings,
-                   const hull::Environment& env, const FloodingOptions& options) {
-  options.validate();
-  DamageResult r;
-  r.name = damage.name;
-  r.method = options.method;
-  for (std::size_t i : damage.compartments) r.compartments.push_back(compartments.at(i).name);
+namespace {
 
-  std::vector<StageFilling> final_stage;
-  for (std::size_t i : damage.compartments) final_stage.push_back({i, true, 0.0});
-  const hull::FloatingBody body = stage_body(hull, compartments, lc, final_stage, env, options);
+// Solves the stage's floating position; when there is none, tells a capsize (no stable heel anywhere) from a
+// solver failure. True when the equilibrium converged and the stage goes on to its GZ curve.
+bool solve_stage(const hull::FloatingBody& body, const hull::Environment& env, const FloodingOptions& options,
+                 DamageResult* out) {
+  DamageResult& r = *out;
   r.equilibrium = hull::solve_equilibrium(body, env, options.equilibrium);
   const hull::Equilibrium& e = r.equilibrium;
   if (e.status == hull::EquilibriumStatus::sinks) {
     r.status = DamageStatus::sinks;
     r.message = e.message;
-    return r;
+    return false;
   }
   if (e.status != hull::EquilibriumStatus::converged) {
     // No floating position found. A stable one is where GZ (positive = a moment towards smaller heel) crosses
@@ -144,8 +139,47 @@ DamageResult flood(const hull::Hull& hull, const std::vector<Compartment>& compa
       r.status = DamageStatus::no_equilibrium;
       r.message = e.message;
     }
-    return r;
+    return false;
   }
+  return true;
+}
+
+}  // namespace
+
+DamageResult flood_stage(const hull::Hull& hull, const std::vector<Compartment>& compartments,
+                         const LoadingCondition& lc, const DamageCase& damage,
+                         const std::vector<StageFilling>& stage, const std::vector<Opening>& openings,
+                         const hull::Environment& env, const FloodingOptions& options) {
+  options.validate();
+  DamageResult r;
+  r.name = damage.name;
+  r.method = FloodingMethod::added_weight;
+  for (std::size_t i : damage.compartments) r.compartments.push_back(compartments.at(i).name);
+  const hull::FloatingBody body = stage_body(hull, compartments, lc, stage, env, options);
+  for (const StageFilling& f : stage)
+    if (!f.open_to_sea) r.flood_water_t += f.water_m3 * env.water_density_t_per_m3;
+  if (!solve_stage(body, env, options, &r)) return r;
+  const double intact = intact_body(hull, compartments, lc).displacement_t();
+  r.gm_added_weight_m = r.equilibrium.gm_m;
+  r.gm_intact_displacement_m = r.equilibrium.gm_m * body.displacement_t() / intact;
+  assess_stability(body, damage, openings, env, options, &r);
+  return r;
+}
+
+DamageResult flood(const hull::Hull& hull, const std::vector<Compartment>& compartments,
+                   const LoadingCondition& lc, const DamageCase& damage, const std::vector<Opening>& openings,
+                   const hull::Environment& env, const FloodingOptions& options) {
+  options.validate();
+  DamageResult r;
+  r.name = damage.name;
+  r.method = options.method;
+  for (std::size_t i : damage.compartments) r.compartments.push_back(compartments.at(i).name);
+
+  std::vector<StageFilling> final_stage;
+  for (std::size_t i : damage.compartments) final_stage.push_back({i, true, 0.0});
+  const hull::FloatingBody body = stage_body(hull, compartments, lc, final_stage, env, options);
+  if (!solve_stage(body, env, options, &r)) return r;
+  const hull::Equilibrium& e = r.equilibrium;
 
   // Flood water at the final equilibrium, and the GM of the added-weight method.
   std::vector<double> water(damage.compartments.size(), 0.0);
@@ -187,6 +221,15 @@ DamageResult flood(const hull::Hull& hull, const std::vector<Compartment>& compa
   }
   r.gm_intact_displacement_m = e.gm_m * displacement / intact_body(hull, compartments, lc).displacement_t();
 
+  assess_stability(body, damage, openings, env, options, &r);
+  return r;
+}
+
+void assess_stability(const hull::FloatingBody& body, const DamageCase& damage,
+                      const std::vector<Opening>& openings, const hull::Environment& env,
+                      const FloodingOptions& options, DamageResult* out) {
+  DamageResult& r = *out;
+  const hull::Equilibrium& e = r.equilibrium;
   // Openings at the equilibrium.
   for (const Opening& o : openings) {
     OpeningState s;
@@ -200,13 +243,13 @@ DamageResult flood(const hull::Hull& hull, const std::vector<Compartment>& compa
   if (e.gm_m <= 0.0 || std::abs(e.attitude.heel_rad) >= 90 * kDeg) {
     r.status = DamageStatus::capsizes;
     r.message = "no stable floating position after flooding";
-    return r;
+    return;
   }
   if (std::abs(e.attitude.trim_angle_rad) >= 90 * kDeg - 1e-9) {
     // The only balance left is the ship standing on its end: it has pitchpoled.
     r.status = DamageStatus::capsizes;
     r.message = "the ship floats only standing on end (trim beyond 90°): it founders by the head or stern";
-    return r;
+    return;
   }
 
   // GZ from θe in the direction of the heel (SOLAS II-1/7-2.3).
@@ -306,7 +349,6 @@ DamageResult flood(const hull::Hull& hull, const std::vector<Compartment>& compa
   r.status =
       (r.range_rad > 0.0 && r.gz_max_m > 0.0) ? DamageStatus::survives : DamageStatus::no_positive_stability;
   if (r.status == DamageStatus::no_positive_stability) r.message = "GZ does not rise above zero beyond θe";
-  return r;
 }
 
 }  // namespace floodline::compartments

@@ -4,6 +4,8 @@
 #include <Eigen/UmfPackSupport>
 #include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <sstream>
 
 #include "floodline/hull/error.hpp"
 #include "floodline/hull/hydrostatics.hpp"
@@ -30,7 +32,51 @@ void FloodingNetwork::validate(std::size_t compartment_count) const {
       throw InputError(where, "discharge coefficient outside (0, 1]", "typical values are 0.6 to 0.8");
     if (!(o.z_top_m >= o.z_bottom_m) || !std::isfinite(o.z_bottom_m) || !std::isfinite(o.z_top_m))
       throw InputError(where, "its top lies below its bottom", "give z_bottom_m <= z_top_m");
+    if (!std::isfinite(o.x_m) || !std::isfinite(o.y_m))
+      throw InputError(where, "its position must be finite", "give x_m and y_m in ship axes");
+    if (o.kind == FloodOpeningKind::door && !(o.collapse_head_m > 0.0 && std::isfinite(o.collapse_head_m)))
+      throw InputError(where, "a door needs a positive collapse head",
+                       "give collapse_head_m, the head difference in m of sea water at which it gives way");
   }
+  std::vector<std::size_t> seen = rooms;
+  seen.insert(seen.end(), open_to_sea.begin(), open_to_sea.end());
+  std::sort(seen.begin(), seen.end());
+  for (std::size_t k = 1; k < seen.size(); ++k)
+    if (seen[k] == seen[k - 1])
+      throw InputError("flooding network", "compartment " + std::to_string(seen[k]) + " is named twice",
+                       "list each compartment once, as a room or as open to the sea");
+  for (std::size_t r : open_to_sea)
+    if (r >= compartment_count)
+      throw InputError("flooding network", "open room " + std::to_string(r) + " is not a compartment",
+                       "name compartments of the ship");
+}
+
+const char* to_string(FloodOpeningKind k) {
+  switch (k) {
+    case FloodOpeningKind::open:
+      return "open";
+    case FloodOpeningKind::door:
+      return "door";
+    case FloodOpeningKind::cross_flooding:
+      return "cross_flooding";
+  }
+  return "unknown";
+}
+
+const char* to_string(ProgressiveStatus s) {
+  switch (s) {
+    case ProgressiveStatus::settled:
+      return "settled";
+    case ProgressiveStatus::flooding:
+      return "flooding";
+    case ProgressiveStatus::sinks:
+      return "sinks";
+    case ProgressiveStatus::capsizes:
+      return "capsizes";
+    case ProgressiveStatus::not_converged:
+      return "not_converged";
+  }
+  return "unknown";
 }
 
 void FixedShipFloodingOptions::validate() const {
@@ -93,24 +139,31 @@ OpeningFlow opening_flow(const FloodOpening& o, double h_from, double h_to, doub
   }
   const double sign = forward ? 1.0 : -1.0;
   out.q_m3_per_s = sign * k * f;
-  out.dq_dh_from = k * (forward ? df_du : df_dd);
-  out.dq_dh_to = k * (forward ? df_dd : df_du);
+  out.dq_dh_from = sign * k * (forward ? df_du : df_dd);
+  out.dq_dh_to = sign * k * (forward ? df_dd : df_du);
   return out;
 }
 
 namespace {
 
-// A room's water volume against level, tabulated once: W(h) = μ·(volume below h) and its slope μ·(waterplane
-// area) at kNodes + 1 levels from floor to top, interpolated by cubic Hermite (exact for prismatic rooms; for
-// others the error is O(Δh⁴) between exact nodes). Levels then cost no kernel calls inside Newton.
+// A room's water volume against level, tabulated once for the upright ship: W(h) = μ·(volume below h) and its
+// slope μ·(waterplane area) at kNodes + 1 levels from floor to top, interpolated by cubic Hermite (exact for
+// prismatic rooms; for others the error is O(Δh⁴) between exact nodes). Levels then cost no kernel calls
+// inside Newton. A floating ship's rooms skip the table: their levels lie square to a moving normal.
 constexpr int kNodes = 256;
+constexpr double kReservoir = 1e-4;  // a full room's reservoir area, relative to its mean waterplane
 
 struct Room {
+  const Compartment* compartment = nullptr;
   double mu = 0.0, z_min = 0.0, z_max = 0.0, full_m3 = 0.0, area_ref_m2 = 0.0;
-  std::vector<double> w, dw;  // at z_min + k·(z_max − z_min)/kNodes
+  std::vector<double> w, dw;  // at z_min + k·(z_max − z_min)/kNodes (tabulated rooms only)
+  // The current frame: the upward normal and the room's lowest and highest points along it.
+  bool upright = true;
+  Eigen::Vector3d normal{0.0, 0.0, 1.0};
+  double bottom = 0.0, top = 0.0;
 
   double step() const { return (z_max - z_min) / kNodes; }
-  // W and dW/dh at h inside [z_min, z_max].
+  // W and dW/dh at h inside [z_min, z_max] (the table).
   void at(double h, double* value, double* slope) const {
     const double d = step();
     int k = std::clamp(static_cast<int>((h - z_min) / d), 0, kNodes - 1);
@@ -122,15 +175,35 @@ struct Room {
                  g11 = 3 * t2 - 2 * t;
     *slope = g00 * w[k] + g10 * dw[k] + g01 * w[k + 1] + g11 * dw[k + 1];
   }
+
+  void set_frame(const Eigen::Vector3d& n, bool is_upright) {
+    upright = is_upright && !w.empty();
+    normal = n;
+    if (upright) {
+      bottom = z_min;
+      top = z_max;
+      return;
+    }
+    bottom = std::numeric_limits<double>::infinity();
+    top = -bottom;
+    for (const Eigen::Vector3d& v : compartment->geometry.mesh().vertices) {
+      bottom = std::min(bottom, n.dot(v));
+      top = std::max(top, n.dot(v));
+    }
+  }
 };
 
-Room make_room(const Compartment& c, double mu) {
+Room make_room(const Compartment& c, double mu, bool tabulate) {
   Room r;
+  r.compartment = &c;
   r.mu = mu;
   r.z_min = c.bounds.z_m[0];
   r.z_max = c.bounds.z_m[1];
   r.full_m3 = mu * c.volume_m3;
   r.area_ref_m2 = c.volume_m3 / std::max(1e-9, r.z_max - r.z_min);
+  r.bottom = r.z_min;
+  r.top = r.z_max;
+  if (!tabulate) return r;
   const Eigen::Vector3d up(0, 0, 1);
   for (int k = 0; k <= kNodes; ++k) {
     // The end nodes sit on the floor and the top, where a horizontal face makes the waterplane ambiguous:
@@ -144,19 +217,29 @@ Room make_room(const Compartment& c, double mu) {
   return r;
 }
 
-// Level of water W in a room (and dh/dW): inside the room by safeguarded Newton on the table; above the top a
-// stiff reservoir (area 1e-6 of the mean waterplane), below the floor a continuation at the mean area.
+// Level of water W in a room (and dh/dW), along the room's normal: inside the room by safeguarded Newton on
+// the table (upright) or on the exact geometry (any other normal); above the top a stiff reservoir (area
+// kReservoir of the mean waterplane), below the floor a continuation at the mean area. The reservoir's water
+// beyond the room's capacity (at most kReservoir × its plan area × the head above its top) is pressure, not
+// mass: the floating body counts the room as full. Its area keeps the level's rounding (W's rounding over
+// the area) far below the head that would carry settled_flow through an opening.
 struct Level {
   double h, dh_dw;
 };
 Level level_of(const Room& r, double w, double guess) {
-  if (r.mu <= 0.0 || r.full_m3 <= 0.0) return {r.z_min, 0.0};
+  if (r.mu <= 0.0 || r.full_m3 <= 0.0) return {r.bottom, 0.0};
   const double a_min = 1e-6 * r.mu * r.area_ref_m2;
   if (w >= r.full_m3) {
-    const double a = 1e-6 * r.area_ref_m2;
-    return {r.z_max + (w - r.full_m3) / a, 1.0 / a};
+    const double a = kReservoir * r.area_ref_m2;
+    return {r.top + (w - r.full_m3) / a, 1.0 / a};
   }
-  if (w <= 0.0) return {r.z_min + w / (r.mu * r.area_ref_m2), 1.0 / (r.mu * r.area_ref_m2)};
+  if (w <= 0.0) return {r.bottom + w / (r.mu * r.area_ref_m2), 1.0 / (r.mu * r.area_ref_m2)};
+  if (!r.upright) {
+    const hull::Hull& g = r.compartment->geometry;
+    const double h = hull::offset_for_volume(g, r.normal, w / r.mu, std::clamp(guess, r.bottom, r.top));
+    const double area = r.mu * hull::integrate_immersed(g, r.normal, h).waterplane_area_m2;
+    return {h, 1.0 / std::max(area, a_min)};
+  }
   // The bracketing interval by bisection on the tabulated volumes, then Newton inside it.
   const auto it = std::upper_bound(r.w.begin(), r.w.end(), w);
   const int k = std::clamp(static_cast<int>(it - r.w.begin()) - 1, 0, kNodes - 1);
@@ -178,6 +261,224 @@ Level level_of(const Room& r, double w, double guess) {
   return {h, 1.0 / std::max(slope, a_min)};
 }
 
+// The implicit step of the network in one frame (the sea's normal and level held during the step).
+class Stepper {
+ public:
+  Stepper(const std::vector<Compartment>& cs, const FloodingNetwork& net, Draught draught, bool tabulate,
+          double g, double eps, double tolerance, int max_iterations)
+      : net_(net), g_(g), eps_(eps), tol_(tolerance), max_it_(max_iterations) {
+    n_ = net.rooms.size();
+    double capacity = 0.0;
+    for (std::size_t i : net.rooms) {
+      rooms_.push_back(make_room(cs[i], cs[i].permeability.at(draught), tabulate));
+      capacity = std::max(capacity, rooms_.back().full_m3);
+    }
+    // Levels on the exact geometry are solved to 1e-13 of the room's volume: the tolerance cannot be finer.
+    if (!tabulate) tol_ = std::max(tol_, 1e-12 * capacity);
+    open_.resize(net.openings.size());
+    for (std::size_t k = 0; k < net.openings.size(); ++k)
+      open_[k] = net.openings[k].kind != FloodOpeningKind::door;
+    frame_ = net.openings;
+    // The Jacobian's pattern: the diagonal and, per opening between rooms, the four couplings.
+    for (std::size_t i = 0; i < n_; ++i) pattern_.emplace_back(static_cast<int>(i), static_cast<int>(i), 0.0);
+    for (const auto& o : net.openings)
+      if (o.from >= 0 && o.to >= 0) {
+        pattern_.emplace_back(o.from, o.to, 0.0);
+        pattern_.emplace_back(o.to, o.from, 0.0);
+      }
+    jac_.resize(static_cast<Eigen::Index>(n_), static_cast<Eigen::Index>(n_));
+    jac_.setFromTriplets(pattern_.begin(), pattern_.end());
+    jac_.makeCompressed();
+    if (n_ > 0) lu_.analyzePattern(jac_);
+    set_frame(Eigen::Vector3d(0, 0, 1), 0.0, true);
+  }
+
+  std::size_t size() const { return n_; }
+  const Room& room(std::size_t i) const { return rooms_[i]; }
+  bool is_open(std::size_t k) const { return open_[k]; }
+  double sea_level() const { return sea_; }
+  const FloodOpening& in_frame(std::size_t k) const { return frame_[k]; }
+
+  // The sea's normal (ship axes) and level n·p; the rooms' extents and the openings' heights follow.
+  void set_frame(const Eigen::Vector3d& n, double sea_level, bool upright) {
+    sea_ = sea_level;
+    for (Room& r : rooms_) r.set_frame(n, upright);
+    for (std::size_t k = 0; k < frame_.size(); ++k) {
+      const FloodOpening& o = net_.openings[k];
+      double a = o.z_bottom_m, b = o.z_top_m;
+      if (!upright) {
+        a = n.dot(Eigen::Vector3d(o.x_m, o.y_m, o.z_bottom_m));
+        b = n.dot(Eigen::Vector3d(o.x_m, o.y_m, o.z_top_m));
+        if (b < a) std::swap(a, b);
+      }
+      frame_[k].z_bottom_m = a;
+      frame_[k].z_top_m = b;
+      frame_[k].area_m2 = open_[k] ? o.area_m2 : 0.0;
+    }
+  }
+
+  void levels(const Eigen::VectorXd& w, const std::vector<Level>& guess, std::vector<Level>* out) const {
+    out->resize(n_);
+    for (std::size_t i = 0; i < n_; ++i)
+      (*out)[i] =
+          level_of(rooms_[i], w[static_cast<Eigen::Index>(i)], guess.empty() ? rooms_[i].bottom : guess[i].h);
+  }
+
+  void flows(const std::vector<Level>& l, std::vector<OpeningFlow>* out) const {
+    out->resize(frame_.size());
+    for (std::size_t k = 0; k < frame_.size(); ++k) {
+      const auto& o = frame_[k];
+      const double hf = o.from < 0 ? sea_ : l[static_cast<std::size_t>(o.from)].h;
+      const double ht = o.to < 0 ? sea_ : l[static_cast<std::size_t>(o.to)].h;
+      (*out)[k] = opening_flow(o, hf, ht, g_, eps_);
+    }
+  }
+
+  // One backward-Euler step of dt from w_old, Newton starting from *w (its levels *lv, flows *q); on return
+  // they hold the new state. False when Newton did not meet its tolerance.
+  bool step(const Eigen::VectorXd& w_old, double dt, Eigen::VectorXd* w, std::vector<Level>* lv,
+            std::vector<OpeningFlow>* q, int* iterations) {
+    levels(*w, *lv, lv);
+    flows(*lv, q);
+    if (n_ == 0) return true;
+    Eigen::VectorXd r(static_cast<Eigen::Index>(n_)), dw(static_cast<Eigen::Index>(n_));
+    for (int it = 0; it < max_it_; ++it) {
+      ++*iterations;
+      // R = W − W_old + dt·(outflow − inflow); J = I + dt·∂(outflow − inflow)/∂W.
+      residual(*w, w_old, *q, dt, &r);
+      if (r.lpNorm<Eigen::Infinity>() <= tol_) {
+        balance(r, w);
+        return true;
+      }
+      std::vector<Eigen::Triplet<double>> t = pattern_;
+      for (std::size_t i = 0; i < n_; ++i) t.emplace_back(static_cast<int>(i), static_cast<int>(i), 1.0);
+      for (std::size_t k = 0; k < frame_.size(); ++k) {
+        const auto& o = frame_[k];
+        const double dq_from =
+            o.from >= 0 ? (*q)[k].dq_dh_from * (*lv)[static_cast<std::size_t>(o.from)].dh_dw : 0.0;
+        const double dq_to = o.to >= 0 ? (*q)[k].dq_dh_to * (*lv)[static_cast<std::size_t>(o.to)].dh_dw : 0.0;
+        if (o.from >= 0) {
+          t.emplace_back(o.from, o.from, dt * dq_from);
+          if (o.to >= 0) t.emplace_back(o.from, o.to, dt * dq_to);
+        }
+        if (o.to >= 0) {
+          t.emplace_back(o.to, o.to, -dt * dq_to);
+          if (o.from >= 0) t.emplace_back(o.to, o.from, -dt * dq_from);
+        }
+      }
+      jac_.setFromTriplets(t.begin(), t.end());
+      lu_.factorize(jac_);
+      if (lu_.info() != Eigen::Success) return false;
+      const Eigen::VectorXd rhs = -r;
+      dw = lu_.solve(rhs);
+      // A full room is a stiff reservoir (its level moves 1e6 times faster than an open room's): there the
+      // residual bottoms out at the rounding of W times the Jacobian. A step at the rounding of W has converged.
+      if (dw.lpNorm<Eigen::Infinity>() <= 8.0 * std::numeric_limits<double>::epsilon() *
+                                              std::max(1.0, w->lpNorm<Eigen::Infinity>())) {
+        balance(r, w);
+        return true;
+      }
+      // Backtrack until the residual falls (the flow law is only piecewise smooth).
+      const double r0 = r.lpNorm<Eigen::Infinity>();
+      double lambda = 1.0;
+      for (int ls = 0; ls < 30; ++ls) {
+        const Eigen::VectorXd trial = *w + lambda * dw;
+        std::vector<Level> lt;
+        levels(trial, *lv, &lt);
+        std::vector<OpeningFlow> qt;
+        flows(lt, &qt);
+        Eigen::VectorXd rt(static_cast<Eigen::Index>(n_));
+        residual(trial, w_old, qt, dt, &rt);
+        if (rt.lpNorm<Eigen::Infinity>() < r0 || ls == 29) {
+          *w = trial;
+          *lv = std::move(lt);
+          *q = std::move(qt);
+          if (rt.lpNorm<Eigen::Infinity>() <= tol_) {
+            balance(rt, w);
+            return true;
+          }
+          break;
+        }
+        lambda *= 0.5;
+      }
+    }
+    return false;
+  }
+
+  // Doors that give way at the levels `l`: opened from the next step on, each reported.
+  void collapse_doors(const std::vector<Level>& l, double time_s, std::vector<FloodingEvent>* events) {
+    for (std::size_t k = 0; k < frame_.size(); ++k) {
+      const auto& o = frame_[k];
+      if (open_[k]) continue;
+      const double hf = o.from < 0 ? sea_ : l[static_cast<std::size_t>(o.from)].h;
+      const double ht = o.to < 0 ? sea_ : l[static_cast<std::size_t>(o.to)].h;
+      // The pressure heads on its two faces at its lower edge.
+      const double head = std::abs(std::max(hf, o.z_bottom_m) - std::max(ht, o.z_bottom_m));
+      if (head >= net_.openings[k].collapse_head_m) {
+        open_[k] = true;
+        frame_[k].area_m2 = net_.openings[k].area_m2;
+        std::ostringstream what;
+        what << "door gives way at a head of " << head << " m";
+        events->push_back({time_s, o.name, what.str()});
+      }
+    }
+  }
+
+ private:
+  // At convergence the water of every room that is not full is set from the converged flows themselves (a
+  // change within the tolerance), so that what enters and leaves balances to rounding whatever the
+  // tolerance. A full room keeps its Newton value: there a change of W is a large change of level.
+  void balance(const Eigen::VectorXd& r, Eigen::VectorXd* w) const {
+    for (std::size_t i = 0; i < n_; ++i) {
+      const auto k = static_cast<Eigen::Index>(i);
+      if ((*w)[k] - r[k] < rooms_[i].full_m3) (*w)[k] -= r[k];
+    }
+  }
+
+  void residual(const Eigen::VectorXd& w, const Eigen::VectorXd& w_old, const std::vector<OpeningFlow>& q,
+                double dt, Eigen::VectorXd* r) const {
+    *r = w - w_old;
+    for (std::size_t k = 0; k < frame_.size(); ++k) {
+      const auto& o = frame_[k];
+      if (o.from >= 0) (*r)[o.from] += dt * q[k].q_m3_per_s;
+      if (o.to >= 0) (*r)[o.to] -= dt * q[k].q_m3_per_s;
+    }
+  }
+
+  const FloodingNetwork& net_;
+  double g_, eps_, tol_;
+  int max_it_;
+  std::size_t n_ = 0;
+  std::vector<Room> rooms_;
+  std::vector<bool> open_;
+  std::vector<FloodOpening> frame_;  // the openings with their heights along the current normal
+  double sea_ = 0.0;
+  std::vector<Eigen::Triplet<double>> pattern_;
+  Eigen::SparseMatrix<double> jac_;
+  Eigen::UmfPackLU<Eigen::SparseMatrix<double>> lu_;
+};
+
+double sea_inflow(const FloodingNetwork& net, const std::vector<OpeningFlow>& q, double dt) {
+  double in = 0.0;
+  for (std::size_t k = 0; k < net.openings.size(); ++k) {
+    if (net.openings[k].from < 0) in += dt * q[k].q_m3_per_s;
+    if (net.openings[k].to < 0) in -= dt * q[k].q_m3_per_s;
+  }
+  return in;
+}
+
+FloodingState make_state(double t, const Eigen::VectorXd& w, const std::vector<Level>& lv,
+                         const std::vector<OpeningFlow>& q) {
+  FloodingState s;
+  s.time_s = t;
+  for (Eigen::Index i = 0; i < w.size(); ++i) {
+    s.water_m3.push_back(w[i]);
+    s.level_m.push_back(lv[static_cast<std::size_t>(i)].h);
+  }
+  for (const auto& f : q) s.flow_m3_per_s.push_back(f.q_m3_per_s);
+  return s;
+}
+
 }  // namespace
 
 FloodingHistory flood_fixed_ship(const std::vector<Compartment>& compartments, const FloodingNetwork& net,
@@ -187,130 +488,316 @@ FloodingHistory flood_fixed_ship(const std::vector<Compartment>& compartments, c
   const std::size_t n = net.rooms.size();
   if (!initial.empty() && initial.size() != n)
     throw InputError("initial water", "expected one value per room", "give " + std::to_string(n) + " values");
-  std::vector<Room> rooms;
-  rooms.reserve(n);
-  for (std::size_t i : net.rooms)
-    rooms.push_back(make_room(compartments[i], compartments[i].permeability.at(opt.draught)));
+  Stepper st(compartments, net, opt.draught, true, opt.gravity_m_per_s2, opt.linear_head_m,
+             opt.newton_tolerance_m3, opt.max_newton_iterations);
+  st.set_frame(Eigen::Vector3d(0, 0, 1), opt.sea_level_m, true);
   Eigen::VectorXd w = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
   for (std::size_t i = 0; i < initial.size(); ++i) w[static_cast<Eigen::Index>(i)] = initial[i];
-  std::vector<Level> lv(n);
-  for (std::size_t i = 0; i < n; ++i)
-    lv[i] = level_of(rooms[i], w[static_cast<Eigen::Index>(i)], rooms[i].z_min);
-
-  // The Jacobian's pattern: the diagonal and, per opening between rooms, the four couplings.
-  std::vector<Eigen::Triplet<double>> pattern;
-  for (std::size_t i = 0; i < n; ++i) pattern.emplace_back(static_cast<int>(i), static_cast<int>(i), 0.0);
-  for (const auto& o : net.openings)
-    if (o.from >= 0 && o.to >= 0) {
-      pattern.emplace_back(o.from, o.to, 0.0);
-      pattern.emplace_back(o.to, o.from, 0.0);
-    }
-  Eigen::SparseMatrix<double> jac(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
-  jac.setFromTriplets(pattern.begin(), pattern.end());
-  jac.makeCompressed();
-  Eigen::UmfPackLU<Eigen::SparseMatrix<double>> lu;
-  if (n > 0) lu.analyzePattern(jac);
+  std::vector<Level> lv;
+  st.levels(w, {}, &lv);
+  std::vector<OpeningFlow> q;
+  st.flows(lv, &q);
 
   FloodingHistory hist;
-  auto flows = [&](const std::vector<Level>& l, std::vector<OpeningFlow>* out) {
-    out->resize(net.openings.size());
-    for (std::size_t k = 0; k < net.openings.size(); ++k) {
-      const auto& o = net.openings[k];
-      const double hf = o.from < 0 ? opt.sea_level_m : l[static_cast<std::size_t>(o.from)].h;
-      const double ht = o.to < 0 ? opt.sea_level_m : l[static_cast<std::size_t>(o.to)].h;
-      (*out)[k] = opening_flow(o, hf, ht, opt.gravity_m_per_s2, opt.linear_head_m);
-    }
+  auto record = [&](double t) {
+    hist.states.push_back(make_state(t, w, lv, q));
+    hist.states.back().attitude.offset_m = opt.sea_level_m;
+    hist.states.back().waterplane.draft_m = opt.sea_level_m;
   };
-  auto record = [&](double t, const std::vector<OpeningFlow>& q) {
-    FloodingState s;
-    s.time_s = t;
-    for (std::size_t i = 0; i < n; ++i) {
-      s.water_m3.push_back(w[static_cast<Eigen::Index>(i)]);
-      s.level_m.push_back(lv[i].h);
-    }
-    for (const auto& f : q) s.flow_m3_per_s.push_back(f.q_m3_per_s);
-    hist.states.push_back(std::move(s));
-  };
-  std::vector<OpeningFlow> q;
-  flows(lv, &q);
-  record(0.0, q);
+  record(0.0);
   const int steps = static_cast<int>(std::ceil(opt.duration_s / opt.dt_s - 1e-9));
-  Eigen::VectorXd r(static_cast<Eigen::Index>(n)), dw(static_cast<Eigen::Index>(n));
   for (int step = 1; step <= steps; ++step) {
     const double dt = std::min(opt.dt_s, opt.duration_s - (step - 1) * opt.dt_s);
     const Eigen::VectorXd w_old = w;
-    bool done = n == 0;
-    for (int it = 0; it < opt.max_newton_iterations && !done; ++it) {
-      ++hist.newton_iterations;
-      // R = W − W_old + dt·(outflow − inflow); J = I + dt·∂(outflow − inflow)/∂W.
-      r = w - w_old;
-      std::vector<Eigen::Triplet<double>> t = pattern;
-      for (std::size_t i = 0; i < n; ++i) t.emplace_back(static_cast<int>(i), static_cast<int>(i), 1.0);
-      for (std::size_t k = 0; k < net.openings.size(); ++k) {
-        const auto& o = net.openings[k];
-        const double dq_from =
-            o.from >= 0 ? q[k].dq_dh_from * lv[static_cast<std::size_t>(o.from)].dh_dw : 0.0;
-        const double dq_to = o.to >= 0 ? q[k].dq_dh_to * lv[static_cast<std::size_t>(o.to)].dh_dw : 0.0;
-        if (o.from >= 0) {
-          r[o.from] += dt * q[k].q_m3_per_s;
-          t.emplace_back(o.from, o.from, dt * dq_from);
-          if (o.to >= 0) t.emplace_back(o.from, o.to, dt * dq_to);
-        }
-        if (o.to >= 0) {
-          r[o.to] -= dt * q[k].q_m3_per_s;
-          t.emplace_back(o.to, o.to, -dt * dq_to);
-          if (o.from >= 0) t.emplace_back(o.to, o.from, -dt * dq_from);
-        }
-      }
-      if (r.lpNorm<Eigen::Infinity>() <= opt.newton_tolerance_m3) {
-        done = true;
-        break;
-      }
-      jac.setFromTriplets(t.begin(), t.end());
-      lu.factorize(jac);
-      if (lu.info() != Eigen::Success) break;
-      const Eigen::VectorXd rhs = -r;
-      dw = lu.solve(rhs);
-      // Backtrack until the residual falls (the flow law is only piecewise smooth).
-      const double r0 = r.lpNorm<Eigen::Infinity>();
-      double lambda = 1.0;
-      for (int ls = 0; ls < 30; ++ls) {
-        const Eigen::VectorXd trial = w + lambda * dw;
-        std::vector<Level> lt(n);
-        for (std::size_t i = 0; i < n; ++i)
-          lt[i] = level_of(rooms[i], trial[static_cast<Eigen::Index>(i)], lv[i].h);
-        std::vector<OpeningFlow> qt;
-        flows(lt, &qt);
-        Eigen::VectorXd rt = trial - w_old;
-        for (std::size_t k = 0; k < net.openings.size(); ++k) {
-          const auto& o = net.openings[k];
-          if (o.from >= 0) rt[o.from] += dt * qt[k].q_m3_per_s;
-          if (o.to >= 0) rt[o.to] -= dt * qt[k].q_m3_per_s;
-        }
-        if (rt.lpNorm<Eigen::Infinity>() < r0 || ls == 29) {
-          w = trial;
-          lv = lt;
-          q = qt;
-          if (rt.lpNorm<Eigen::Infinity>() <= opt.newton_tolerance_m3) done = true;
-          break;
-        }
-        lambda *= 0.5;
-      }
-    }
-    if (!done) {
+    if (!st.step(w_old, dt, &w, &lv, &q, &hist.newton_iterations)) {
       hist.converged = false;
       hist.message = "Newton did not converge at t = " + std::to_string(step * opt.dt_s) + " s";
     }
-    flows(lv, &q);
-    for (std::size_t k = 0; k < net.openings.size(); ++k) {
-      const auto& o = net.openings[k];
-      if (o.from < 0) hist.sea_inflow_m3 += dt * q[k].q_m3_per_s;
-      if (o.to < 0) hist.sea_inflow_m3 -= dt * q[k].q_m3_per_s;
-    }
-    if (step % opt.record_every == 0 || step == steps) record(step * opt.dt_s, q);
+    hist.sea_inflow_m3 += sea_inflow(net, q, dt);
+    st.collapse_doors(lv, step * opt.dt_s, &hist.events);
+    if (step % opt.record_every == 0 || step == steps || !hist.converged) record(step * opt.dt_s);
     if (!hist.converged) break;
   }
   return hist;
+}
+
+FloodingNetwork damage_network(const std::vector<Compartment>& cs, const DamageCase& damage,
+                               const std::vector<FloodOpening>& ship_openings, const Breach& breach) {
+  const int count = static_cast<int>(cs.size());
+  std::vector<int> slot(cs.size(), -2);  // −2 not reached, −1 open to the sea, ≥ 0 the room's index
+  FloodingNetwork net;
+  for (std::size_t i : damage.compartments) {
+    if (i >= cs.size())
+      throw InputError("damage case '" + damage.name + "'", "names a compartment that does not exist",
+                       "name the ship's compartments");
+    if (breach.area_m2 > 0.0) {
+      slot[i] = static_cast<int>(net.rooms.size());
+      net.rooms.push_back(i);
+    } else {
+      slot[i] = -1;
+      net.open_to_sea.push_back(i);
+    }
+  }
+  for (const FloodOpening& o : ship_openings)
+    if (o.from < -1 || o.from >= count || o.to < -1 || o.to >= count)
+      throw InputError("opening '" + o.name + "'", "names a compartment that does not exist",
+                       "name the ship's compartments or the sea");
+  // Rooms reached from the damage (or from the sea through an opening already counted): grow to a fixed
+  // point, in the openings' order (deterministic).
+  for (bool grown = true; grown;) {
+    grown = false;
+    for (const FloodOpening& o : ship_openings) {
+      const bool a = o.from < 0 || slot[static_cast<std::size_t>(o.from)] != -2;
+      const bool b = o.to < 0 || slot[static_cast<std::size_t>(o.to)] != -2;
+      if (a == b) continue;
+      const std::size_t other = static_cast<std::size_t>(a ? o.to : o.from);
+      if (o.from < 0 && o.to < 0) continue;
+      slot[other] = static_cast<int>(net.rooms.size());
+      net.rooms.push_back(other);
+      grown = true;
+    }
+  }
+  auto side = [&](int c) { return c < 0 ? -1 : slot[static_cast<std::size_t>(c)]; };
+  for (const FloodOpening& o : ship_openings) {
+    if ((o.from >= 0 && slot[static_cast<std::size_t>(o.from)] == -2) ||
+        (o.to >= 0 && slot[static_cast<std::size_t>(o.to)] == -2))
+      continue;  // not reached
+    FloodOpening m = o;
+    m.from = side(o.from);
+    m.to = side(o.to);
+    if (m.from == -1 && m.to == -1) continue;  // between open rooms or the sea: nothing to model
+    net.openings.push_back(m);
+  }
+  if (breach.area_m2 > 0.0)
+    for (std::size_t i : damage.compartments) {
+      const Compartment& c = cs[i];
+      FloodOpening h;
+      h.name = "breach " + c.name;
+      h.from = -1;
+      h.to = slot[i];
+      h.area_m2 = breach.area_m2;
+      h.discharge_coefficient = breach.discharge_coefficient;
+      h.z_bottom_m = c.bounds.z_m[0];
+      h.z_top_m = c.bounds.z_m[1];
+      h.x_m = 0.5 * (c.bounds.x_m[0] + c.bounds.x_m[1]);
+      // The outboard side: the extent farther from the centreline.
+      h.y_m = std::abs(c.bounds.y_m[1]) >= std::abs(c.bounds.y_m[0]) ? c.bounds.y_m[1] : c.bounds.y_m[0];
+      net.openings.push_back(h);
+    }
+  return net;
+}
+
+void ProgressiveFloodingOptions::validate() const {
+  if (!(dt_s > 0.0) || !(duration_s >= 0.0) || !std::isfinite(dt_s) || !std::isfinite(duration_s))
+    throw InputError("flooding time", "the step must be positive and the duration non-negative",
+                     "give --dt > 0 and --time >= 0");
+  if (duration_s / dt_s > 1e7) throw InputError("flooding time", "more than 10 million steps", "raise --dt");
+  if (!(linear_head_m > 0.0))
+    throw InputError("linear_head_m", "must be positive", "keep the default 1e-6 m");
+  if (record_every < 1) throw InputError("record_every", "must be at least 1", "give 1 or more");
+  for (double f : stage_fractions)
+    if (!(f > 0.0 && f < 1.0))
+      throw InputError("stage_fractions", "each fraction must lie in (0, 1)", "e.g. 0.25, 0.5, 0.75");
+  if (!(settled_flow_m3_per_s > 0.0))
+    throw InputError("settled_flow_m3_per_s", "must be positive", "keep the default 1e-6 m³/s");
+  flooding.validate();
+}
+
+ProgressiveFlooding flood_progressive(const hull::Hull& hull, const std::vector<Compartment>& cs,
+                                      const LoadingCondition& lc, const DamageCase& damage,
+                                      const FloodingNetwork& net, const std::vector<Opening>& openings,
+                                      const hull::Environment& env, const ProgressiveFloodingOptions& opt,
+                                      const std::vector<double>& initial) {
+  opt.validate();
+  net.validate(cs.size());
+  const std::size_t n = net.rooms.size();
+  if (!initial.empty() && initial.size() != n)
+    throw InputError("initial water", "expected one value per room", "give " + std::to_string(n) + " values");
+  for (std::size_t i : net.rooms) {
+    const bool breached =
+        std::find(damage.compartments.begin(), damage.compartments.end(), i) != damage.compartments.end();
+    for (const TankFill& f : lc.tanks)
+      if (f.tank == i && f.volume_m3 > 0 && !breached)
+        throw InputError(
+            "flooding network", "room '" + cs[i].name + "' holds liquid in load case '" + lc.name + "'",
+            "a room flooded through openings must be empty; leave it out of the openings or empty it");
+  }
+  ProgressiveFlooding out;
+  out.network = net;
+  for (const FloodOpening& o : net.openings)
+    out.has_cross_flooding |= o.kind == FloodOpeningKind::cross_flooding;
+  const FloodingOptions& fo = opt.flooding;
+  Stepper st(cs, net, fo.draught, false, opt.gravity_m_per_s2, opt.linear_head_m, opt.newton_tolerance_m3,
+             opt.max_newton_iterations);
+  const double lpp = hull.particulars().length_m;
+
+  auto stage_of = [&](const Eigen::VectorXd& w) {
+    std::vector<StageFilling> s;
+    for (std::size_t i : net.open_to_sea) s.push_back({i, true, 0.0});
+    for (std::size_t i = 0; i < n; ++i)
+      s.push_back({net.rooms[i], false, std::max(0.0, w[static_cast<Eigen::Index>(i)])});
+    return s;
+  };
+  auto solve = [&](const Eigen::VectorXd& w) {
+    const hull::FloatingBody body = stage_body(hull, cs, lc, stage_of(w), env, fo);
+    return hull::solve_equilibrium(body, env, fo.equilibrium);
+  };
+  // A stage that has no floating position ends the run with its verdict (sinks, capsizes).
+  auto stop_at = [&](double t, const Eigen::VectorXd& w) {
+    ProgressiveStage s;
+    s.time_s = t;
+    s.water_m3.assign(w.data(), w.data() + w.size());
+    s.result = flood_stage(hull, cs, lc, damage, stage_of(w), openings, env, fo);
+    s.label = std::string("t = ") + std::to_string(t) + " s: " + to_string(s.result.status);
+    out.status = s.result.status == DamageStatus::sinks      ? ProgressiveStatus::sinks
+                 : s.result.status == DamageStatus::capsizes ? ProgressiveStatus::capsizes
+                                                             : ProgressiveStatus::not_converged;
+    out.message = s.result.message.empty() ? "no floating position" : s.result.message;
+    out.end_time_s = t;
+    out.stages.push_back(std::move(s));
+  };
+
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
+  for (std::size_t i = 0; i < initial.size(); ++i) w[static_cast<Eigen::Index>(i)] = initial[i];
+  hull::Equilibrium e = solve(w);
+  if (e.status != hull::EquilibriumStatus::converged) {
+    stop_at(0.0, w);
+    return out;
+  }
+  std::vector<Level> lv;
+  std::vector<OpeningFlow> q;
+  auto frame = [&](const hull::Attitude& a) {
+    st.set_frame(hull::attitude_normal(a.heel_rad, a.trim_angle_rad), a.offset_m, false);
+  };
+  frame(e.attitude);
+  st.levels(w, {}, &lv);
+  st.flows(lv, &q);
+
+  std::vector<FloodingState> all;  // every step, for the stages; the history keeps every record_every-th
+  auto state = [&](double t) {
+    FloodingState s = make_state(t, w, lv, q);
+    s.attitude = e.attitude;
+    s.waterplane = e.waterplane;
+    return s;
+  };
+  all.push_back(state(0.0));
+  out.history.states.push_back(all.back());
+  const int steps = static_cast<int>(std::ceil(opt.duration_s / opt.dt_s - 1e-9));
+  Eigen::VectorXd w_eq = w;  // the water of the last equilibrium solved
+  double last_duct_flow_time = 0.0;
+  bool settled = false;
+  int step = 1;
+  for (; step <= steps; ++step) {
+    const double t = step * opt.dt_s;
+    const double dt = std::min(opt.dt_s, opt.duration_s - (step - 1) * opt.dt_s);
+    const Eigen::VectorXd w_old = w;
+    // Flows in the current frame, then the floating position for the new water, until the two agree.
+    bool coupled = false, newton = true;
+    for (int c = 0; c < opt.max_coupling_iterations && newton; ++c) {
+      newton = st.step(w_old, dt, &w, &lv, &q, &out.history.newton_iterations);
+      const double total = std::max(1.0, w.lpNorm<1>());
+      if ((w - w_eq).lpNorm<Eigen::Infinity>() <= 1e-13 * total) {
+        coupled = true;  // the same water: the same floating position
+        break;
+      }
+      const hull::Attitude before = e.attitude;
+      e = solve(w);
+      w_eq = w;
+      if (e.status != hull::EquilibriumStatus::converged) break;
+      frame(e.attitude);
+      const double moved = std::abs(e.attitude.offset_m - before.offset_m) +
+                           lpp * (std::abs(e.attitude.heel_rad - before.heel_rad) +
+                                  std::abs(e.attitude.trim_angle_rad - before.trim_angle_rad));
+      if (moved <= opt.coupling_tolerance_m) {
+        coupled = true;  // the step's flows and levels stand: the frame moved by less than the tolerance
+        break;
+      }
+    }
+    if (e.status != hull::EquilibriumStatus::converged) {
+      stop_at(t, w);
+      return out;
+    }
+    if (!newton || !coupled) {
+      out.status = ProgressiveStatus::not_converged;
+      out.message =
+          std::string(!newton ? "Newton on the room water" : "the coupling of flows and floating position") +
+          " did not converge at t = " + std::to_string(t) + " s";
+      out.history.converged = false;
+      out.history.message = out.message;
+      out.end_time_s = t;
+      break;
+    }
+    out.history.sea_inflow_m3 += sea_inflow(net, q, dt);
+    st.collapse_doors(lv, t, &out.history.events);
+    double max_flow = 0.0, max_duct = 0.0;
+    for (std::size_t k = 0; k < q.size(); ++k) {
+      max_flow = std::max(max_flow, std::abs(q[k].q_m3_per_s));
+      if (net.openings[k].kind == FloodOpeningKind::cross_flooding)
+        max_duct = std::max(max_duct, std::abs(q[k].q_m3_per_s));
+    }
+    if (max_duct > opt.settled_flow_m3_per_s) last_duct_flow_time = t;
+    all.push_back(state(t));
+    settled = max_flow <= opt.settled_flow_m3_per_s;
+    const bool last = step == steps || (settled && opt.stop_when_settled);
+    if (step % opt.record_every == 0 || last) out.history.states.push_back(all.back());
+    if (last) break;
+  }
+  if (out.history.converged) {
+    out.status = settled ? ProgressiveStatus::settled : ProgressiveStatus::flooding;
+    out.end_time_s = all.back().time_s;
+    out.message = settled ? "the flows died out" : "still flowing at the end of the run";
+  }
+  if (out.has_cross_flooding && settled) {
+    // The first state after the last one in which a duct still carried water.
+    for (const FloodingState& s : all)
+      if (s.time_s > last_duct_flow_time - 1e-12) {
+        out.equalisation_time_s = s.time_s;
+        break;
+      }
+  }
+
+  // Stages: t = 0 when the breached rooms flood at once (the stage before progressive or cross-flooding),
+  // the first states holding the given fractions of the final water, the largest heel, then the final.
+  const double final_water = all.back().water_m3.empty() ? 0.0
+                                                         : std::accumulate(all.back().water_m3.begin(),
+                                                                           all.back().water_m3.end(), 0.0);
+  std::vector<std::pair<std::size_t, std::string>> picks;
+  if (!net.open_to_sea.empty() && n > 0 && all.size() > 1)
+    picks.push_back({0, "before flooding through openings"});
+  if (final_water > 0.0)
+    for (double f : opt.stage_fractions)
+      for (std::size_t k = 0; k + 1 < all.size(); ++k) {
+        const double sum = std::accumulate(all[k].water_m3.begin(), all[k].water_m3.end(), 0.0);
+        if (sum >= f * final_water) {
+          std::ostringstream label;
+          label << f * 100 << " % of the final water";
+          picks.push_back({k, label.str()});
+          break;
+        }
+      }
+  std::size_t worst = 0;
+  for (std::size_t k = 0; k + 1 < all.size(); ++k)
+    if (std::abs(all[k].attitude.heel_rad) > std::abs(all[worst].attitude.heel_rad)) worst = k;
+  if (all.size() > 1 &&
+      std::abs(all[worst].attitude.heel_rad) > std::abs(all.back().attitude.heel_rad) + 1e-9)
+    picks.push_back({worst, "largest heel"});
+  std::stable_sort(picks.begin(), picks.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  picks.erase(std::unique(picks.begin(), picks.end(),
+                          [](const auto& a, const auto& b) { return a.first == b.first; }),
+              picks.end());
+  picks.push_back({all.size() - 1, out.status == ProgressiveStatus::settled ? "final" : "end of the run"});
+  if (out.status == ProgressiveStatus::not_converged) picks.clear();
+  for (const auto& [k, label] : picks) {
+    ProgressiveStage s;
+    s.label = label;
+    s.time_s = all[k].time_s;
+    s.water_m3 = all[k].water_m3;
+    Eigen::VectorXd wk = Eigen::Map<const Eigen::VectorXd>(s.water_m3.data(), static_cast<Eigen::Index>(n));
+    s.result = flood_stage(hull, cs, lc, damage, stage_of(wk), openings, env, fo);
+    out.stages.push_back(std::move(s));
+  }
+  return out;
 }
 
 }  // namespace floodline::compartments

@@ -143,6 +143,19 @@ TEST(ProgressiveFlooding, PartlySubmergedOpeningIntegratesItsHeight) {
                fc::opening_flow(o, 3, 1 - d, kG, 1e-6).q_m3_per_s) /
                   (2 * d),
               1e-5);
+  // And for the flow the other way (the first version had these signs wrong: Newton stalled on backflow).
+  EXPECT_NEAR(back.dq_dh_from,
+              (fc::opening_flow(o, 1 + d, 3, kG, 1e-6).q_m3_per_s -
+               fc::opening_flow(o, 1 - d, 3, kG, 1e-6).q_m3_per_s) /
+                  (2 * d),
+              1e-5);
+  EXPECT_NEAR(back.dq_dh_to,
+              (fc::opening_flow(o, 1, 3 + d, kG, 1e-6).q_m3_per_s -
+               fc::opening_flow(o, 1, 3 - d, kG, 1e-6).q_m3_per_s) /
+                  (2 * d),
+              1e-5);
+  EXPECT_GT(back.dq_dh_from, 0.0);
+  EXPECT_LT(back.dq_dh_to, 0.0);
 }
 
 TEST(ProgressiveFlooding, BadNetworksAreInputErrors) {

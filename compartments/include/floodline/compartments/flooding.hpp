@@ -108,4 +108,19 @@ DamageResult flood(const hull::Hull& hull, const std::vector<Compartment>& compa
                    const LoadingCondition& lc, const DamageCase& damage, const std::vector<Opening>& openings,
                    const hull::Environment& env, const FloodingOptions& options = {});
 
+// One stage of flooding with its stability: the floating position of `stage` (its held water as weight with a
+// free surface, its open spaces as lost buoyancy), then the openings, the GZ curve from θe (held water moves
+// with heel, its amount fixed), θv, GZmax and range, as flood() gives them for the final stage. `damage`
+// names the breached spaces (an opening into one of them does not end the range). method = added_weight.
+DamageResult flood_stage(const hull::Hull& hull, const std::vector<Compartment>& compartments,
+                         const LoadingCondition& lc, const DamageCase& damage,
+                         const std::vector<StageFilling>& stage, const std::vector<Opening>& openings,
+                         const hull::Environment& env, const FloodingOptions& options = {});
+
+// The stability part of flood() and flood_stage(): given r->equilibrium (converged) of `body`, fills the
+// openings, the GZ curve, θv, GZmax, range and the status.
+void assess_stability(const hull::FloatingBody& body, const DamageCase& damage,
+                      const std::vector<Opening>& openings, const hull::Environment& env,
+                      const FloodingOptions& options, DamageResult* r);
+
 }  // namespace floodline::compartments

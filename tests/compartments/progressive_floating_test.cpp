@@ -1,0 +1,199 @@
+// Progressive flooding with the ship free to float (box barge L 100, B 20, D 10 m at T 5 m, KG 6 m): the end
+// state is the static flooded equilibrium, water is conserved, a cross-flooding duct equalises a wing-tank
+// damage, a door gives way at its head, and bad networks are input errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+
+#include "floodline/compartments/flooding.hpp"
+#include "floodline/compartments/progressive.hpp"
+#include "floodline/hull/error.hpp"
+#include "test_hulls.hpp"
+
+namespace fc = floodline::compartments;
+namespace fh = floodline::hull;
+
+namespace {
+
+constexpr double kG = 9.80665, kDeg = 3.14159265358979323846 / 180.0;
+
+fc::CompartmentDefinition box(const std::string& name, std::array<double, 2> x, std::array<double, 2> y,
+                              std::array<double, 2> z) {
+  fc::CompartmentDefinition d;
+  d.name = name;
+  d.region = {x, y, z};
+  d.permeability = 1.0;
+  d.where = "test " + name;
+  return d;
+}
+
+fc::LoadingCondition barge_load() {
+  fc::LoadingCondition lc;
+  lc.name = "LC";
+  lc.items.push_back({"barge", 10250.0, {50.0, 0.0, 6.0}});
+  return lc;
+}
+
+struct Barge {
+  fh::Hull hull = floodline::testing::box_barge();
+  std::vector<fc::Compartment> comps;
+  explicit Barge(const std::vector<fc::CompartmentDefinition>& defs)
+      : comps(fc::build_compartments(hull, defs)) {}
+  fc::ProgressiveFlooding run(const fc::DamageCase& d, const std::vector<fc::FloodOpening>& openings,
+                              fc::Breach breach, fc::ProgressiveFloodingOptions o = {}) {
+    const fc::FloodingNetwork net = fc::damage_network(comps, d, openings, breach);
+    return fc::flood_progressive(hull, comps, barge_load(), d, net, {}, {}, o);
+  }
+  fc::DamageResult stat(const std::vector<std::size_t>& set) {
+    return fc::flood(hull, comps, barge_load(), {"static", set}, {}, {});
+  }
+};
+
+// The floating positions of two results agree: plane offset and angles (times L) within tol metres.
+void expect_same_position(const fh::Equilibrium& a, const fh::Equilibrium& b, double tol_m) {
+  EXPECT_NEAR(a.attitude.offset_m, b.attitude.offset_m, tol_m);
+  EXPECT_NEAR(a.attitude.heel_rad * 100, b.attitude.heel_rad * 100, tol_m);
+  EXPECT_NEAR(a.attitude.trim_angle_rad * 100, b.attitude.trim_angle_rad * 100, tol_m);
+}
+
+double total(const std::vector<double>& v) {
+  return std::accumulate(v.begin(), v.end(), 0.0);
+}
+
+}  // namespace
+
+TEST(ProgressiveFloating, SideRoomThroughABreachEndsAtTheStaticEquilibrium) {
+  // A wing room (x 40–60, y 4–10) floods through a 0.5 m² breach slot in the shell. The ship heels to
+  // starboard as it fills. Once the flow dies out (below 1e-6 m³/s, a head difference of ~1e-12 m) the room's
+  // level is the sea's, so the floating position is the lost-buoyancy equilibrium of flood(): to 1e-7 m.
+  Barge b({box("W", {40, 60}, {4, 10}, {0, 10})});
+  fc::ProgressiveFloodingOptions o;
+  o.duration_s = 1200;
+  o.dt_s = 1.0;
+  const fc::ProgressiveFlooding p = b.run({"D", {0}}, {}, {0.5, 0.6}, o);
+  ASSERT_EQ(p.status, fc::ProgressiveStatus::settled) << p.message;
+  const fc::DamageResult s = b.stat({0});
+  ASSERT_EQ(s.status, fc::DamageStatus::survives);
+  ASSERT_GE(p.stages.size(), 2u);
+  const fc::ProgressiveStage& fin = p.stages.back();
+  EXPECT_EQ(fin.label, "final");
+  ASSERT_EQ(fin.result.status, fc::DamageStatus::survives) << fin.result.message;
+  expect_same_position(fin.result.equilibrium, s.equilibrium, 1e-7);
+  EXPECT_NEAR(fin.water_m3[0] * 1.025, s.flood_water_t, 1e-4);
+  EXPECT_GT(std::abs(s.equilibrium.attitude.heel_rad), 1 * kDeg);
+  // Water is conserved: what came in through the breach is what the room holds, each step to 1e-9.
+  EXPECT_NEAR(p.history.sea_inflow_m3, fin.water_m3[0], 1e-9 * fin.water_m3[0]);
+  // The heel grows monotonically with the water (a single room), always to the room's side.
+  for (std::size_t k = 1; k < p.history.states.size(); ++k) {
+    const auto& a = p.history.states[k - 1].attitude;
+    const auto& c = p.history.states[k].attitude;
+    EXPECT_GE(std::abs(c.heel_rad), std::abs(a.heel_rad) - 1e-12);
+    EXPECT_GE(c.heel_rad * s.equilibrium.attitude.heel_rad, 0.0);
+  }
+  for (std::size_t k = 0; k + 1 < p.stages.size(); ++k) {
+    EXPECT_LT(p.stages[k].time_s, fin.time_s);
+    EXPECT_LT(total(p.stages[k].water_m3), fin.water_m3[0]);
+  }
+}
+
+TEST(ProgressiveFloating, ANeighbourFloodedThroughADoorwayEndsAtTheStaticEquilibriumOfBoth) {
+  // The breached room (open to the sea at once) passes water through a 1 m² doorway (0.5 × 2 m) at its floor into the
+  // room aft of it: the end state is flood() of both rooms.
+  Barge b({box("A", {40, 60}, {-10, 10}, {0, 10}), box("B", {30, 40}, {-10, 10}, {0, 10})});
+  fc::FloodOpening door{"doorway", 0, 1, 1.0, 0.6, 0.0, 2.0};
+  door.x_m = 40;
+  fc::ProgressiveFloodingOptions o;
+  o.duration_s = 3000;
+  o.dt_s = 2.0;
+  const fc::ProgressiveFlooding p = b.run({"D", {0}}, {door}, {}, o);
+  ASSERT_EQ(p.status, fc::ProgressiveStatus::settled) << p.message;
+  ASSERT_EQ(p.network.rooms.size(), 1u);
+  ASSERT_EQ(p.network.open_to_sea.size(), 1u);
+  const fc::DamageResult both = b.stat({0, 1}), first = b.stat({0});
+  expect_same_position(p.stages.back().result.equilibrium, both.equilibrium, 1e-7);
+  EXPECT_LT(p.stages.back().water_m3[0], b.comps[1].volume_m3);  // B is not full: its level is the sea's
+  // The stage before the doorway carries water is flood() of the breached room alone.
+  EXPECT_EQ(p.stages.front().label, "before flooding through openings");
+  expect_same_position(p.stages.front().result.equilibrium, first.equilibrium, 1e-9);
+}
+
+TEST(ProgressiveFloating, CrossFloodingDuctEqualisesAWingTankDamage) {
+  // Starboard wing tank breached (at once); a 0.1 m² duct at the floor to the port wing tank. The ship heels
+  // to starboard, then rights itself as the port tank fills: the final is flood() of both tanks (upright),
+  // the stage before cross-flooding flood() of the starboard one; the duct's equalisation time is reported.
+  Barge b({box("WS", {40, 60}, {6, 10}, {0, 10}), box("WP", {40, 60}, {-10, -6}, {0, 10})});
+  fc::FloodOpening duct{"duct", 0, 1, 0.1, 0.8, 0.0, 0.0, fc::FloodOpeningKind::cross_flooding, 50.0, 0.0};
+  fc::ProgressiveFloodingOptions o;
+  o.duration_s = 3000;
+  o.dt_s = 1.0;
+  const fc::ProgressiveFlooding p = b.run({"D", {0}}, {duct}, {}, o);
+  ASSERT_EQ(p.status, fc::ProgressiveStatus::settled) << p.message;
+  ASSERT_TRUE(p.has_cross_flooding);
+  ASSERT_TRUE(p.equalisation_time_s.has_value());
+  const fc::DamageResult both = b.stat({0, 1}), one = b.stat({0});
+  expect_same_position(p.stages.back().result.equilibrium, both.equilibrium, 1e-7);
+  EXPECT_NEAR(p.stages.back().result.equilibrium.attitude.heel_rad, 0.0, 1e-9);
+  expect_same_position(p.stages.front().result.equilibrium, one.equilibrium, 1e-9);
+  EXPECT_GT(std::abs(one.equilibrium.attitude.heel_rad), 2 * kDeg);
+  // The largest heel is the stage before cross-flooding: t = 0.
+  EXPECT_NEAR(p.stages.front().result.equilibrium.attitude.heel_rad, one.equilibrium.attitude.heel_rad, 1e-9);
+  EXPECT_GT(*p.equalisation_time_s, 0.0);
+  EXPECT_LT(*p.equalisation_time_s, o.duration_s);
+}
+
+TEST(ProgressiveFloating, FixedShipDoorGivesWayAtItsHead) {
+  // Room A (10 × 10 m, floor z = 1) fills from the sea (z = 6) through a 0.05 m² floor opening; a door at
+  // A's floor into room B gives way at 2 m of head: when A's level reaches z = 3, at the closed-form time
+  // t = 2S(√5 − √3)/(Cd·A·√(2g)) (within one step); B is dry until then.
+  fh::Hull hull = floodline::testing::box_barge();
+  const auto comps = fc::build_compartments(
+      hull, {box("A", {45, 55}, {-5, 5}, {1, 10}), box("B", {35, 45}, {-5, 5}, {1, 10})});
+  fc::FloodingNetwork net;
+  net.rooms = {0, 1};
+  net.openings.push_back({"bottom", -1, 0, 0.05, 0.6, 1.0, 1.0});
+  fc::FloodOpening door{"door", 0, 1, 0.5, 0.6, 1.0, 3.0, fc::FloodOpeningKind::door};
+  door.collapse_head_m = 2.0;
+  net.openings.push_back(door);
+  fc::FixedShipFloodingOptions o;
+  o.sea_level_m = 6.0;
+  o.duration_s = 1000;
+  o.dt_s = 0.1;
+  const fc::FloodingHistory h = fc::flood_fixed_ship(comps, net, o);
+  ASSERT_TRUE(h.converged) << h.message;
+  ASSERT_EQ(h.events.size(), 1u);
+  EXPECT_EQ(h.events[0].opening, "door");
+  const double exact = 2.0 * 100.0 * (std::sqrt(5.0) - std::sqrt(3.0)) / (0.6 * 0.05 * std::sqrt(2.0 * kG));
+  EXPECT_NEAR(h.events[0].time_s, exact, 0.1 + 1e-3 * exact);
+  for (const auto& s : h.states)
+    if (s.time_s < h.events[0].time_s) {
+      EXPECT_EQ(s.water_m3[1], 0.0);
+    }
+  EXPECT_GT(h.states.back().water_m3[1], 1.0);
+}
+
+TEST(ProgressiveFloating, BadNetworksAreInputErrors) {
+  Barge b({box("A", {40, 60}, {-10, 10}, {0, 10}), box("B", {20, 40}, {-10, 10}, {0, 10})});
+  fc::FloodOpening door{"weak door", 0, 1, 0.3, 0.6, 0.0, 2.0, fc::FloodOpeningKind::door};
+  EXPECT_THROW(b.run({"D", {0}}, {door}, {}), floodline::InputError);  // no collapse head
+  fc::FloodOpening unknown{"to nowhere", 0, 7, 0.3, 0.6, 0.0, 2.0};
+  EXPECT_THROW(b.run({"D", {0}}, {unknown}, {}), floodline::InputError);
+  fc::FloodingNetwork twice;
+  twice.rooms = {1};
+  twice.open_to_sea = {1};
+  EXPECT_THROW(twice.validate(2), floodline::InputError);
+  // A room reached through openings must be dry: B holding liquid is refused, naming it.
+  fc::LoadingCondition lc = barge_load();
+  lc.tanks.push_back({1, 100.0, 1.0});
+  fc::FloodOpening open{"doorway", 0, 1, 0.3, 0.6, 0.0, 2.0};
+  const fc::FloodingNetwork net = fc::damage_network(b.comps, {"D", {0}}, {open}, {});
+  try {
+    fc::flood_progressive(b.hull, b.comps, lc, {"D", {0}}, net, {}, {}, {});
+    FAIL() << "expected an InputError";
+  } catch (const floodline::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'B'"), std::string::npos) << e.what();
+  }
+  fc::ProgressiveFloodingOptions bad;
+  bad.stage_fractions = {1.5};
+  EXPECT_THROW(b.run({"D", {0}}, {}, {}, bad), floodline::InputError);
+}
