@@ -79,6 +79,15 @@ compartments::DamageResult damage_stability(const Ship& ship, const LoadCase& lc
                              options);
 }
 
+compartments::ProgressiveFlooding progressive_flooding(
+    const Ship& ship, const LoadCase& lc, const compartments::DamageCase& dc,
+    const compartments::ProgressiveFloodingOptions& options, const compartments::Breach& breach) {
+  const compartments::FloodingNetwork net =
+      compartments::damage_network(ship.compartments, dc, ship.flood_openings, breach);
+  return compartments::flood_progressive(ship.hull, ship.compartments, lc.condition, dc, net, ship.openings,
+                                         ship.environment, options);
+}
+
 const char* to_string(DamagedGm g) {
   switch (g) {
     case DamagedGm::lost_buoyancy:

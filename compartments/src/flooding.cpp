@@ -159,6 +159,14 @@ DamageResult flood_stage(const hull::Hull& hull, const std::vector<Compartment>&
   for (const StageFilling& f : stage)
     if (!f.open_to_sea) r.flood_water_t += f.water_m3 * env.water_density_t_per_m3;
   if (!solve_stage(body, env, options, &r)) return r;
+  for (const StageFilling& f : stage)  // the water of the spaces open to the sea, at the stage's waterplane
+    if (f.open_to_sea) {
+      const Compartment& c = compartments.at(f.compartment);
+      for (const auto& fs : body.flooded)
+        if (fs.space == &c.geometry)
+          r.flood_water_t +=
+              fs.permeability * immersed_m3(c, r.equilibrium.attitude) * env.water_density_t_per_m3;
+    }
   const double intact = intact_body(hull, compartments, lc).displacement_t();
   r.gm_added_weight_m = r.equilibrium.gm_m;
   r.gm_intact_displacement_m = r.equilibrium.gm_m * body.displacement_t() / intact;

@@ -24,6 +24,7 @@
 #include "floodline/engine/report.hpp"
 #include "floodline/engine/ship.hpp"
 #include "floodline/hull/error.hpp"
+#include "floodline/regulations/intermediate.hpp"
 
 namespace {
 
@@ -518,6 +519,159 @@ int run_damage(const std::string& ship_path, const std::string& loadcase, const 
 }
 
 namespace fr = floodline::regulations;
+
+// `floodline flood`: a damage case flooded in time through the ship's flood openings.
+int run_flood(const std::string& ship_path, const std::string& loadcase, const std::string& case_name,
+              const compartments::ProgressiveFloodingOptions& po, double breach_area,
+              const OutputFlags& out) {
+  const engine::Ship ship = engine::load_ship(ship_path);
+  print_warnings(ship);
+  const engine::LoadCase& lc = ship.loadcase(loadcase);
+  const compartments::DamageCase& dc = ship.damage_case(case_name);
+  if (!(breach_area >= 0.0))
+    throw InputError("--breach-area", "must not be negative", "0 floods the breached rooms at once");
+  compartments::Breach breach;
+  breach.area_m2 = breach_area;
+  const compartments::ProgressiveFlooding run = engine::progressive_flooding(ship, lc, dc, po, breach);
+  const fr::ShipType type =
+      ship.info.type == engine::ShipType::passenger ? fr::ShipType::passenger : fr::ShipType::cargo;
+  const fr::IntermediateAssessment a = fr::assess_intermediate_stages(run, type);
+  const auto& net = run.network;
+  std::vector<std::string> rooms, open, opening_names;
+  for (std::size_t i : net.rooms) rooms.push_back(ship.compartments[i].name);
+  for (std::size_t i : net.open_to_sea) open.push_back(ship.compartments[i].name);
+  for (const auto& o : net.openings) opening_names.push_back(o.name);
+  // The two sides as the ship file names them (a room open to the sea is the sea to the network).
+  auto sides = [&](const compartments::FloodOpening& o) {
+    auto name = [&](int k) {
+      return k < 0 ? std::string("sea") : ship.compartments[static_cast<std::size_t>(k)].name;
+    };
+    for (const auto& f : ship.flood_openings)
+      if (f.name == o.name) return std::make_pair(name(f.from), name(f.to));
+    return std::make_pair(std::string("sea"), rooms[static_cast<std::size_t>(o.to)]);  // a breach
+  };
+  if (out.json) {
+    json doc;
+    doc["ship"] = ship.info.name;
+    doc["loadcase"] = lc.name;
+    doc["case"] = dc.name;
+    doc["status"] = compartments::to_string(run.status);
+    doc["message"] = run.message;
+    doc["end_time_s"] = run.end_time_s;
+    doc["dt_s"] = po.dt_s;
+    json nj;
+    nj["rooms"] = rooms;
+    nj["open_to_sea"] = open;
+    json oj = json::array();
+    for (const auto& o : net.openings)
+      oj.push_back({{"name", o.name},
+                    {"kind", compartments::to_string(o.kind)},
+                    {"from", sides(o).first},
+                    {"to", sides(o).second},
+                    {"area_m2", o.area_m2},
+                    {"discharge_coefficient", o.discharge_coefficient}});
+    nj["openings"] = oj;
+    doc["network"] = nj;
+    doc["equalisation_time_s"] = run.equalisation_time_s ? json(*run.equalisation_time_s) : json(nullptr);
+    doc["s_intermediate"] = a.s_intermediate;
+    doc["s_intermediate_reason"] = a.reason;
+    json ev = json::array();
+    for (const auto& e : run.history.events)
+      ev.push_back({{"time_s", e.time_s}, {"opening", e.opening}, {"what", e.what}});
+    doc["events"] = ev;
+    json hist = json::array();
+    for (const auto& st : run.history.states) {
+      json h;
+      h["time_s"] = st.time_s;
+      h["draft_m"] = st.waterplane.draft_m;
+      h["heel_deg"] = st.attitude.heel_rad * kDegPerRad;
+      h["trim_m"] = st.waterplane.trim_m;
+      h["water_m3"] = st.water_m3;
+      h["level_m"] = st.level_m;
+      h["flow_m3_per_s"] = st.flow_m3_per_s;
+      hist.push_back(h);
+    }
+    doc["history"] = hist;
+    json stages = json::array();
+    for (const auto& st : run.stages) {
+      json sj;
+      sj["label"] = st.label;
+      sj["time_s"] = st.time_s;
+      sj["water_m3"] = st.water_m3;
+      sj["result"] = damage_json(st.result);
+      stages.push_back(sj);
+    }
+    doc["stages"] = stages;
+    std::cout << doc.dump(2) << "\n";
+  } else if (out.csv) {
+    std::cout << "time_s,draft_m,heel_deg,trim_m";
+    for (const auto& r : rooms) std::cout << ",water_m3:" << r << ",level_m:" << r;
+    for (const auto& o : opening_names) std::cout << ",flow_m3_per_s:" << o;
+    std::cout << "\n";
+    for (const auto& st : run.history.states) {
+      std::cout << fmt::format("{:.10g},{:.10g},{:.10g},{:.10g}", st.time_s, st.waterplane.draft_m,
+                               st.attitude.heel_rad * kDegPerRad, st.waterplane.trim_m);
+      for (std::size_t i = 0; i < rooms.size(); ++i)
+        std::cout << fmt::format(",{:.10g},{:.10g}", st.water_m3[i], st.level_m[i]);
+      for (double q : st.flow_m3_per_s) std::cout << fmt::format(",{:.10g}", q);
+      std::cout << "\n";
+    }
+  } else {
+    fmt::print("{} — load case {}, damage {}: {} after {:.1f} s ({})\n", ship.info.name, lc.name, dc.name,
+               compartments::to_string(run.status), run.end_time_s, run.message);
+    auto list = [](const std::vector<std::string>& v) {
+      std::string t;
+      for (const auto& x : v) t += (t.empty() ? "" : ", ") + x;
+      return t.empty() ? std::string("none") : t;
+    };
+    fmt::print("  open to the sea at once: {}; rooms flooding in time: {}\n", list(open), list(rooms));
+    for (const auto& o : net.openings)
+      fmt::print("  opening {:<16} {:<14} {} → {}, {:.3f} m², Cd {:.3f}\n", o.name,
+                 compartments::to_string(o.kind), sides(o).first, sides(o).second, o.area_m2,
+                 o.discharge_coefficient);
+    for (const auto& e : run.history.events)
+      fmt::print("  t = {:.1f} s: {} {}\n", e.time_s, e.opening, e.what);
+    if (run.has_cross_flooding)
+      fmt::print("  cross-flooding equalised {}\n",
+                 run.equalisation_time_s ? fmt::format("at t = {:.1f} s", *run.equalisation_time_s)
+                                         : std::string("not within the run"));
+    fmt::print("\n{:<34} {:>8} {:>10} {:>9} {:>8} {:>8} {:>8} {:>8} {:>7} {:>6}\n", "stage", "t s", "water t",
+               "draft m", "heel °", "trim m", "GM m", "GZmax m", "range °", "s_int");
+    for (std::size_t k = 0; k < run.stages.size(); ++k) {
+      const auto& st = run.stages[k];
+      const auto& r = st.result;
+      const double water = r.flood_water_t;
+      const bool final_stage = k + 1 == run.stages.size();
+      std::string s_int = "";
+      if (!final_stage && r.status == compartments::DamageStatus::survives)
+        s_int = fmt::format("{:.4f}",
+                            fr::s_intermediate(r.gz_max_m, r.range_rad * kDegPerRad,
+                                               std::abs(r.equilibrium.attitude.heel_rad) * kDegPerRad, type));
+      if (!has_answer(r)) {
+        fmt::print("{:<34} {:8.1f} {:10.1f} {:>9}\n", st.label, st.time_s, water,
+                   compartments::to_string(r.status));
+        continue;
+      }
+      fmt::print("{:<34} {:8.1f} {:10.1f} {:9.4f} {:8.3f} {:8.4f} {:8.4f} {:8.4f} {:7.2f} {:>6}\n", st.label,
+                 st.time_s, water, r.equilibrium.waterplane.draft_m,
+                 shown(r.equilibrium.attitude.heel_rad * kDegPerRad, 3),
+                 shown(r.equilibrium.waterplane.trim_m, 4), r.equilibrium.gm_m, r.gz_max_m,
+                 r.range_rad * kDegPerRad, s_int);
+    }
+    fmt::print("\ns_intermediate (SOLAS II-1/7-2.2, {} ship) = {:.4f}{}\n",
+               type == fr::ShipType::passenger ? "passenger" : "cargo", a.s_intermediate,
+               a.reason.empty() ? "" : " — " + a.reason);
+    fmt::print("(the time history of levels, flows and floating position: --csv or --json)\n");
+  }
+  if (run.status == compartments::ProgressiveStatus::sinks ||
+      run.status == compartments::ProgressiveStatus::capsizes ||
+      run.status == compartments::ProgressiveStatus::not_converged) {
+    std::cerr << "floodline: damage " << dc.name << ": " << compartments::to_string(run.status) << ": "
+              << run.message << "\n";
+    return kExitNoAnswer;
+  }
+  return kExitOk;
+}
 
 json case_json(const engine::Ship& ship, const fr::GeneratedCase& g) {
   json j;
@@ -1347,6 +1501,31 @@ int main(int argc, char** argv) {
   dmg->add_flag("--json", out.json, "one JSON document on stdout");
   dmg->add_flag("--csv", out.csv, "CSV on stdout");
 
+  auto* flood_cmd = app.add_subcommand(
+      "flood",
+      "a damage case flooded in time through the flood openings: levels, flows, floating position, stages");
+  compartments::ProgressiveFloodingOptions fl_opt;
+  double fl_breach = 0.0;
+  std::string fl_draught = "ds";
+  flood_cmd->add_option("ship", ship_path, "ship file (YAML)")->required();
+  flood_cmd->add_option("--loadcase", loadcase, "load case name")->required();
+  flood_cmd->add_option("--case", case_name, "damage case name")->required();
+  flood_cmd
+      ->add_option("--time", fl_opt.duration_s, "duration, s (the run stops earlier once the flows die out)")
+      ->capture_default_str();
+  flood_cmd->add_option("--dt", fl_opt.dt_s, "time step, s (backward Euler)")->capture_default_str();
+  flood_cmd
+      ->add_option(
+          "--breach-area", fl_breach,
+          "m² per breached room: flood through a hole in the shell (0: at once, the SOLAS assumption)")
+      ->capture_default_str();
+  flood_cmd->add_option("--draught", fl_draught, "ds, dp or dl: which SOLAS permeabilities")
+      ->capture_default_str();
+  flood_cmd->add_option("--record-every", fl_opt.record_every, "keep every n-th step in the history")
+      ->capture_default_str();
+  flood_cmd->add_flag("--json", out.json, "one JSON document on stdout");
+  flood_cmd->add_flag("--csv", out.csv, "the time history as CSV on stdout");
+
   auto* cases_cmd =
       app.add_subcommand("cases", "the damage cases SOLAS II-1/7-1 generates from the zones, with p and r");
   cases_cmd->add_option("ship", ship_path, "ship file (YAML)")->required();
@@ -1535,6 +1714,10 @@ int main(int argc, char** argv) {
     if (rep->parsed())
       return run_report(ship_path, rep_dir, rep_lc, rep_no_index, rep_omega, rep_alpha, rep_gm, out);
     if (cal->parsed()) return run_calibrate(ship_path, plan_path, cal_output, cal_evaluate, out);
+    if (flood_cmd->parsed()) {
+      fl_opt.flooding = flooding_options("lost-buoyancy", fl_draught, "lose");
+      return run_flood(ship_path, loadcase, case_name, fl_opt, fl_breach, out);
+    }
     if (dmg->parsed())
       return run_damage(ship_path, loadcase, case_name, all, flooding_options(method, draught, tanks), out);
   } catch (const InputError& e) {

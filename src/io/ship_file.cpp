@@ -379,6 +379,85 @@ void read_openings(MapReader& top, const std::string& path, Ship& ship) {
   }
 }
 
+// `flood_openings:` the openings water flows through in time (progressive flooding, cross-flooding ducts).
+void read_flood_openings(MapReader& top, const std::string& path, Ship& ship) {
+  YAML::Node os = top.child("flood_openings", false);
+  if (!os) return;
+  if (!os.IsSequence())
+    throw InputError(io::where(path, os, "flood_openings"), "expected a list of openings",
+                     "write `- name: ...`");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < os.size(); ++i) {
+    MapReader o(os[i], path, "flood_openings[" + std::to_string(i) + "]");
+    compartments::FloodOpening f;
+    f.name = o.text("name");
+    if (!names.insert(f.name).second)
+      throw InputError(o.where_key("name"), "flood opening '" + f.name + "' is named twice",
+                       "give each opening its own name");
+    const std::string kind = o.optional_text("kind").value_or("open");
+    if (kind == "open")
+      f.kind = compartments::FloodOpeningKind::open;
+    else if (kind == "door")
+      f.kind = compartments::FloodOpeningKind::door;
+    else if (kind == "cross_flooding")
+      f.kind = compartments::FloodOpeningKind::cross_flooding;
+    else
+      throw InputError(o.where_key("kind"), "unknown flood opening kind '" + kind + "'",
+                       "use open, door or cross_flooding");
+    auto side = [&](const char* key) {
+      const std::string n = o.text(key);
+      if (n == "sea") return -1;
+      return static_cast<int>(compartment_index(ship.compartments, n, o.where_key(key), "flood opening"));
+    };
+    f.from = side("from");
+    f.to = side("to");
+    if (f.from == f.to)
+      throw InputError(o.where_key("to"), f.from < 0 ? "joins the sea to the sea" : "joins a room to itself",
+                       "give two different sides");
+    f.area_m2 = o.positive("area_m2");
+    const auto p = o.numbers("position_m", 3);
+    f.x_m = p[0];
+    f.y_m = p[1];
+    f.z_bottom_m = p[2];
+    const double height = o.optional_number("height_m").value_or(0.0);
+    if (height < 0.0)
+      throw InputError(o.where_key("height_m"), "must not be negative", "give the opening's height, m");
+    f.z_top_m = f.z_bottom_m + height;
+    const auto cd = o.optional_number("discharge_coefficient");
+    const bool has_k = o.has("loss_coefficients");
+    if (cd && has_k)
+      throw InputError(o.where_key("loss_coefficients"),
+                       "give the discharge coefficient or the losses, not both",
+                       "keep one: F = 1/√Σk replaces Cd");
+    if (has_k) {
+      double sum = 0.0;
+      for (double k : o.numbers("loss_coefficients")) {
+        if (!(k >= 0.0))
+          throw InputError(o.where_key("loss_coefficients"), "a loss coefficient is negative",
+                           "give k >= 0 (MSC.362(92) appendix 2)");
+        sum += k;
+      }
+      if (!(sum > 0.0))
+        throw InputError(o.where_key("loss_coefficients"), "the losses sum to zero",
+                         "add at least the outlet loss k = 1");
+      f.discharge_coefficient = std::min(1.0, 1.0 / std::sqrt(sum));  // MSC.362(92) §2.4
+    } else if (cd) {
+      if (!(*cd > 0.0 && *cd <= 1.0))
+        throw InputError(o.where_key("discharge_coefficient"), "outside (0, 1]",
+                         "typical values are 0.6 to 0.8");
+      f.discharge_coefficient = *cd;
+    }
+    if (f.kind == compartments::FloodOpeningKind::door) {
+      f.collapse_head_m = o.positive("collapse_head_m");
+    } else if (o.has("collapse_head_m")) {
+      throw InputError(o.where_key("collapse_head_m"), "only a door gives way at a head",
+                       "set kind: door, or remove the key");
+    }
+    o.finish();
+    ship.flood_openings.push_back(f);
+  }
+}
+
 }  // namespace
 
 Ship load_ship(const std::string& path) {
@@ -410,12 +489,13 @@ Ship load_ship(const std::string& path) {
   std::vector<std::string> warnings;
   hull::Hull hull = hull::make_hull(std::move(hs.mesh), hs.particulars, hs.source, &warnings);
 
-  Ship ship{path, info, env, std::move(hull), hs.description, {}, {}, {}, {}, std::nullopt, std::nullopt, {}};
+  Ship ship{path, info, env, std::move(hull), hs.description, {}, {}, {}, {}, std::nullopt, std::nullopt, {}, {}};
   ship.warnings = std::move(warnings);
   read_compartments(top, path, ship);
   read_loadcases(top, path, ship);
   read_damage_cases(top, path, ship);
   read_openings(top, path, ship);
+  read_flood_openings(top, path, ship);
   std::set<std::string> names;
   for (const auto& lc : ship.loadcases) names.insert(lc.name);
 

@@ -309,3 +309,79 @@ TEST(Cli, RoRoHullFromTable2FloatsWithTable2sGm) {
   EXPECT_NEAR(j["equilibrium"]["draft_m"].get<double>(), 6.5, 0.05);
   EXPECT_NEAR(j["equilibrium"]["gm_m"].get<double>(), 3.04, 0.14);
 }
+
+namespace {
+const std::string kCross = std::string(FLOODLINE_TEST_DATA) + "/flooding/cross-flooding-barge.yaml";
+
+// Writes `text` as a ship file in the test's temp folder and returns its path.
+std::string write_ship(const std::string& name, const std::string& text) {
+  const auto path = ft::temp_dir("cli") / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+}  // namespace
+
+TEST(Cli, FloodEndsAtTheStaticEquilibriumOfBothWingTanks) {
+  // DS floods the starboard wing tank at once; the duct fills the port one. The final stage is `damage`'s
+  // equilibrium of DSP (both tanks), upright; the stage before cross-flooding is DS's.
+  const CliRun r = run("flood " + kCross + " --loadcase LC --case DS --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["status"], "settled");
+  EXPECT_EQ(j["network"]["rooms"], json({"WP", "HOLD"}));
+  EXPECT_EQ(j["network"]["open_to_sea"], json({"WS"}));
+  ASSERT_FALSE(j["equalisation_time_s"].is_null());
+  EXPECT_LT(j["equalisation_time_s"].get<double>(), 600.0);
+  EXPECT_EQ(j["s_intermediate"], 1.0);  // a cargo ship heeled 6.9° at worst: within 30°, GZ ample
+  for (const char* key : {"time_s", "draft_m", "heel_deg", "trim_m", "water_m3", "level_m", "flow_m3_per_s"})
+    EXPECT_TRUE(j["history"][0].contains(key)) << key;
+  const json& stages = j["stages"];
+  ASSERT_GE(stages.size(), 2u);
+  EXPECT_EQ(stages.back()["label"], "final");
+  const CliRun both = run("damage " + kCross + " --loadcase LC --case DSP --json");
+  const CliRun one = run("damage " + kCross + " --loadcase LC --case DS --json");
+  ASSERT_EQ(both.status, 0) << both.err;
+  const json b = json::parse(both.out)["cases"][0];
+  const json o = json::parse(one.out)["cases"][0];
+  EXPECT_NEAR(stages.back()["result"]["draft_m"].get<double>(), b["draft_m"].get<double>(), 1e-7);
+  EXPECT_NEAR(stages.back()["result"]["heel_deg"].get<double>(), 0.0, 1e-6);
+  EXPECT_NEAR(stages.front()["result"]["heel_deg"].get<double>(), o["heel_deg"].get<double>(), 1e-7);
+  EXPECT_NEAR(stages.front()["result"]["flood_water_t"].get<double>(), o["flood_water_t"].get<double>(),
+              1e-6);
+  // The door to the hold (8 m) holds: the hold stays dry.
+  EXPECT_EQ(j["events"].size(), 0u);
+  EXPECT_EQ(stages.back()["water_m3"][1], 0.0);
+}
+
+TEST(Cli, FloodCsvHasAColumnPerRoomAndOpening) {
+  const CliRun r = run("flood " + kCross + " --loadcase LC --case DS --breach-area 0.5 --time 20 --csv");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string header = r.out.substr(0, r.out.find('\n'));
+  EXPECT_EQ(header,
+            "time_s,draft_m,heel_deg,trim_m,water_m3:WS,level_m:WS,water_m3:WP,level_m:WP,water_m3:HOLD,"
+            "level_m:HOLD,flow_m3_per_s:duct,flow_m3_per_s:hold door,flow_m3_per_s:breach WS");
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1 + 41);  // t = 0, 0.5, …, 20
+}
+
+TEST(Cli, FloodOpeningErrorsNameTheLineAndKey) {
+  std::ifstream in(kCross);
+  const std::string base((std::istreambuf_iterator<char>(in)), {});
+  auto expect_error = [&](const std::string& from, const std::string& to, const std::string& needle) {
+    const auto pos = base.find(from);
+    ASSERT_NE(pos, std::string::npos) << from;
+    std::string text = base;
+    text.replace(pos, from.size(), to);
+    const CliRun r = run("flood " + write_ship("bad-flood.yaml", text) + " --loadcase LC --case DS");
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find("bad-flood.yaml:"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+  };
+  expect_error("    to: WP\n", "    to: WX\n", "unknown compartment 'WX'");
+  expect_error("    collapse_head_m: 8.0\n", "", "collapse_head_m");
+  expect_error("    area_m2: 0.3\n", "    area_m2: -0.3\n", "area_m2");
+  expect_error("    kind: cross_flooding\n", "    kind: pipe\n", "unknown flood opening kind 'pipe'");
+  expect_error("    loss_coefficients: [0.5, 1.0]   # inlet and outlet: F = 1/√1.5 (MSC.362(92))\n",
+               "    loss_coefficients: [0.5, 1.0]\n    discharge_coefficient: 0.7\n", "not both");
+  const CliRun r = run("flood " + kCross + " --loadcase LC --case DS --dt 0");
+  EXPECT_EQ(r.status, 2) << r.err;
+}

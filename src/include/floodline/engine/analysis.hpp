@@ -34,6 +34,12 @@ compartments::DamageResult damage_stability(const Ship& ship, const LoadCase& lc
                                             const compartments::DamageCase& dc,
                                             const compartments::FloodingOptions& options = {});
 
+// A damage case flooded in time (compartments::flood_progressive) through the ship's `flood_openings`, the
+// breached rooms flooding at once (breach.area_m2 = 0) or through a hole of that area each.
+compartments::ProgressiveFlooding progressive_flooding(
+    const Ship& ship, const LoadCase& lc, const compartments::DamageCase& dc,
+    const compartments::ProgressiveFloodingOptions& options, const compartments::Breach& breach = {});
+
 // Which GM of a damaged condition (flooding.hpp): lost buoyancy on the damaged displacement, lost buoyancy
 // on the intact displacement (they differ only when a breached tank held liquid), or by the added-weight
 // method.

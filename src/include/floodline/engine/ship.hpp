@@ -9,6 +9,7 @@
 #include "floodline/compartments/compartment.hpp"
 #include "floodline/compartments/flooding.hpp"
 #include "floodline/compartments/loading.hpp"
+#include "floodline/compartments/progressive.hpp"
 #include "floodline/engine/dynamics/ship_roll.hpp"
 #include "floodline/hull/equilibrium.hpp"
 #include "floodline/hull/hull.hpp"
@@ -68,6 +69,8 @@ struct Ship {
   std::optional<SubdivisionSpec> subdivision;
   std::optional<dynamics::RollProperties> roll;  // `roll:` — inertia and damping for the roll dynamics
   std::vector<std::string> warnings;
+  // `flood_openings:` openings water flows through in time (from/to: compartment indices, −1 the sea).
+  std::vector<compartments::FloodOpening> flood_openings;
 
   const LoadCase& loadcase(const std::string& name) const;  // throws InputError listing the known names
   const compartments::DamageCase& damage_case(const std::string& name) const;  // likewise
