@@ -206,6 +206,7 @@ regulations::SubdivisionData subdivision_data(const Ship& ship, std::optional<re
   d.lateral_area_m2 = s.lateral_area_m2;
   d.lateral_area_lever_m = s.lateral_area_lever_m;
   d.survival_craft_moment_tm = s.survival_craft_moment_tm;
+  d.flood_openings = ship.flood_openings;
   d.validate();
   return d;
 }

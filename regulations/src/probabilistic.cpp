@@ -1,5 +1,7 @@
 #include "floodline/regulations/probabilistic.hpp"
 
+#include "floodline/regulations/intermediate.hpp"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -161,6 +163,9 @@ struct Task {
   std::vector<std::size_t> set;
   double s = 0.0;
   fc::DamageResult result;  // the governing variant
+  double s_intermediate = 1.0;
+  std::optional<double> equalisation_time_s;
+  std::vector<std::size_t> final_set;
 };
 
 int draught_index(fc::Draught d) {
@@ -254,7 +259,7 @@ IndexResult attained_subdivision_index(const hull::Hull& hull, const std::vector
     auto key = std::make_pair(k, set);
     auto it = task_index.find(key);
     if (it != task_index.end()) return it->second;
-    tasks.push_back({which[k], std::move(set), 0.0, {}});
+    tasks.push_back({which[k], std::move(set), 0.0, {}, 1.0, std::nullopt, {}});
     task_index.emplace(std::move(key), tasks.size() - 1);
     return tasks.size() - 1;
   };
@@ -306,19 +311,50 @@ IndexResult attained_subdivision_index(const hull::Hull& hull, const std::vector
         fo.stop_range_deg = 16.0;
         fo.stop_gz_m = 0.12;
       }
-      fc::DamageResult r = fc::flood(hull, cs, *lcs[k], {"", task.set}, openings, env, fo);
-      double s = s_factor(r, openings, task.set, cs, d, displacement[k]);
+      // Flooding in time through the flood openings the set leads to (Reg. 7-2.2, MSC.362(92)): the rooms
+      // that end with water join the final set; the stages give s_intermediate where the rule applies.
+      std::vector<std::size_t> final_set = task.set;
+      double s_int = 1.0;
+      if (!d.flood_openings.empty()) {
+        const fc::DamageCase dc{"", task.set};
+        const fc::FloodingNetwork net = fc::damage_network(cs, dc, d.flood_openings);
+        if (!net.rooms.empty()) {
+          fc::ProgressiveFloodingOptions po;
+          po.duration_s = options.flooding_time_s;
+          po.dt_s = options.flooding_dt_s;
+          po.flooding = fo;
+          po.flooding.stop_range_deg = 7.0;  // s_intermediate caps range at 7° and GZmax at 0.05 m
+          po.flooding.stop_gz_m = 0.05;
+          const fc::ProgressiveFlooding run =
+              fc::flood_progressive(hull, cs, *lcs[k], dc, net, openings, env, po);
+          const bool cross = std::any_of(d.flood_openings.begin(), d.flood_openings.end(), [](const auto& o) {
+            return o.kind == fc::FloodOpeningKind::cross_flooding;
+          });
+          if (d.type == ShipType::passenger || (d.edition == Edition::solas2020 && cross))
+            s_int = assess_intermediate_stages(run, d.type).s_intermediate;
+          task.equalisation_time_s = run.equalisation_time_s;
+          if (!run.stages.empty() && run.status == fc::ProgressiveStatus::settled)
+            for (std::size_t i = 0; i < net.rooms.size(); ++i)
+              if (run.stages.back().water_m3[i] > 1e-6 * cs[net.rooms[i]].volume_m3)
+                final_set.push_back(net.rooms[i]);
+          std::sort(final_set.begin(), final_set.end());
+        }
+      }
+      task.s_intermediate = s_int;
+      task.final_set = final_set;
+      fc::DamageResult r = fc::flood(hull, cs, *lcs[k], {"", final_set}, openings, env, fo);
+      double s = s_factor(r, openings, final_set, cs, d, displacement[k]);
       // Reg. 7-3.1: liquids at 0 or 0.95, whichever is more severe: also the tanks taken intact.
       if (holds_liquid(task.set, cs, *lcs[k])) {
         fo.breached_tanks_keep_liquid = true;
-        fc::DamageResult kept = fc::flood(hull, cs, *lcs[k], {"", task.set}, openings, env, fo);
-        const double s_kept = s_factor(kept, openings, task.set, cs, d, displacement[k]);
+        fc::DamageResult kept = fc::flood(hull, cs, *lcs[k], {"", final_set}, openings, env, fo);
+        const double s_kept = s_factor(kept, openings, final_set, cs, d, displacement[k]);
         if (s_kept < s) {
           s = s_kept;
           r = std::move(kept);
         }
       }
-      task.s = s;
+      task.s = std::min(s, s_int);  // Reg. 7-2.1: s = min(s_intermediate, s_final · s_mom)
       task.result = std::move(r);
       ++done;
     }
@@ -381,6 +417,9 @@ IndexResult attained_subdivision_index(const hull::Hull& hull, const std::vector
           cr.gz_max_m = r.gz_max_m;
           cr.range_deg = r.range_rad * 57.295779513082320876798;
           cr.gz_stopped_at_targets = r.stopped_early;
+          cr.s_intermediate = tasks[governing].s_intermediate;
+          cr.equalisation_time_s = tasks[governing].equalisation_time_s;
+          cr.final_set = tasks[governing].final_set;
         }
         cr.levels.push_back(std::move(lr));
       }

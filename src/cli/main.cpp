@@ -768,6 +768,11 @@ int run_index(const std::string& ship_path, const std::string& edition, int thre
       j["gz_max_m"] = c.gz_max_m;
       j["range_deg"] = c.range_deg;
       j["gz_stopped_at_targets"] = c.gz_stopped_at_targets;
+      j["s_intermediate"] = c.s_intermediate;
+      j["equalisation_time_s"] = c.equalisation_time_s ? json(*c.equalisation_time_s) : json(nullptr);
+      json final_names = json::array();
+      for (std::size_t i : c.final_set) final_names.push_back(ship.compartments[i].name);
+      j["final_compartments"] = final_names;
       json levels = json::array();
       for (const auto& l : c.levels) {
         json names = json::array();

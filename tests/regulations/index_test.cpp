@@ -178,3 +178,65 @@ TEST(Index, WeathertightOpeningUnderTheFinalWaterlineGivesSZero) {
   EXPECT_EQ(weathertight.attained_index, 0.0);
   EXPECT_NEAR(watertight.attained_index, 0.8655003157, 1e-9);
 }
+
+namespace {
+
+// Box 100 × 20 × 10 m at T 5 m, KG 6 m, wing tanks WS/WP (x 40–60, |y| 6–10) joined by a duct.
+struct CrossFloodedBarge {
+  fh::Hull hull{fh::make_box_mesh(100, 20, 10), {100, 20, 10, 50}};
+  std::vector<fc::Compartment> comps;
+  fc::LoadingCondition lc;
+  fr::SubdivisionData data;
+  explicit CrossFloodedBarge(double duct_area_m2) {
+    comps = fc::build_compartments(
+        hull, {box("WS", {40, 60}, {6, 10}, {0, 10}, 1.0), box("WP", {40, 60}, {-10, -6}, {0, 10}, 1.0)});
+    lc.name = "LC";
+    lc.items.push_back({"barge", 10250.0, {50.0, 0.0, 6.0}});
+    data.ls_m = 100;
+    data.breadth_m = 20;
+    data.zones_x_m = {0, 20, 40, 60, 80, 100};
+    fc::FloodOpening duct{"duct", 0, 1, duct_area_m2, 0.8, 0.0, 0.0, fc::FloodOpeningKind::cross_flooding,
+                          50.0};
+    data.flood_openings = {duct};
+  }
+  // The ds result of the case whose first level floods one wing tank alone (the arrangement is symmetric:
+  // one side stands for both).
+  fr::CaseResult wing_case(fr::Edition edition) {
+    data.edition = edition;
+    const fr::IndexResult r = fr::attained_subdivision_index(hull, comps, {}, {&lc, &lc, &lc}, data, {}, {});
+    for (const auto& c : r.results)
+      if (c.draught == fc::Draught::ds && c.levels.front().governing.size() == 1) return c;
+    ADD_FAILURE() << "no case floods one wing tank alone";
+    return {};
+  }
+};
+
+}  // namespace
+
+TEST(Index, CrossFloodingWithinTenMinutesJoinsTheFinalStage) {
+  // A 0.3 m² duct equalises in about 6 minutes: the final stage is both tanks (upright); a cargo ship under
+  // SOLAS 2020 with a cross-flooding device also has s_intermediate, here 1 (heel 6.9° < 30°, GZ ample).
+  CrossFloodedBarge b(0.3);
+  const fr::CaseResult c = b.wing_case(fr::Edition::solas2020);
+  ASSERT_TRUE(c.equalisation_time_s.has_value());
+  EXPECT_LT(*c.equalisation_time_s, 600.0);
+  EXPECT_EQ(c.final_set, (std::vector<std::size_t>{0, 1}));
+  EXPECT_NEAR(c.theta_e_deg, 0.0, 1e-6);
+  EXPECT_EQ(c.s_intermediate, 1.0);
+  EXPECT_EQ(c.s, 1.0);
+}
+
+TEST(Index, CrossFloodingBeyondTenMinutesGivesSZeroUnder2020) {
+  // A 0.01 m² duct takes hours: SOLAS 2020 (cargo with a cross-flooding device) gives s_intermediate = 0,
+  // so s = 0 (Reg. 7-2.2); SOLAS 2009 does not apply s_intermediate to cargo ships, and the run not having
+  // settled, the final stage is the breached tank alone.
+  CrossFloodedBarge b(0.01);
+  const fr::CaseResult c2020 = b.wing_case(fr::Edition::solas2020);
+  EXPECT_EQ(c2020.s_intermediate, 0.0);
+  EXPECT_EQ(c2020.s, 0.0);
+  const fr::CaseResult c2009 = b.wing_case(fr::Edition::solas2009);
+  EXPECT_EQ(c2009.s_intermediate, 1.0);
+  EXPECT_EQ(c2009.final_set.size(), 1u);
+  EXPECT_GT(c2009.theta_e_deg, 5.0);
+  EXPECT_GT(c2009.s, 0.9);
+}

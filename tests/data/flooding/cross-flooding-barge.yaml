@@ -46,3 +46,7 @@ flood_openings:
     position_m: [40, 8, 0]
     height_m: 2.0
     collapse_head_m: 8.0
+subdivision:
+  zones_x_m: [0, 20, 40, 60, 80, 100]
+  initial_conditions: {ds: LC, dp: LC, dl: LC}
+  edition: "2020"

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "floodline/compartments/flooding.hpp"
+#include "floodline/compartments/progressive.hpp"
 #include "floodline/regulations/solas_b1.hpp"
 
 namespace floodline::regulations {
@@ -35,7 +36,13 @@ struct SubdivisionData {
   std::optional<int> persons_n1, persons_n2, persons_on_board, passengers;
   double lateral_area_m2 = 0.0, lateral_area_lever_m = 0.0;  // wind moment (A above WL, Z to T/2)
   double survival_craft_moment_tm =
-      0.0;                // M_survivalcraft of Reg. 7-2.4.1.3 (davit-launched craft swung out)
+      0.0;  // M_survivalcraft of Reg. 7-2.4.1.3 (davit-launched craft swung out)
+  // Openings water flows through in time (from/to compartment indices, −1 the sea): cross-flooding ducts,
+  // doors, internal openings. A flooding set they lead from is flooded in time (compartments::
+  // flood_progressive, the breached rooms at once): its final set takes in the rooms that end with water,
+  // and its intermediate stages give s_intermediate (Reg. 7-2.2) for passenger ships, and for cargo ships
+  // with cross-flooding devices under SOLAS 2020.
+  std::vector<compartments::FloodOpening> flood_openings;
   void validate() const;  // throws InputError (zones not increasing, Ls <= 0, missing persons...)
 };
 
@@ -54,7 +61,8 @@ struct IndexOptions {
   SideCombination sides = SideCombination::mean;  // Reg. 7.5: mean of port and starboard, or the worse side
   int threads = 0;                                // 0: all hardware threads
   double gz_step_deg = 1.0, gz_extent_deg = 60.0;
-  bool progress = false;  // a progress bar on stderr
+  double flooding_time_s = 1200.0, flooding_dt_s = 1.0;  // the run of a set with flood openings
+  bool progress = false;                                 // a progress bar on stderr
   void validate() const;
 };
 
@@ -75,6 +83,10 @@ struct CaseResult {
   double contribution = 0.0;  // p·s (times ½ when port and starboard are averaged)
   // The final-stage figures of the set that governs the first level:
   double theta_e_deg = 0, gz_max_m = 0, range_deg = 0;
+  // Intermediate stages of that set (Reg. 7-2.2): 1 when it has none or the rule does not apply.
+  double s_intermediate = 1.0;
+  std::optional<double> equalisation_time_s;  // through its cross-flooding devices, if any
+  std::vector<std::size_t> final_set;         // the set after flooding in time (with the rooms reached)
   bool gz_stopped_at_targets = false;  // the curve stopped once s was capped: GZmax, range are "at least"
   compartments::DamageStatus status = compartments::DamageStatus::survives;
 };
