@@ -104,4 +104,28 @@ static void BM_ProgressiveFlooding1000Rooms(benchmark::State& state) {
 }
 BENCHMARK(BM_ProgressiveFlooding1000Rooms)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The ship free to float on the 20 000-triangle Wigley hull: the wing room breached at once floods the hold
+// next to it through a 0.5 m² opening at the floor, 0.5 s steps until the flows die out, with the stages.
+static void BM_ProgressiveFloatingWigley20k(benchmark::State& state) {
+  const Setup& s = setup();
+  fc::FloodOpening door{"door", 0, 2, 0.5, 0.6, 1.0, 2.0};
+  door.x_m = 55;
+  door.y_m = 5;
+  const fc::DamageCase d{"WING", {0}};
+  const fc::FloodingNetwork net = fc::damage_network(s.comps, d, {door});
+  fc::ProgressiveFloodingOptions o;
+  o.duration_s = 1200;
+  o.dt_s = 0.5;
+  double end = 0.0, steps = 0.0;
+  for (auto _ : state) {
+    const auto p = fc::flood_progressive(s.hull, s.comps, s.lc, d, net, {}, {}, o);
+    end = p.end_time_s;
+    steps = static_cast<double>(p.history.states.size() - 1);
+    benchmark::DoNotOptimize(p);
+  }
+  state.counters["flooding_time_s"] = end;
+  state.counters["steps"] = steps;
+}
+BENCHMARK(BM_ProgressiveFloatingWigley20k)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 BENCHMARK_MAIN();
