@@ -372,9 +372,10 @@ class Stepper {
       const Eigen::VectorXd rhs = -r;
       dw = lu_.solve(rhs);
       // A full room is a stiff reservoir (its level moves 1e6 times faster than an open room's): there the
-      // residual bottoms out at the rounding of W times the Jacobian. A step at the rounding of W has converged.
-      if (dw.lpNorm<Eigen::Infinity>() <= 8.0 * std::numeric_limits<double>::epsilon() *
-                                              std::max(1.0, w->lpNorm<Eigen::Infinity>())) {
+      // residual bottoms out at the rounding of W times the Jacobian. A step at the rounding of W has
+      // converged.
+      if (dw.lpNorm<Eigen::Infinity>() <=
+          8.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, w->lpNorm<Eigen::Infinity>())) {
         balance(r, w);
         return true;
       }

@@ -489,7 +489,8 @@ Ship load_ship(const std::string& path) {
   std::vector<std::string> warnings;
   hull::Hull hull = hull::make_hull(std::move(hs.mesh), hs.particulars, hs.source, &warnings);
 
-  Ship ship{path, info, env, std::move(hull), hs.description, {}, {}, {}, {}, std::nullopt, std::nullopt, {}, {}};
+  Ship ship{path,         info, env, std::move(hull), hs.description, {}, {}, {}, {}, std::nullopt,
+            std::nullopt, {},   {}};
   ship.warnings = std::move(warnings);
   read_compartments(top, path, ship);
   read_loadcases(top, path, ship);

@@ -98,8 +98,8 @@ TEST(ProgressiveFloating, SideRoomThroughABreachEndsAtTheStaticEquilibrium) {
 }
 
 TEST(ProgressiveFloating, ANeighbourFloodedThroughADoorwayEndsAtTheStaticEquilibriumOfBoth) {
-  // The breached room (open to the sea at once) passes water through a 1 m² doorway (0.5 × 2 m) at its floor into the
-  // room aft of it: the end state is flood() of both rooms.
+  // The breached room (open to the sea at once) passes water through a 1 m² doorway (0.5 × 2 m) at its floor
+  // into the room aft of it: the end state is flood() of both rooms.
   Barge b({box("A", {40, 60}, {-10, 10}, {0, 10}), box("B", {30, 40}, {-10, 10}, {0, 10})});
   fc::FloodOpening door{"doorway", 0, 1, 1.0, 0.6, 0.0, 2.0};
   door.x_m = 40;
