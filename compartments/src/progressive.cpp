@@ -341,7 +341,8 @@ class Stepper {
     levels(*w, *lv, lv);
     flows(*lv, q);
     if (n_ == 0) return true;
-    Eigen::VectorXd r(static_cast<Eigen::Index>(n_)), dw(static_cast<Eigen::Index>(n_));
+    // Scratch vectors are members: after the first step they are reused without allocating.
+    Eigen::VectorXd& r = r_;
     for (int it = 0; it < max_it_; ++it) {
       ++*iterations;
       // R = W − W_old + dt·(outflow − inflow); J = I + dt·∂(outflow − inflow)/∂W.
@@ -350,31 +351,32 @@ class Stepper {
         balance(r, w);
         return true;
       }
-      std::vector<Eigen::Triplet<double>> t = pattern_;
-      for (std::size_t i = 0; i < n_; ++i) t.emplace_back(static_cast<int>(i), static_cast<int>(i), 1.0);
+      triplets_.assign(pattern_.begin(), pattern_.end());
+      for (std::size_t i = 0; i < n_; ++i)
+        triplets_.emplace_back(static_cast<int>(i), static_cast<int>(i), 1.0);
       for (std::size_t k = 0; k < frame_.size(); ++k) {
         const auto& o = frame_[k];
         const double dq_from =
             o.from >= 0 ? (*q)[k].dq_dh_from * (*lv)[static_cast<std::size_t>(o.from)].dh_dw : 0.0;
         const double dq_to = o.to >= 0 ? (*q)[k].dq_dh_to * (*lv)[static_cast<std::size_t>(o.to)].dh_dw : 0.0;
         if (o.from >= 0) {
-          t.emplace_back(o.from, o.from, dt * dq_from);
-          if (o.to >= 0) t.emplace_back(o.from, o.to, dt * dq_to);
+          triplets_.emplace_back(o.from, o.from, dt * dq_from);
+          if (o.to >= 0) triplets_.emplace_back(o.from, o.to, dt * dq_to);
         }
         if (o.to >= 0) {
-          t.emplace_back(o.to, o.to, -dt * dq_to);
-          if (o.from >= 0) t.emplace_back(o.to, o.from, -dt * dq_from);
+          triplets_.emplace_back(o.to, o.to, -dt * dq_to);
+          if (o.from >= 0) triplets_.emplace_back(o.to, o.from, -dt * dq_from);
         }
       }
-      jac_.setFromTriplets(t.begin(), t.end());
+      jac_.setFromTriplets(triplets_.begin(), triplets_.end());
       lu_.factorize(jac_);
       if (lu_.info() != Eigen::Success) return false;
-      const Eigen::VectorXd rhs = -r;
-      dw = lu_.solve(rhs);
-      // A full room is a stiff reservoir (its level moves 1e6 times faster than an open room's): there the
+      rhs_ = -r;
+      dw_ = lu_.solve(rhs_);
+      // A full room is a stiff reservoir (its level moves 1e4 times faster than an open room's): there the
       // residual bottoms out at the rounding of W times the Jacobian. A step at the rounding of W has
       // converged.
-      if (dw.lpNorm<Eigen::Infinity>() <=
+      if (dw_.lpNorm<Eigen::Infinity>() <=
           8.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, w->lpNorm<Eigen::Infinity>())) {
         balance(r, w);
         return true;
@@ -383,19 +385,16 @@ class Stepper {
       const double r0 = r.lpNorm<Eigen::Infinity>();
       double lambda = 1.0;
       for (int ls = 0; ls < 30; ++ls) {
-        const Eigen::VectorXd trial = *w + lambda * dw;
-        std::vector<Level> lt;
-        levels(trial, *lv, &lt);
-        std::vector<OpeningFlow> qt;
-        flows(lt, &qt);
-        Eigen::VectorXd rt(static_cast<Eigen::Index>(n_));
-        residual(trial, w_old, qt, dt, &rt);
-        if (rt.lpNorm<Eigen::Infinity>() < r0 || ls == 29) {
-          *w = trial;
-          *lv = std::move(lt);
-          *q = std::move(qt);
-          if (rt.lpNorm<Eigen::Infinity>() <= tol_) {
-            balance(rt, w);
+        trial_ = *w + lambda * dw_;
+        levels(trial_, *lv, &lt_);
+        flows(lt_, &qt_);
+        residual(trial_, w_old, qt_, dt, &rt_);
+        if (rt_.lpNorm<Eigen::Infinity>() < r0 || ls == 29) {
+          std::swap(*w, trial_);
+          std::swap(*lv, lt_);
+          std::swap(*q, qt_);
+          if (rt_.lpNorm<Eigen::Infinity>() <= tol_) {
+            balance(rt_, w);
             return true;
           }
           break;
@@ -454,10 +453,19 @@ class Stepper {
   std::vector<bool> open_;
   std::vector<FloodOpening> frame_;  // the openings with their heights along the current normal
   double sea_ = 0.0;
-  std::vector<Eigen::Triplet<double>> pattern_;
+  std::vector<Eigen::Triplet<double>> pattern_, triplets_;
+  Eigen::VectorXd r_, rhs_, dw_, trial_, rt_;  // scratch of step()
+  std::vector<Level> lt_;
+  std::vector<OpeningFlow> qt_;
   Eigen::SparseMatrix<double> jac_;
   Eigen::UmfPackLU<Eigen::SparseMatrix<double>> lu_;
 };
+
+std::string seconds(double t) {  // a time as people write it: 2.3, not 2.300000
+  std::ostringstream s;
+  s << t;
+  return s.str();
+}
 
 double sea_inflow(const FloodingNetwork& net, const std::vector<OpeningFlow>& q, double dt) {
   double in = 0.0;
@@ -509,14 +517,15 @@ FloodingHistory flood_fixed_ship(const std::vector<Compartment>& compartments, c
   const int steps = static_cast<int>(std::ceil(opt.duration_s / opt.dt_s - 1e-9));
   for (int step = 1; step <= steps; ++step) {
     const double dt = std::min(opt.dt_s, opt.duration_s - (step - 1) * opt.dt_s);
+    const double t = (step - 1) * opt.dt_s + dt;
     const Eigen::VectorXd w_old = w;
     if (!st.step(w_old, dt, &w, &lv, &q, &hist.newton_iterations)) {
       hist.converged = false;
-      hist.message = "Newton did not converge at t = " + std::to_string(step * opt.dt_s) + " s";
+      hist.message = "Newton did not converge at t = " + seconds(t) + " s";
     }
     hist.sea_inflow_m3 += sea_inflow(net, q, dt);
-    st.collapse_doors(lv, step * opt.dt_s, &hist.events);
-    if (step % opt.record_every == 0 || step == steps || !hist.converged) record(step * opt.dt_s);
+    st.collapse_doors(lv, t, &hist.events);
+    if (step % opt.record_every == 0 || step == steps || !hist.converged) record(t);
     if (!hist.converged) break;
   }
   return hist;
@@ -649,7 +658,7 @@ ProgressiveFlooding flood_progressive(const hull::Hull& hull, const std::vector<
     s.time_s = t;
     s.water_m3.assign(w.data(), w.data() + w.size());
     s.result = flood_stage(hull, cs, lc, damage, stage_of(w), openings, env, fo);
-    s.label = std::string("t = ") + std::to_string(t) + " s: " + to_string(s.result.status);
+    s.label = "t = " + seconds(t) + " s: " + to_string(s.result.status);
     out.status = s.result.status == DamageStatus::sinks      ? ProgressiveStatus::sinks
                  : s.result.status == DamageStatus::capsizes ? ProgressiveStatus::capsizes
                                                              : ProgressiveStatus::not_converged;
@@ -685,12 +694,10 @@ ProgressiveFlooding flood_progressive(const hull::Hull& hull, const std::vector<
   out.history.states.push_back(all.back());
   const int steps = static_cast<int>(std::ceil(opt.duration_s / opt.dt_s - 1e-9));
   Eigen::VectorXd w_eq = w;  // the water of the last equilibrium solved
-  double last_duct_flow_time = 0.0;
   bool settled = false;
-  int step = 1;
-  for (; step <= steps; ++step) {
-    const double t = step * opt.dt_s;
+  for (int step = 1; step <= steps; ++step) {
     const double dt = std::min(opt.dt_s, opt.duration_s - (step - 1) * opt.dt_s);
+    const double t = (step - 1) * opt.dt_s + dt;
     const Eigen::VectorXd w_old = w;
     // Flows in the current frame, then the floating position for the new water, until the two agree.
     bool coupled = false, newton = true;
@@ -722,7 +729,7 @@ ProgressiveFlooding flood_progressive(const hull::Hull& hull, const std::vector<
       out.status = ProgressiveStatus::not_converged;
       out.message =
           std::string(!newton ? "Newton on the room water" : "the coupling of flows and floating position") +
-          " did not converge at t = " + std::to_string(t) + " s";
+          " did not converge at t = " + seconds(t) + " s";
       out.history.converged = false;
       out.history.message = out.message;
       out.end_time_s = t;
@@ -730,13 +737,8 @@ ProgressiveFlooding flood_progressive(const hull::Hull& hull, const std::vector<
     }
     out.history.sea_inflow_m3 += sea_inflow(net, q, dt);
     st.collapse_doors(lv, t, &out.history.events);
-    double max_flow = 0.0, max_duct = 0.0;
-    for (std::size_t k = 0; k < q.size(); ++k) {
-      max_flow = std::max(max_flow, std::abs(q[k].q_m3_per_s));
-      if (net.openings[k].kind == FloodOpeningKind::cross_flooding)
-        max_duct = std::max(max_duct, std::abs(q[k].q_m3_per_s));
-    }
-    if (max_duct > opt.settled_flow_m3_per_s) last_duct_flow_time = t;
+    double max_flow = 0.0;
+    for (const OpeningFlow& f : q) max_flow = std::max(max_flow, std::abs(f.q_m3_per_s));
     all.push_back(state(t));
     settled = max_flow <= opt.settled_flow_m3_per_s;
     const bool last = step == steps || (settled && opt.stop_when_settled);
@@ -749,27 +751,29 @@ ProgressiveFlooding flood_progressive(const hull::Hull& hull, const std::vector<
     out.message = settled ? "the flows died out" : "still flowing at the end of the run";
   }
   if (out.has_cross_flooding && settled) {
-    // The first state after the last one in which a duct still carried water.
-    for (const FloodingState& s : all)
-      if (s.time_s > last_duct_flow_time - 1e-12) {
-        out.equalisation_time_s = s.time_s;
-        break;
-      }
+    // The first state after the last one in which a duct still carried water (t = 0 if none ever did).
+    std::size_t after = 0;
+    for (std::size_t k = 0; k < all.size(); ++k)
+      for (std::size_t o = 0; o < net.openings.size(); ++o)
+        if (net.openings[o].kind == FloodOpeningKind::cross_flooding &&
+            std::abs(all[k].flow_m3_per_s[o]) > opt.settled_flow_m3_per_s)
+          after = k + 1;
+    out.equalisation_time_s = all[after].time_s;  // settled: the last state carries no flow
   }
 
   // Stages: t = 0 when the breached rooms flood at once (the stage before progressive or cross-flooding),
   // the first states holding the given fractions of the final water, the largest heel, then the final.
-  const double final_water = all.back().water_m3.empty() ? 0.0
-                                                         : std::accumulate(all.back().water_m3.begin(),
-                                                                           all.back().water_m3.end(), 0.0);
+  std::vector<double> held(all.size());  // the network's water per state
+  for (std::size_t k = 0; k < all.size(); ++k)
+    held[k] = std::accumulate(all[k].water_m3.begin(), all[k].water_m3.end(), 0.0);
+  const double final_water = held.back();
   std::vector<std::pair<std::size_t, std::string>> picks;
   if (!net.open_to_sea.empty() && n > 0 && all.size() > 1)
     picks.push_back({0, "before flooding through openings"});
   if (final_water > 0.0)
     for (double f : opt.stage_fractions)
       for (std::size_t k = 0; k + 1 < all.size(); ++k) {
-        const double sum = std::accumulate(all[k].water_m3.begin(), all[k].water_m3.end(), 0.0);
-        if (sum >= f * final_water) {
+        if (held[k] >= f * final_water) {
           std::ostringstream label;
           label << f * 100 << " % of the final water";
           picks.push_back({k, label.str()});

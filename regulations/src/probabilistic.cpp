@@ -296,6 +296,13 @@ IndexResult attained_subdivision_index(const hull::Hull& hull, const std::vector
   const int threads = options.threads > 0
                           ? options.threads
                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  // Reg. 7-2.2: s_intermediate for passenger ships, and (SOLAS 2020) for cargo ships fitted with
+  // cross-flooding devices.
+  const bool cross_flooding_devices =
+      std::any_of(d.flood_openings.begin(), d.flood_openings.end(),
+                  [](const auto& o) { return o.kind == fc::FloodOpeningKind::cross_flooding; });
+  const bool intermediate_applies =
+      d.type == ShipType::passenger || (d.edition == Edition::solas2020 && cross_flooding_devices);
   std::atomic<std::size_t> next{0}, done{0};
   auto work = [&]() {
     for (std::size_t t = next++; t < tasks.size(); t = next++) {
@@ -327,11 +334,7 @@ IndexResult attained_subdivision_index(const hull::Hull& hull, const std::vector
           po.flooding.stop_gz_m = 0.05;
           const fc::ProgressiveFlooding run =
               fc::flood_progressive(hull, cs, *lcs[k], dc, net, openings, env, po);
-          const bool cross = std::any_of(d.flood_openings.begin(), d.flood_openings.end(), [](const auto& o) {
-            return o.kind == fc::FloodOpeningKind::cross_flooding;
-          });
-          if (d.type == ShipType::passenger || (d.edition == Edition::solas2020 && cross))
-            s_int = assess_intermediate_stages(run, d.type).s_intermediate;
+          if (intermediate_applies) s_int = assess_intermediate_stages(run, d.type).s_intermediate;
           task.equalisation_time_s = run.equalisation_time_s;
           if (!run.stages.empty() && run.status == fc::ProgressiveStatus::settled)
             for (std::size_t i = 0; i < net.rooms.size(); ++i)

@@ -10,6 +10,7 @@
 #include "floodline/hull/error.hpp"
 #include "floodline/hull/mesh.hpp"
 #include "floodline/hull/parametric.hpp"
+#include "floodline/regulations/intermediate.hpp"
 #include "yaml_reader.hpp"
 
 namespace floodline::engine {
@@ -437,10 +438,11 @@ void read_flood_openings(MapReader& top, const std::string& path, Ship& ship) {
                            "give k >= 0 (MSC.362(92) appendix 2)");
         sum += k;
       }
-      if (!(sum > 0.0))
-        throw InputError(o.where_key("loss_coefficients"), "the losses sum to zero",
-                         "add at least the outlet loss k = 1");
-      f.discharge_coefficient = std::min(1.0, 1.0 / std::sqrt(sum));  // MSC.362(92) §2.4
+      try {
+        f.discharge_coefficient = regulations::cross_flooding_reduction_factor(sum);
+      } catch (const InputError& e) {
+        throw InputError(o.where_key("loss_coefficients"), e.problem(), e.fix());
+      }
     } else if (cd) {
       if (!(*cd > 0.0 && *cd <= 1.0))
         throw InputError(o.where_key("discharge_coefficient"), "outside (0, 1]",

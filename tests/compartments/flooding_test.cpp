@@ -7,25 +7,18 @@
 #include "floodline/compartments/flooding.hpp"
 #include "floodline/hull/error.hpp"
 #include "section2d.hpp"
+#include "test_compartments.hpp"
 #include "test_hulls.hpp"
 
 namespace fc = floodline::compartments;
 namespace fh = floodline::hull;
 namespace ft = floodline::testing;
 
+using floodline::testing::box_compartment;
+
 namespace {
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 const double L = 100, B = 20, D = 10, T = 5, KG = 6, V = L * B * T;
-
-fc::CompartmentDefinition box(const std::string& name, std::array<double, 2> x, std::array<double, 2> y,
-                              std::array<double, 2> z, double mu = 1.0) {
-  fc::CompartmentDefinition d;
-  d.name = name;
-  d.region = {x, y, z};
-  d.permeability = mu;
-  d.where = "test " + name;
-  return d;
-}
 
 fc::LoadingCondition barge_load() {
   fc::LoadingCondition lc;
@@ -49,7 +42,7 @@ struct Barge {
 
 TEST(LostBuoyancy, MidshipCompartmentSinkageAndGm) {
   Barge b;
-  const fc::DamageResult r = b.flood({box("C1", {40, 60}, {-10, 10}, {0, 10})}, {0});
+  const fc::DamageResult r = b.flood({box_compartment("C1", {40, 60}, {-10, 10}, {0, 10})}, {0});
   ASSERT_EQ(r.status, fc::DamageStatus::survives) << r.message;
   const double t1 = T * L / (L - 20);  // 6.25
   EXPECT_NEAR(r.equilibrium.waterplane.draft_m, t1, 1e-9);
@@ -65,7 +58,7 @@ TEST(AddedWeight, MidshipCompartmentSameRightingMoment) {
   Barge b;
   fc::FloodingOptions o;
   o.method = fc::FloodingMethod::added_weight;
-  const fc::DamageResult r = b.flood({box("C1", {40, 60}, {-10, 10}, {0, 10})}, {0}, o);
+  const fc::DamageResult r = b.flood({box_compartment("C1", {40, 60}, {-10, 10}, {0, 10})}, {0}, o);
   ASSERT_EQ(r.status, fc::DamageStatus::survives) << r.message;
   // verification.md §1: 1.9667 m with the flood water's free surface; ∇·2.4583 = (∇ + 2500)·1.9667.
   const double t1 = 6.25, gm_lb = t1 / 2 + 80 * B * B * B / (12 * V) - KG;
@@ -77,7 +70,7 @@ TEST(AddedWeight, MidshipCompartmentSameRightingMoment) {
 
 TEST(LostBuoyancy, BowCompartmentTrimsByTheBow) {
   Barge b;
-  const fc::DamageResult r = b.flood({box("BOW", {90, 100}, {-10, 10}, {0, 10})}, {0});
+  const fc::DamageResult r = b.flood({box_compartment("BOW", {90, 100}, {-10, 10}, {0, 10})}, {0});
   ASSERT_EQ(r.status, fc::DamageStatus::survives) << r.message;
   const double trim_angle = std::atan(r.equilibrium.waterplane.trim_m / L);
   EXPECT_NEAR(trim_angle / kDeg, -2.4184, 1e-4);  // negative trim = by the bow
@@ -86,8 +79,8 @@ TEST(LostBuoyancy, BowCompartmentTrimsByTheBow) {
 
 TEST(LostBuoyancy, WingCompartmentHeelsToItsSideAndItsMirrorTheOtherWay) {
   Barge a, b;
-  const fc::DamageResult port = a.flood({box("WP", {40, 60}, {6, 10}, {0, 10})}, {0});
-  const fc::DamageResult stbd = b.flood({box("WS", {40, 60}, {-10, -6}, {0, 10})}, {0});
+  const fc::DamageResult port = a.flood({box_compartment("WP", {40, 60}, {6, 10}, {0, 10})}, {0});
+  const fc::DamageResult stbd = b.flood({box_compartment("WS", {40, 60}, {-10, -6}, {0, 10})}, {0});
   ASSERT_EQ(port.status, fc::DamageStatus::survives);
   ASSERT_EQ(stbd.status, fc::DamageStatus::survives);
   EXPECT_LT(port.equilibrium.attitude.heel_rad, -0.01);  // port down: negative heel
@@ -103,8 +96,8 @@ TEST(LostBuoyancy, WingCompartmentHeelsToItsSideAndItsMirrorTheOtherWay) {
 
 TEST(LostBuoyancy, ZeroPermeabilityOrAboveTheWaterlineChangesNothing) {
   Barge a, b;
-  const fc::DamageResult none = a.flood({box("C1", {40, 60}, {-10, 10}, {0, 10}, 0.0)}, {0});
-  const fc::DamageResult high = b.flood({box("HIGH", {40, 60}, {-10, 10}, {6, 10})}, {0});
+  const fc::DamageResult none = a.flood({box_compartment("C1", {40, 60}, {-10, 10}, {0, 10}, 0.0)}, {0});
+  const fc::DamageResult high = b.flood({box_compartment("HIGH", {40, 60}, {-10, 10}, {6, 10})}, {0});
   for (const auto* r : {&none, &high}) {
     ASSERT_EQ(r->status, fc::DamageStatus::survives);
     EXPECT_NEAR(r->equilibrium.waterplane.draft_m, T, 1e-9);
@@ -118,7 +111,8 @@ TEST(LostBuoyancy, UnprotectedOpeningLimitsTheRange) {
   // An air pipe on the starboard deck edge amidships, 1 m above the deck: with the wall-sided deck edge
   // immersing at 26.57° the pipe end goes under a little later.
   const fc::Opening pipe{"air pipe", {50.0, -9.0, 11.0}, fc::OpeningKind::unprotected, -1};
-  const fc::DamageResult r = b.flood({box("C1", {40, 60}, {-10, 10}, {0, 2}, 1.0)}, {0}, {}, {pipe});
+  const fc::DamageResult r =
+      b.flood({box_compartment("C1", {40, 60}, {-10, 10}, {0, 2}, 1.0)}, {0}, {}, {pipe});
   ASSERT_EQ(r.status, fc::DamageStatus::survives);
   ASSERT_TRUE(r.theta_v_by_opening);
   EXPECT_EQ(r.theta_v_opening, "air pipe");
@@ -146,14 +140,14 @@ TEST(LostBuoyancy, UnprotectedOpeningLimitsTheRange) {
 TEST(LostBuoyancy, TooMuchFloodingSinks) {
   Barge b;
   // Everything but 1 m at each end floods: 2 × 1 m × 20 m × 10 m = 400 m³ left for 10 000 m³ of displacement.
-  const fc::DamageResult r = b.flood({box("ALL", {1, 99}, {-10, 10}, {0, 10})}, {0});
+  const fc::DamageResult r = b.flood({box_compartment("ALL", {1, 99}, {-10, 10}, {0, 10})}, {0});
   EXPECT_EQ(r.status, fc::DamageStatus::sinks);
   EXPECT_FALSE(r.message.empty());
 }
 
 TEST(Tanks, FreeSurfaceMomentOfARectangularTankIsRhoLB3Over12) {
   Barge b;
-  b.comps = fc::build_compartments(b.hull, {box("TANK", {40, 60}, {-5, 5}, {1, 4})});
+  b.comps = fc::build_compartments(b.hull, {box_compartment("TANK", {40, 60}, {-5, 5}, {1, 4})});
   fc::LoadingCondition lc;
   lc.items.push_back({"barge", 10250.0 - 300.0, {50.0, 0.0, KG}});
   lc.tanks.push_back({0, 300.0, 1.0});  // half full: 1.5 m of fresh water
@@ -167,7 +161,7 @@ TEST(Tanks, FreeSurfaceMomentOfARectangularTankIsRhoLB3Over12) {
 
 TEST(Tanks, GzWithMovingLiquidEqualsExactClippingAt30Degrees) {
   Barge b;
-  b.comps = fc::build_compartments(b.hull, {box("TANK", {40, 60}, {-5, 5}, {1, 4})});
+  b.comps = fc::build_compartments(b.hull, {box_compartment("TANK", {40, 60}, {-5, 5}, {1, 4})});
   fc::LoadingCondition lc;
   lc.items.push_back({"barge", 10250.0 - 300.0, {50.0, 0.0, KG}});
   lc.tanks.push_back({0, 300.0, 1.0});
@@ -186,7 +180,7 @@ TEST(Tanks, GzWithMovingLiquidEqualsExactClippingAt30Degrees) {
 
 TEST(Tanks, FillsAndErrors) {
   Barge b;
-  b.comps = fc::build_compartments(b.hull, {box("TANK", {40, 60}, {-5, 5}, {1, 4})});
+  b.comps = fc::build_compartments(b.hull, {box_compartment("TANK", {40, 60}, {-5, 5}, {1, 4})});
   const fc::Compartment& t = b.comps[0];
   EXPECT_NEAR(t.volume_m3, 600.0, 1e-9);
   EXPECT_NEAR(fc::tank_fill_volume_m3(t, fc::FillKind::fraction, 0.25, "w"), 150.0, 1e-9);
@@ -202,7 +196,7 @@ TEST(Tanks, FillsAndErrors) {
 
 TEST(Tanks, BreachedTankLosesItsLiquidOrKeepsIt) {
   Barge b;
-  b.comps = fc::build_compartments(b.hull, {box("TANK", {40, 60}, {-5, 5}, {0, 4})});
+  b.comps = fc::build_compartments(b.hull, {box_compartment("TANK", {40, 60}, {-5, 5}, {0, 4})});
   fc::LoadingCondition lc;
   lc.items.push_back({"barge", 10250.0 - 1.025 * 800.0, {50.0, 0.0, KG}});
   lc.tanks.push_back({0, 800.0, 1.025});  // full of sea water
@@ -221,20 +215,20 @@ TEST(Tanks, BreachedTankLosesItsLiquidOrKeepsIt) {
 
 TEST(Compartments, BadGeometryIsAnInputError) {
   const fh::Hull hull = ft::box_barge();
-  EXPECT_THROW(fc::build_compartments(hull, {box("OUT", {120, 130}, {-5, 5}, {0, 5})}),
+  EXPECT_THROW(fc::build_compartments(hull, {box_compartment("OUT", {120, 130}, {-5, 5}, {0, 5})}),
                floodline::InputError);
   try {
-    fc::build_compartments(hull,
-                           {box("A", {40, 60}, {-10, 10}, {0, 10}), box("B", {55, 70}, {-10, 10}, {0, 10})});
+    fc::build_compartments(hull, {box_compartment("A", {40, 60}, {-10, 10}, {0, 10}),
+                                  box_compartment("B", {55, 70}, {-10, 10}, {0, 10})});
     FAIL() << "overlap accepted";
   } catch (const floodline::InputError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("'A' and 'B' overlap by 1000"), std::string::npos) << m;
   }
   // Sharing a face is not an overlap.
-  EXPECT_NO_THROW(fc::build_compartments(
-      hull, {box("A", {40, 60}, {-10, 10}, {0, 10}), box("B", {60, 70}, {-10, 10}, {0, 10})}));
-  EXPECT_THROW(fc::build_compartments(hull, {box("P", {40, 60}, {-10, 10}, {0, 10}, 1.5)}),
+  EXPECT_NO_THROW(fc::build_compartments(hull, {box_compartment("A", {40, 60}, {-10, 10}, {0, 10}),
+                                                box_compartment("B", {60, 70}, {-10, 10}, {0, 10})}));
+  EXPECT_THROW(fc::build_compartments(hull, {box_compartment("P", {40, 60}, {-10, 10}, {0, 10}, 1.5)}),
                floodline::InputError);
 }
 
@@ -242,11 +236,11 @@ TEST(Compartments, CarvedFromACurvedHull) {
   // A slab of the Wigley hull: its volume is the hull's volume between two waterplanes' worth of x.
   const fh::Hull hull = ft::wigley();
   const std::vector<fc::Compartment> c =
-      fc::build_compartments(hull, {box("MID", {40, 60}, {-20, 20}, {-1, 20})});
+      fc::build_compartments(hull, {box_compartment("MID", {40, 60}, {-20, 20}, {-1, 20})});
   const std::vector<fc::Compartment> aft =
-      fc::build_compartments(hull, {box("AFT", {-1, 40}, {-20, 20}, {-1, 20})});
+      fc::build_compartments(hull, {box_compartment("AFT", {-1, 40}, {-20, 20}, {-1, 20})});
   const std::vector<fc::Compartment> fwd =
-      fc::build_compartments(hull, {box("FWD", {60, 101}, {-20, 20}, {-1, 20})});
+      fc::build_compartments(hull, {box_compartment("FWD", {60, 101}, {-20, 20}, {-1, 20})});
   EXPECT_NEAR(c[0].volume_m3 + aft[0].volume_m3 + fwd[0].volume_m3, hull.total_volume_m3(),
               1e-6 * hull.total_volume_m3());
   EXPECT_NEAR(aft[0].volume_m3, fwd[0].volume_m3, 1e-6 * aft[0].volume_m3);  // fore-and-aft symmetric
@@ -254,8 +248,8 @@ TEST(Compartments, CarvedFromACurvedHull) {
 
 TEST(Compartments, PlacementFromGeometry) {
   const fh::Hull hull = ft::box_barge();
-  const auto c = fc::build_compartments(
-      hull, {box("W", {40, 60}, {6, 10}, {2, 10}), box("C", {20, 45}, {-10, 10}, {0, 2})});
+  const auto c = fc::build_compartments(hull, {box_compartment("W", {40, 60}, {6, 10}, {2, 10}),
+                                               box_compartment("C", {20, 45}, {-10, 10}, {0, 2})});
   const std::vector<double> zones = {0, 20, 40, 60, 80, 100};
   const fc::Placement w = fc::place(c[0], hull, zones, 5.0);
   EXPECT_EQ(w.side, fc::Side::port);
@@ -290,13 +284,13 @@ TEST(Compartments, OwnMeshIsClippedByTheHullAndChecked) {
   m.where = "room.off";
   m.mesh = ft::translated(fh::make_box_mesh(20, 30, 4), {40, 0, 0});  // x 40–60, y −15…15, z 0–4
   const auto a = fc::build_compartments(hull, {m});
-  const auto b = fc::build_compartments(hull, {box("BOX", {40, 60}, {-15, 15}, {0, 4})});
+  const auto b = fc::build_compartments(hull, {box_compartment("BOX", {40, 60}, {-15, 15}, {0, 4})});
   EXPECT_NEAR(a[0].volume_m3, 20 * 20 * 4, 1e-9);
   EXPECT_NEAR(a[0].volume_m3, b[0].volume_m3, 1e-9);
   EXPECT_NEAR(a[0].bounds.y_m[1], 10.0, 1e-12);
   // Overlap with a box compartment is measured on the geometry.
   try {
-    fc::build_compartments(hull, {m, box("UP", {50, 70}, {-10, 10}, {2, 10})});
+    fc::build_compartments(hull, {m, box_compartment("UP", {50, 70}, {-10, 10}, {2, 10})});
     FAIL() << "overlap accepted";
   } catch (const floodline::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("overlap by 400"), std::string::npos) << e.what();
@@ -311,7 +305,7 @@ TEST(Capsize, NoStableHeelAnywhereIsCapsizeNotAFailure) {
   // Δ 8200 t): GZ, held at any heel from −89° to 89°, heels it further to port everywhere but through an
   // unstable balance at about +39°. There is no floating position to find: the status is capsizes.
   fh::Hull hull = fh::make_hull(fh::make_box_mesh(100, 20, 6), {100, 20, 6, 50}, "box 100 x 20 x 6");
-  const auto comps = fc::build_compartments(hull, {box("MP", {30, 70}, {0, 10}, {0, 6}, 1.0)});
+  const auto comps = fc::build_compartments(hull, {box_compartment("MP", {30, 70}, {0, 10}, {0, 6}, 1.0)});
   fc::LoadingCondition lc;
   lc.items.push_back({"barge", 8200.0, {50.0, 0.0, 6.5}});
   const fc::DamageResult r = fc::flood(hull, comps, lc, {"HALF", {0}}, {}, {});

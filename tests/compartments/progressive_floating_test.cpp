@@ -9,24 +9,17 @@
 #include "floodline/compartments/flooding.hpp"
 #include "floodline/compartments/progressive.hpp"
 #include "floodline/hull/error.hpp"
+#include "test_compartments.hpp"
 #include "test_hulls.hpp"
 
 namespace fc = floodline::compartments;
 namespace fh = floodline::hull;
 
+using floodline::testing::box_compartment;
+
 namespace {
 
 constexpr double kG = 9.80665, kDeg = 3.14159265358979323846 / 180.0;
-
-fc::CompartmentDefinition box(const std::string& name, std::array<double, 2> x, std::array<double, 2> y,
-                              std::array<double, 2> z) {
-  fc::CompartmentDefinition d;
-  d.name = name;
-  d.region = {x, y, z};
-  d.permeability = 1.0;
-  d.where = "test " + name;
-  return d;
-}
 
 fc::LoadingCondition barge_load() {
   fc::LoadingCondition lc;
@@ -67,7 +60,7 @@ TEST(ProgressiveFloating, SideRoomThroughABreachEndsAtTheStaticEquilibrium) {
   // A wing room (x 40–60, y 4–10) floods through a 0.5 m² breach slot in the shell. The ship heels to
   // starboard as it fills. Once the flow dies out (below 1e-6 m³/s, a head difference of ~1e-12 m) the room's
   // level is the sea's, so the floating position is the lost-buoyancy equilibrium of flood(): to 1e-7 m.
-  Barge b({box("W", {40, 60}, {4, 10}, {0, 10})});
+  Barge b({box_compartment("W", {40, 60}, {4, 10}, {0, 10})});
   fc::ProgressiveFloodingOptions o;
   o.duration_s = 1200;
   o.dt_s = 1.0;
@@ -100,7 +93,8 @@ TEST(ProgressiveFloating, SideRoomThroughABreachEndsAtTheStaticEquilibrium) {
 TEST(ProgressiveFloating, ANeighbourFloodedThroughADoorwayEndsAtTheStaticEquilibriumOfBoth) {
   // The breached room (open to the sea at once) passes water through a 1 m² doorway (0.5 × 2 m) at its floor
   // into the room aft of it: the end state is flood() of both rooms.
-  Barge b({box("A", {40, 60}, {-10, 10}, {0, 10}), box("B", {30, 40}, {-10, 10}, {0, 10})});
+  Barge b({box_compartment("A", {40, 60}, {-10, 10}, {0, 10}),
+           box_compartment("B", {30, 40}, {-10, 10}, {0, 10})});
   fc::FloodOpening door{"doorway", 0, 1, 1.0, 0.6, 0.0, 2.0};
   door.x_m = 40;
   fc::ProgressiveFloodingOptions o;
@@ -122,7 +116,8 @@ TEST(ProgressiveFloating, CrossFloodingDuctEqualisesAWingTankDamage) {
   // Starboard wing tank breached (at once); a 0.1 m² duct at the floor to the port wing tank. The ship heels
   // to starboard, then rights itself as the port tank fills: the final is flood() of both tanks (upright),
   // the stage before cross-flooding flood() of the starboard one; the duct's equalisation time is reported.
-  Barge b({box("WS", {40, 60}, {6, 10}, {0, 10}), box("WP", {40, 60}, {-10, -6}, {0, 10})});
+  Barge b({box_compartment("WS", {40, 60}, {6, 10}, {0, 10}),
+           box_compartment("WP", {40, 60}, {-10, -6}, {0, 10})});
   fc::FloodOpening duct{"duct", 0, 1, 0.1, 0.8, 0.0, 0.0, fc::FloodOpeningKind::cross_flooding, 50.0, 0.0};
   fc::ProgressiveFloodingOptions o;
   o.duration_s = 3000;
@@ -147,8 +142,8 @@ TEST(ProgressiveFloating, FixedShipDoorGivesWayAtItsHead) {
   // A's floor into room B gives way at 2 m of head: when A's level reaches z = 3, at the closed-form time
   // t = 2S(√5 − √3)/(Cd·A·√(2g)) (within one step); B is dry until then.
   fh::Hull hull = floodline::testing::box_barge();
-  const auto comps = fc::build_compartments(
-      hull, {box("A", {45, 55}, {-5, 5}, {1, 10}), box("B", {35, 45}, {-5, 5}, {1, 10})});
+  const auto comps = fc::build_compartments(hull, {box_compartment("A", {45, 55}, {-5, 5}, {1, 10}),
+                                                   box_compartment("B", {35, 45}, {-5, 5}, {1, 10})});
   fc::FloodingNetwork net;
   net.rooms = {0, 1};
   net.openings.push_back({"bottom", -1, 0, 0.05, 0.6, 1.0, 1.0});
@@ -173,7 +168,8 @@ TEST(ProgressiveFloating, FixedShipDoorGivesWayAtItsHead) {
 }
 
 TEST(ProgressiveFloating, BadNetworksAreInputErrors) {
-  Barge b({box("A", {40, 60}, {-10, 10}, {0, 10}), box("B", {20, 40}, {-10, 10}, {0, 10})});
+  Barge b({box_compartment("A", {40, 60}, {-10, 10}, {0, 10}),
+           box_compartment("B", {20, 40}, {-10, 10}, {0, 10})});
   fc::FloodOpening door{"weak door", 0, 1, 0.3, 0.6, 0.0, 2.0, fc::FloodOpeningKind::door};
   EXPECT_THROW(b.run({"D", {0}}, {door}, {}), floodline::InputError);  // no collapse head
   fc::FloodOpening unknown{"to nowhere", 0, 7, 0.3, 0.6, 0.0, 2.0};

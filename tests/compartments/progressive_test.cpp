@@ -7,24 +7,17 @@
 #include "floodline/compartments/progressive.hpp"
 #include "floodline/hull/error.hpp"
 #include "floodline/hull/hydrostatics.hpp"
+#include "test_compartments.hpp"
 #include "test_hulls.hpp"
 
 namespace fc = floodline::compartments;
 namespace fh = floodline::hull;
 
+using floodline::testing::box_compartment;
+
 namespace {
 
 constexpr double kG = 9.80665;
-
-fc::CompartmentDefinition box(const std::string& name, std::array<double, 2> x, std::array<double, 2> y,
-                              std::array<double, 2> z) {
-  fc::CompartmentDefinition d;
-  d.name = name;
-  d.region = {x, y, z};
-  d.permeability = 1.0;
-  d.where = "test " + name;
-  return d;
-}
 
 struct Rooms {
   fh::Hull hull = floodline::testing::box_barge();  // 100 x 20 x 10 m
@@ -56,7 +49,7 @@ TEST(ProgressiveFlooding, BoxRoomFillsThroughABottomOpeningAsTheClosedForm) {
   // Room 10 x 10 m in plan (S = 100 m²), floor at z = 1; the sea at z = 6 (H0 = 5 m); a 0.05 m² opening at
   // the floor. Backward Euler is first-order: halving dt halves the error, and at dt = 0.05 s the time to
   // reach H = H0/4 is within 5e-4 relative of the closed form.
-  Rooms r({box("R", {45, 55}, {-5, 5}, {1, 10})});
+  Rooms r({box_compartment("R", {45, 55}, {-5, 5}, {1, 10})});
   fc::FloodingNetwork net;
   net.rooms = {0};
   net.openings.push_back({"bottom", -1, 0, 0.05, 0.6, 1.0, 1.0});
@@ -78,7 +71,8 @@ TEST(ProgressiveFlooding, BoxRoomFillsThroughABottomOpeningAsTheClosedForm) {
 TEST(ProgressiveFlooding, TwoRoomsEqualiseThroughAPipeAsTheClosedForm) {
   // Rooms of 100 m² and 200 m² joined at the floor by a 0.02 m² pipe; 500 m³ in the first (5 m), none in the
   // second: √Δ(t) = √Δ0 − Cd·A·√(2g)·(1/S1 + 1/S2)·t/2. Water is conserved to 1e-9 relative every step.
-  Rooms r({box("A", {20, 30}, {-5, 5}, {0, 10}), box("B", {60, 70}, {-10, 10}, {0, 10})});
+  Rooms r(
+      {box_compartment("A", {20, 30}, {-5, 5}, {0, 10}), box_compartment("B", {60, 70}, {-10, 10}, {0, 10})});
   fc::FloodingNetwork net;
   net.rooms = {0, 1};
   net.openings.push_back({"pipe", 0, 1, 0.02, 0.7, 0.0, 0.0});
@@ -103,7 +97,8 @@ TEST(ProgressiveFlooding, SeaWaterIsConservedAndAHighOpeningNeverFlows) {
   // Room A fills from the sea through a side door (a 1 x 2 m opening from z = 1 to 3, partly submerged at
   // first) and passes water to B through a pipe at z = 0.5; an opening from B at z = 8, above every level,
   // never flows. Σ water = ∫ sea inflow to 1e-9 relative.
-  Rooms r({box("A", {20, 30}, {-5, 5}, {0, 10}), box("B", {30, 40}, {-5, 5}, {0, 10})});
+  Rooms r(
+      {box_compartment("A", {20, 30}, {-5, 5}, {0, 10}), box_compartment("B", {30, 40}, {-5, 5}, {0, 10})});
   fc::FloodingNetwork net;
   net.rooms = {0, 1};
   net.openings.push_back({"door", -1, 0, 2.0, 0.6, 1.0, 3.0});
@@ -131,35 +126,23 @@ TEST(ProgressiveFlooding, PartlySubmergedOpeningIntegratesItsHeight) {
   EXPECT_NEAR(f.q_m3_per_s, expected, 1e-12 * expected);
   const auto back = fc::opening_flow(o, 1.0, 3.0, kG, 1e-6);  // the other way: the same flow, negative
   EXPECT_NEAR(back.q_m3_per_s, -expected, 1e-12 * expected);
-  // Derivatives against central differences.
-  const double d = 1e-6;
-  EXPECT_NEAR(f.dq_dh_from,
-              (fc::opening_flow(o, 3 + d, 1, kG, 1e-6).q_m3_per_s -
-               fc::opening_flow(o, 3 - d, 1, kG, 1e-6).q_m3_per_s) /
-                  (2 * d),
-              1e-5);
-  EXPECT_NEAR(f.dq_dh_to,
-              (fc::opening_flow(o, 3, 1 + d, kG, 1e-6).q_m3_per_s -
-               fc::opening_flow(o, 3, 1 - d, kG, 1e-6).q_m3_per_s) /
-                  (2 * d),
-              1e-5);
-  // And for the flow the other way (the first version had these signs wrong: Newton stalled on backflow).
-  EXPECT_NEAR(back.dq_dh_from,
-              (fc::opening_flow(o, 1 + d, 3, kG, 1e-6).q_m3_per_s -
-               fc::opening_flow(o, 1 - d, 3, kG, 1e-6).q_m3_per_s) /
-                  (2 * d),
-              1e-5);
-  EXPECT_NEAR(back.dq_dh_to,
-              (fc::opening_flow(o, 1, 3 + d, kG, 1e-6).q_m3_per_s -
-               fc::opening_flow(o, 1, 3 - d, kG, 1e-6).q_m3_per_s) /
-                  (2 * d),
-              1e-5);
+  // Derivatives against central differences, in both directions (the first version had the backward ones'
+  // signs wrong: Newton stalled wherever water flowed back).
+  auto expect_derivatives = [&](double h_from, double h_to) {
+    const double d = 1e-6;
+    const auto q = [&](double a, double b) { return fc::opening_flow(o, a, b, kG, 1e-6).q_m3_per_s; };
+    const auto f0 = fc::opening_flow(o, h_from, h_to, kG, 1e-6);
+    EXPECT_NEAR(f0.dq_dh_from, (q(h_from + d, h_to) - q(h_from - d, h_to)) / (2 * d), 1e-5);
+    EXPECT_NEAR(f0.dq_dh_to, (q(h_from, h_to + d) - q(h_from, h_to - d)) / (2 * d), 1e-5);
+  };
+  expect_derivatives(3.0, 1.0);
+  expect_derivatives(1.0, 3.0);
   EXPECT_GT(back.dq_dh_from, 0.0);
   EXPECT_LT(back.dq_dh_to, 0.0);
 }
 
 TEST(ProgressiveFlooding, BadNetworksAreInputErrors) {
-  Rooms r({box("A", {20, 30}, {-5, 5}, {0, 10})});
+  Rooms r({box_compartment("A", {20, 30}, {-5, 5}, {0, 10})});
   auto bad = [&](fc::FloodOpening o) {
     fc::FloodingNetwork net;
     net.rooms = {0};
@@ -179,7 +162,7 @@ TEST(ProgressiveFlooding, LevelsInAShapedRoomMatchItsVolume) {
   // holds the recorded water, μ·V(h) = W, to 1e-6 relative (the level table is cubic Hermite between exact
   // nodes, 256 per room height).
   const fh::Hull hull = floodline::testing::wigley(61, 31);
-  const auto comps = fc::build_compartments(hull, {box("BOW", {80, 95}, {-10, 10}, {0, 9})});
+  const auto comps = fc::build_compartments(hull, {box_compartment("BOW", {80, 95}, {-10, 10}, {0, 9})});
   fc::FloodingNetwork net;
   net.rooms = {0};
   net.openings.push_back({"hole", -1, 0, 0.2, 0.6, 0.5, 1.5});

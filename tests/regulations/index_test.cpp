@@ -3,23 +3,16 @@
 
 #include "floodline/hull/error.hpp"
 #include "floodline/regulations/probabilistic.hpp"
+#include "test_compartments.hpp"
 #include "test_hulls.hpp"
 
 namespace fc = floodline::compartments;
 namespace fh = floodline::hull;
 namespace fr = floodline::regulations;
 
-namespace {
+using floodline::testing::box_compartment;
 
-fc::CompartmentDefinition box(const std::string& name, std::array<double, 2> x, std::array<double, 2> y,
-                              std::array<double, 2> z, double mu) {
-  fc::CompartmentDefinition d;
-  d.name = name;
-  d.region = {x, y, z};
-  d.permeability = mu;
-  d.where = name;
-  return d;
-}
+namespace {
 
 // Box 100 × 20 × 10 m at T = 4 m, KG 5 m, four holds of one 25 m zone each.
 struct FourZoneShip {
@@ -31,7 +24,7 @@ struct FourZoneShip {
     std::vector<fc::CompartmentDefinition> defs;
     const char* names[4] = {"H1", "H2", "H3", "H4"};
     for (int k = 0; k < 4; ++k)
-      defs.push_back(box(names[k], {25.0 * k, 25.0 * (k + 1)}, {-10, 10}, {0, 10}, mu));
+      defs.push_back(box_compartment(names[k], {25.0 * k, 25.0 * (k + 1)}, {-10, 10}, {0, 10}, mu));
     comps = fc::build_compartments(hull, defs);
     lc.name = "LC";
     lc.items.push_back({"ship", 100 * 20 * 4 * 1.025, {50, 0, 5}});
@@ -119,8 +112,8 @@ TEST(Index, BitIdenticalForOneAndTwoThreads) {
 TEST(Index, WingTankCasesSplitPByBarrier) {
   // A port wing tank in zone 2 (b = 4 m): not symmetric, so both sides; per group the barriers' p add to p.
   fh::Hull hull(fh::make_box_mesh(100, 20, 10), {100, 20, 10, 50});
-  const auto comps = fc::build_compartments(
-      hull, {box("WING", {25, 50}, {6, 10}, {0, 10}, 0.95), box("H2", {25, 50}, {-10, 6}, {0, 10}, 0.95)});
+  const auto comps = fc::build_compartments(hull, {box_compartment("WING", {25, 50}, {6, 10}, {0, 10}, 0.95),
+                                                   box_compartment("H2", {25, 50}, {-10, 6}, {0, 10}, 0.95)});
   fr::SubdivisionData d;
   d.ls_m = 100;
   d.breadth_m = 20;
@@ -188,8 +181,8 @@ struct CrossFloodedBarge {
   fc::LoadingCondition lc;
   fr::SubdivisionData data;
   explicit CrossFloodedBarge(double duct_area_m2) {
-    comps = fc::build_compartments(
-        hull, {box("WS", {40, 60}, {6, 10}, {0, 10}, 1.0), box("WP", {40, 60}, {-10, -6}, {0, 10}, 1.0)});
+    comps = fc::build_compartments(hull, {box_compartment("WS", {40, 60}, {6, 10}, {0, 10}, 1.0),
+                                          box_compartment("WP", {40, 60}, {-10, -6}, {0, 10}, 1.0)});
     lc.name = "LC";
     lc.items.push_back({"barge", 10250.0, {50.0, 0.0, 6.0}});
     data.ls_m = 100;

@@ -6,24 +6,17 @@
 
 #include "floodline/hull/error.hpp"
 #include "floodline/regulations/intermediate.hpp"
+#include "test_compartments.hpp"
 #include "test_hulls.hpp"
 
 namespace fc = floodline::compartments;
 namespace fr = floodline::regulations;
 using fr::ShipType;
 
+using floodline::testing::box_compartment;
+
 namespace {
 constexpr double kG = 9.80665, kDeg = 3.14159265358979323846 / 180.0;
-
-fc::CompartmentDefinition box(const std::string& name, std::array<double, 2> x, std::array<double, 2> y,
-                              std::array<double, 2> z) {
-  fc::CompartmentDefinition d;
-  d.name = name;
-  d.region = {x, y, z};
-  d.permeability = 1.0;
-  d.where = "test " + name;
-  return d;
-}
 
 // A stage whose result survives with the given heel (deg), GZmax (m) and range (deg).
 fc::ProgressiveStage stage(double heel_deg, double gz_max, double range_deg) {
@@ -57,8 +50,8 @@ TEST(CrossFlooding, FormulaMatchesASimulatedDuctBetweenTwoRooms) {
   // formula's assumption, so T_f = 2·250/(0.02·0.5·√(2g·5)) = 5049 s. The run (dt = 0.1 s, first order)
   // reaches no flow within 0.2 % of it.
   const floodline::hull::Hull hull = floodline::testing::box_barge();
-  const auto comps = fc::build_compartments(
-      hull, {box("P", {40, 50}, {-5, 5}, {0, 10}), box("S", {50, 60}, {-5, 5}, {0, 10})});
+  const auto comps = fc::build_compartments(hull, {box_compartment("P", {40, 50}, {-5, 5}, {0, 10}),
+                                                   box_compartment("S", {50, 60}, {-5, 5}, {0, 10})});
   fc::FloodingNetwork net;
   net.rooms = {0, 1};
   const double f = fr::cross_flooding_reduction_factor(4.0);
@@ -117,14 +110,16 @@ TEST(IntermediateStages, EqualisationBeyondTenMinutesGivesZero) {
 }
 
 TEST(IntermediateStages, WingTankDamageWithADuctOnTheBoxBarge) {
-  // Starboard wing tank breached, a duct to the port one. The stage before cross-flooding heels the barge
-  // by θ0; s_intermediate is that stage's value (the least), and a larger duct equalises sooner.
+  // Starboard wing tank breached, a duct to the port one, KG 8 m: the stage before cross-flooding (t = 0)
+  // heels the barge 17.8°, the final stage is upright. For a passenger ship that first stage is beyond 15°:
+  // s_intermediate = 0 and it governs; a cargo ship (30°) keeps 1, its GZ (0.48 m, 28°) above the caps. A
+  // larger duct equalises sooner.
   const floodline::hull::Hull hull = floodline::testing::box_barge();
-  const auto comps = fc::build_compartments(
-      hull, {box("WS", {40, 60}, {6, 10}, {0, 10}), box("WP", {40, 60}, {-10, -6}, {0, 10})});
+  const auto comps = fc::build_compartments(hull, {box_compartment("WS", {40, 60}, {6, 10}, {0, 10}),
+                                                   box_compartment("WP", {40, 60}, {-10, -6}, {0, 10})});
   fc::LoadingCondition lc;
   lc.name = "LC";
-  lc.items.push_back({"barge", 10250.0, {50.0, 0.0, 6.0}});
+  lc.items.push_back({"barge", 10250.0, {50.0, 0.0, 8.0}});
   auto run = [&](double area) {
     fc::FloodOpening duct{"duct", 0, 1, area, 0.8, 0.0, 0.0, fc::FloodOpeningKind::cross_flooding, 50.0};
     const fc::DamageCase d{"D", {0}};
@@ -139,12 +134,16 @@ TEST(IntermediateStages, WingTankDamageWithADuctOnTheBoxBarge) {
   ASSERT_EQ(large.status, fc::ProgressiveStatus::settled) << large.message;
   ASSERT_TRUE(small.equalisation_time_s && large.equalisation_time_s);
   EXPECT_LT(*large.equalisation_time_s, *small.equalisation_time_s);
-  const auto a = fr::assess_intermediate_stages(large, ShipType::passenger);
-  const fc::DamageResult& before = large.stages.front().result;
-  const double expected =
-      fr::s_intermediate(before.gz_max_m, before.range_rad / kDeg,
-                         std::abs(before.equilibrium.attitude.heel_rad) / kDeg, ShipType::passenger);
-  EXPECT_LE(a.s_intermediate, expected);
-  EXPECT_GT(a.s_intermediate, 0.0);
   EXPECT_LE(*large.equalisation_time_s, fr::kMaxEqualisationTime_s);
+  const fc::DamageResult& before = large.stages.front().result;
+  EXPECT_EQ(large.stages.front().time_s, 0.0);
+  EXPECT_GT(std::abs(before.equilibrium.attitude.heel_rad), 15 * kDeg);
+  EXPECT_LT(std::abs(before.equilibrium.attitude.heel_rad), 30 * kDeg);
+  EXPECT_NEAR(large.stages.back().result.equilibrium.attitude.heel_rad, 0.0, 1e-9);
+  const auto passenger = fr::assess_intermediate_stages(large, ShipType::passenger);
+  EXPECT_EQ(passenger.s_intermediate, 0.0);
+  EXPECT_EQ(passenger.governing_stage, 0);
+  const auto cargo = fr::assess_intermediate_stages(large, ShipType::cargo);
+  EXPECT_EQ(cargo.s_intermediate, 1.0);
+  EXPECT_GT(before.gz_max_m, 0.05);
 }
