@@ -460,21 +460,33 @@ Equilibrium solve_equilibrium(const FloatingBody& body, const Environment& env,
   const double c0 = solve_offset(s, 0.0, 0.0, std::numeric_limits<double>::quiet_NaN(), &evals);
   Solution sol = solve(s, options, c0, 0.0, 0.0, true);
   Equilibrium best = make_result(s, sol);
-  if (best.status != EquilibriumStatus::converged || best.gm_m >= 0.0) return best;
+  const bool failed = best.status != EquilibriumStatus::converged;
+  if (!failed && best.gm_m >= 0.0) return best;
 
-  // Unstable in heel (negative GM, e.g. upright with loll): walk the GZ curve away from it on both sides and
-  // take the nearest stable crossing (GZ from negative to positive with increasing heel on that side). The
-  // walk starts finely: a loll angle can be a fraction of a degree (a nearly pressed-full tank).
+  // Unstable in heel (negative GM, e.g. upright with loll), or the free iteration failed (a heeling moment
+  // too large for Newton from upright, e.g. a flooded wing with the deck edge in): walk the GZ curve away
+  // from the start on both sides and take the nearest stable crossing (GZ from negative to positive with
+  // increasing heel on that side). From a loll the start is the unstable equilibrium (GZ = 0); after a
+  // failure it is upright, where GZ is whatever the moment gives. The walk starts finely: a loll angle can be
+  // a fraction of a degree (a nearly pressed-full tank).
   static const double kWalk_deg[] = {0.05, 0.1, 0.2, 0.5, 1,  2,  3,  4,  5,  6,  8,  10, 12, 15, 18, 21,
                                      24,   27,  30,  35,  40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90};
+  const double h0 = failed ? 0.0 : sol.h, c_start = failed ? c0 : sol.c, t_start = failed ? 0.0 : sol.t;
+  double gz0 = 0.0;  // GZ at the start, towards upright positive for a positive heel
+  if (failed) {
+    const Solution p = solve(s, options, c0, 0.0, 0.0, false);
+    if (!p.ok) return best;
+    gz0 = -p.eval.f[2] / p.eval.volume;
+  }
   Equilibrium stable = best;
   double best_distance = std::numeric_limits<double>::infinity();
   for (const double side : {1.0, -1.0}) {
-    double c = sol.c, t = sol.t;
-    double prev_heel = sol.h, prev_gz = 0.0;
-    bool have_prev = false;
+    double c = c_start, t = t_start;
+    double prev_heel = h0, prev_gz = gz0 * side;
+    bool have_prev = failed;
+    if (failed && prev_gz >= 0.0) continue;  // righting towards upright on this side: no crossing beyond
     for (const double step_deg : kWalk_deg) {
-      const double heel = sol.h + side * step_deg * (kPi / 180.0);
+      const double heel = h0 + side * step_deg * (kPi / 180.0);
       const Solution p = solve(s, options, c, t, heel, false);
       if (!p.ok) break;
       c = p.c;
@@ -484,7 +496,7 @@ Equilibrium solve_equilibrium(const FloatingBody& body, const Environment& env,
         const double guess = prev_heel + (heel - prev_heel) * prev_gz / (prev_gz - gz);
         const Solution q = solve(s, options, p.c, p.t, guess, true);
         const Equilibrium r = make_result(s, q);
-        const double distance = std::abs(q.h - sol.h);
+        const double distance = std::abs(q.h - h0);
         if (r.status == EquilibriumStatus::converged && r.gm_m > 0 && distance < best_distance - 1e-9) {
           stable = r;
           best_distance = distance;
@@ -497,7 +509,10 @@ Equilibrium solve_equilibrium(const FloatingBody& body, const Environment& env,
       have_prev = true;
     }
   }
-  if (stable.gm_m > 0) stable.message = "upright is unstable (GM < 0); the ship lolls to this angle";
+  if (stable.status == EquilibriumStatus::converged && stable.gm_m > 0)
+    stable.message = failed
+                         ? "found by walking the GZ curve from upright (the free iteration did not converge)"
+                         : "upright is unstable (GM < 0); the ship lolls to this angle";
   return stable;
 }
 

@@ -193,3 +193,36 @@ TEST(ProgressiveFloating, BadNetworksAreInputErrors) {
   bad.stage_fractions = {1.5};
   EXPECT_THROW(b.run({"D", {0}}, {}, {}, bad), floodline::InputError);
 }
+
+TEST(ProgressiveFloating, AHeelPastTheDeckEdgeIsFollowed) {
+  // KG 8.5 m: the breached starboard wing tank heels the barge 23° (the deck edge is at 25°); the door to the
+  // hold gives way at once (8 m of head at its low corner) and the hold's free surface heels her further,
+  // past 29° (after the duct's inflow to the high side rights her by 0.02° in the first second). The
+  // equilibrium solver's free Newton from upright fails on these stages; it now walks the GZ
+  // curve from upright to the stable crossing. (Before, the run stopped at t = 3 s with no floating
+  // position.) The run follows the heel for more than 30 s, the heel growing every step.
+  Barge b({box_compartment("WS", {40, 60}, {6, 10}, {0, 10}),
+           box_compartment("WP", {40, 60}, {-10, -6}, {0, 10}),
+           box_compartment("HOLD", {20, 40}, {-10, 10}, {0, 10})});
+  fc::FloodOpening duct{"duct", 0, 1, 0.3, 0.816, 0.2, 0.2, fc::FloodOpeningKind::cross_flooding, 50.0};
+  fc::FloodOpening door{"door", 0, 2, 2.0, 0.6, 0.0, 2.0, fc::FloodOpeningKind::door, 40.0, 8.0};
+  door.collapse_head_m = 8.0;
+  fc::LoadingCondition lc = barge_load();
+  lc.items[0].centre_m.z() = 8.5;
+  const fc::DamageCase d{"D", {0}};
+  const fc::FloodingNetwork net = fc::damage_network(b.comps, d, {duct, door});
+  fc::ProgressiveFloodingOptions o;
+  o.duration_s = 60;
+  const fc::ProgressiveFlooding p = fc::flood_progressive(b.hull, b.comps, lc, d, net, {}, {}, o);
+  ASSERT_EQ(p.history.events.size(), 1u);
+  EXPECT_EQ(p.history.events[0].opening, "door");
+  EXPECT_GT(p.end_time_s, 30.0) << p.message;
+  const auto& states = p.history.states;
+  EXPECT_NEAR(std::abs(states.front().attitude.heel_rad), 23.07 * kDeg, 0.01 * kDeg);
+  EXPECT_GT(std::abs(states.back().attitude.heel_rad), 29 * kDeg);
+  // After the first seconds (the duct's inflow to the high side rights her slightly) the heel only grows.
+  for (std::size_t k = 1; k < states.size(); ++k)
+    if (states[k].time_s > 5.0) {
+      EXPECT_GE(std::abs(states[k].attitude.heel_rad), std::abs(states[k - 1].attitude.heel_rad) - 1e-9);
+    }
+}
