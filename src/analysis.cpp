@@ -82,8 +82,8 @@ compartments::DamageResult damage_stability(const Ship& ship, const LoadCase& lc
 compartments::ProgressiveFlooding progressive_flooding(
     const Ship& ship, const LoadCase& lc, const compartments::DamageCase& dc,
     const compartments::ProgressiveFloodingOptions& options, const compartments::Breach& breach) {
-  const compartments::FloodingNetwork net =
-      compartments::damage_network(ship.compartments, dc, ship.flood_openings, breach);
+  const compartments::FloodingNetwork net = compartments::damage_network(
+      ship.compartments, dc, ship.flood_openings, breach, ship.unvented_compartments);
   return compartments::flood_progressive(ship.hull, ship.compartments, lc.condition, dc, net, ship.openings,
                                          ship.environment, options);
 }

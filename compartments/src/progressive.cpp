@@ -45,6 +45,10 @@ void FloodingNetwork::validate(std::size_t compartment_count) const {
     if (seen[k] == seen[k - 1])
       throw InputError("flooding network", "compartment " + std::to_string(seen[k]) + " is named twice",
                        "list each compartment once, as a room or as open to the sea");
+  for (std::size_t r : unvented)
+    if (std::find(rooms.begin(), rooms.end(), r) == rooms.end())
+      throw InputError("flooding network", "unvented compartment " + std::to_string(r) + " is not a room",
+                       "name rooms of the network");
   for (std::size_t r : open_to_sea)
     if (r >= compartment_count)
       throw InputError("flooding network", "open room " + std::to_string(r) + " is not a compartment",
@@ -86,6 +90,8 @@ void FixedShipFloodingOptions::validate() const {
   if (!(linear_head_m > 0.0))
     throw InputError("linear_head_m", "must be positive", "keep the default 1e-6 m");
   if (record_every < 1) throw InputError("record_every", "must be at least 1", "give 1 or more");
+  if (air.compressible && !(air.atmospheric_pressure_kpa > 0.0 && air.water_density_t_per_m3 > 0.0))
+    throw InputError("air model", "pressure and density must be positive", "keep 101.325 kPa and 1.025 t/m³");
 }
 
 namespace {
@@ -225,6 +231,8 @@ Room make_room(const Compartment& c, double mu, bool tabulate) {
 // the area) far below the head that would carry settled_flow through an opening.
 struct Level {
   double h, dh_dw;
+  // The level the flows see: h, plus the trapped air's gauge head in an unvented room (AirModel).
+  double head = h, dhead_dw = dh_dw;
 };
 Level level_of(const Room& r, double w, double guess) {
   if (r.mu <= 0.0 || r.full_m3 <= 0.0) return {r.bottom, 0.0};
@@ -268,6 +276,7 @@ class Stepper {
           double g, double eps, double tolerance, int max_iterations)
       : net_(net), g_(g), eps_(eps), tol_(tolerance), max_it_(max_iterations) {
     n_ = net.rooms.size();
+    unvented_.assign(n_, false);
     double capacity = 0.0;
     for (std::size_t i : net.rooms) {
       rooms_.push_back(make_room(cs[i], cs[i].permeability.at(draught), tabulate));
@@ -294,6 +303,18 @@ class Stepper {
   }
 
   std::size_t size() const { return n_; }
+
+  // Air compressibility: the air above each unvented room's water `w` is at atmospheric pressure now.
+  void trap_air(const AirModel& air, const Eigen::VectorXd& w) {
+    if (!air.compressible) return;
+    air_head_m_ = air.atmospheric_pressure_kpa / (air.water_density_t_per_m3 * g_);  // p_a/(ρg)
+    air0_.assign(n_, 0.0);
+    for (std::size_t i = 0; i < n_; ++i) {
+      unvented_[i] =
+          std::find(net_.unvented.begin(), net_.unvented.end(), net_.rooms[i]) != net_.unvented.end();
+      air0_[i] = std::max(0.0, rooms_[i].full_m3 - w[static_cast<Eigen::Index>(i)]);
+    }
+  }
   const Room& room(std::size_t i) const { return rooms_[i]; }
   bool is_open(std::size_t k) const { return open_[k]; }
   double sea_level() const { return sea_; }
@@ -319,17 +340,25 @@ class Stepper {
 
   void levels(const Eigen::VectorXd& w, const std::vector<Level>& guess, std::vector<Level>* out) const {
     out->resize(n_);
-    for (std::size_t i = 0; i < n_; ++i)
-      (*out)[i] =
-          level_of(rooms_[i], w[static_cast<Eigen::Index>(i)], guess.empty() ? rooms_[i].bottom : guess[i].h);
+    for (std::size_t i = 0; i < n_; ++i) {
+      const double wi = w[static_cast<Eigen::Index>(i)];
+      Level l = level_of(rooms_[i], wi, guess.empty() ? rooms_[i].bottom : guess[i].h);
+      if (unvented_[i] && air0_[i] > 0.0) {
+        // Boyle: p/p_a = V_air0/V_air, V_air = μV − W (kept above 1e-6 of the start, where the head is huge).
+        const double v = std::max(rooms_[i].full_m3 - wi, 1e-6 * air0_[i]);
+        l.head = l.h + air_head_m_ * (air0_[i] / v - 1.0);
+        l.dhead_dw = l.dh_dw + air_head_m_ * air0_[i] / (v * v);
+      }
+      (*out)[i] = l;
+    }
   }
 
   void flows(const std::vector<Level>& l, std::vector<OpeningFlow>* out) const {
     out->resize(frame_.size());
     for (std::size_t k = 0; k < frame_.size(); ++k) {
       const auto& o = frame_[k];
-      const double hf = o.from < 0 ? sea_ : l[static_cast<std::size_t>(o.from)].h;
-      const double ht = o.to < 0 ? sea_ : l[static_cast<std::size_t>(o.to)].h;
+      const double hf = o.from < 0 ? sea_ : l[static_cast<std::size_t>(o.from)].head;
+      const double ht = o.to < 0 ? sea_ : l[static_cast<std::size_t>(o.to)].head;
       (*out)[k] = opening_flow(o, hf, ht, g_, eps_);
     }
   }
@@ -357,8 +386,9 @@ class Stepper {
       for (std::size_t k = 0; k < frame_.size(); ++k) {
         const auto& o = frame_[k];
         const double dq_from =
-            o.from >= 0 ? (*q)[k].dq_dh_from * (*lv)[static_cast<std::size_t>(o.from)].dh_dw : 0.0;
-        const double dq_to = o.to >= 0 ? (*q)[k].dq_dh_to * (*lv)[static_cast<std::size_t>(o.to)].dh_dw : 0.0;
+            o.from >= 0 ? (*q)[k].dq_dh_from * (*lv)[static_cast<std::size_t>(o.from)].dhead_dw : 0.0;
+        const double dq_to =
+            o.to >= 0 ? (*q)[k].dq_dh_to * (*lv)[static_cast<std::size_t>(o.to)].dhead_dw : 0.0;
         if (o.from >= 0) {
           triplets_.emplace_back(o.from, o.from, dt * dq_from);
           if (o.to >= 0) triplets_.emplace_back(o.from, o.to, dt * dq_to);
@@ -410,8 +440,8 @@ class Stepper {
     for (std::size_t k = 0; k < frame_.size(); ++k) {
       const auto& o = frame_[k];
       if (open_[k]) continue;
-      const double hf = o.from < 0 ? sea_ : l[static_cast<std::size_t>(o.from)].h;
-      const double ht = o.to < 0 ? sea_ : l[static_cast<std::size_t>(o.to)].h;
+      const double hf = o.from < 0 ? sea_ : l[static_cast<std::size_t>(o.from)].head;
+      const double ht = o.to < 0 ? sea_ : l[static_cast<std::size_t>(o.to)].head;
       // The pressure heads on its two faces at its lower edge.
       const double head = std::abs(std::max(hf, o.z_bottom_m) - std::max(ht, o.z_bottom_m));
       if (head >= net_.openings[k].collapse_head_m) {
@@ -450,6 +480,9 @@ class Stepper {
   int max_it_;
   std::size_t n_ = 0;
   std::vector<Room> rooms_;
+  std::vector<bool> unvented_;
+  std::vector<double> air0_;  // each unvented room's air volume at atmospheric pressure (m³)
+  double air_head_m_ = 0.0;
   std::vector<bool> open_;
   std::vector<FloodOpening> frame_;  // the openings with their heights along the current normal
   double sea_ = 0.0;
@@ -502,6 +535,7 @@ FloodingHistory flood_fixed_ship(const std::vector<Compartment>& compartments, c
   st.set_frame(Eigen::Vector3d(0, 0, 1), opt.sea_level_m, true);
   Eigen::VectorXd w = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
   for (std::size_t i = 0; i < initial.size(); ++i) w[static_cast<Eigen::Index>(i)] = initial[i];
+  st.trap_air(opt.air, w);
   std::vector<Level> lv;
   st.levels(w, {}, &lv);
   std::vector<OpeningFlow> q;
@@ -532,7 +566,8 @@ FloodingHistory flood_fixed_ship(const std::vector<Compartment>& compartments, c
 }
 
 FloodingNetwork damage_network(const std::vector<Compartment>& cs, const DamageCase& damage,
-                               const std::vector<FloodOpening>& ship_openings, const Breach& breach) {
+                               const std::vector<FloodOpening>& ship_openings, const Breach& breach,
+                               const std::vector<std::size_t>& unvented) {
   const int count = static_cast<int>(cs.size());
   std::vector<int> slot(cs.size(), -2);  // −2 not reached, −1 open to the sea, ≥ 0 the room's index
   FloodingNetwork net;
@@ -594,6 +629,8 @@ FloodingNetwork damage_network(const std::vector<Compartment>& cs, const DamageC
       h.y_m = std::abs(c.bounds.y_m[1]) >= std::abs(c.bounds.y_m[0]) ? c.bounds.y_m[1] : c.bounds.y_m[0];
       net.openings.push_back(h);
     }
+  for (std::size_t i : unvented)
+    if (std::find(net.rooms.begin(), net.rooms.end(), i) != net.rooms.end()) net.unvented.push_back(i);
   return net;
 }
 
@@ -608,6 +645,8 @@ void ProgressiveFloodingOptions::validate() const {
   for (double f : stage_fractions)
     if (!(f > 0.0 && f < 1.0))
       throw InputError("stage_fractions", "each fraction must lie in (0, 1)", "e.g. 0.25, 0.5, 0.75");
+  if (air_compressibility && !(atmospheric_pressure_kpa > 0.0))
+    throw InputError("atmospheric_pressure_kpa", "must be positive", "keep the default 101.325 kPa");
   if (!(settled_flow_m3_per_s > 0.0))
     throw InputError("settled_flow_m3_per_s", "must be positive", "keep the default 1e-6 m³/s");
   flooding.validate();
@@ -680,6 +719,7 @@ ProgressiveFlooding flood_progressive(const hull::Hull& hull, const std::vector<
     st.set_frame(hull::attitude_normal(a.heel_rad, a.trim_angle_rad), a.offset_m, false);
   };
   frame(e.attitude);
+  st.trap_air({opt.air_compressibility, opt.atmospheric_pressure_kpa, env.water_density_t_per_m3}, w);
   st.levels(w, {}, &lv);
   st.flows(lv, &q);
 

@@ -1528,6 +1528,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   flood_cmd->add_option("--record-every", fl_opt.record_every, "keep every n-th step in the history")
       ->capture_default_str();
+  flood_cmd->add_flag("--air", fl_opt.air_compressibility,
+                      "trapped air: compartments with air_vented: false resist the inflow (Boyle)");
   flood_cmd->add_flag("--json", out.json, "one JSON document on stdout");
   flood_cmd->add_flag("--csv", out.csv, "the time history as CSV on stdout");
 

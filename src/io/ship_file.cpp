@@ -207,6 +207,8 @@ void read_compartments(MapReader& top, const std::string& path, Ship& ship) {
       throw InputError(c.where_key("permeability"), "permeability must lie in [0, 1]",
                        "give the fraction of the volume that water can fill");
     if (auto t = c.optional_text("type")) d.type = compartments::parse_space_type(*t, c.where_key("type"));
+    if (auto vented = c.optional_bool("air_vented"); vented && !*vented)
+      ship.unvented_compartments.push_back(i);  // its air is trapped (floodline flood --air)
     c.finish();
     defs.push_back(d);
   }
@@ -491,8 +493,8 @@ Ship load_ship(const std::string& path) {
   std::vector<std::string> warnings;
   hull::Hull hull = hull::make_hull(std::move(hs.mesh), hs.particulars, hs.source, &warnings);
 
-  Ship ship{path,         info, env, std::move(hull), hs.description, {}, {}, {}, {}, std::nullopt,
-            std::nullopt, {},   {}};
+  Ship ship{path, info, env, std::move(hull), hs.description, {}, {}, {}, {}, std::nullopt, std::nullopt,
+            {},   {},   {}};
   ship.warnings = std::move(warnings);
   read_compartments(top, path, ship);
   read_loadcases(top, path, ship);

@@ -91,6 +91,15 @@ class MapReader {
     if (!n) return std::nullopt;
     return to_text(n, key_path(key));
   }
+  std::optional<bool> optional_bool(const std::string& key) {
+    YAML::Node n = child(key, false);
+    if (!n) return std::nullopt;
+    const std::string t = to_text(n, key_path(key));
+    if (t == "true") return true;
+    if (t == "false") return false;
+    throw InputError(where(file_, n, key_path(key)), "expected true or false, got '" + t + "'",
+                     "write true or false");
+  }
   int integer(const std::string& key, int fallback) {
     YAML::Node n = child(key, false);
     if (!n) return fallback;

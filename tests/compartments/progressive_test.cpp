@@ -184,3 +184,36 @@ TEST(ProgressiveFlooding, LevelsInAShapedRoomMatchItsVolume) {
   EXPECT_GT(checked, 5);
   EXPECT_NEAR(h.states.back().water_m3[0], h.sea_inflow_m3, 1e-9 * h.sea_inflow_m3);
 }
+
+TEST(ProgressiveFlooding, TrappedAirStopsTheWaterAtBoylesBalance) {
+  // An unvented 10 × 10 × 9 m room (floor z = 1) floods through a floor opening from the sea at z = 6. With
+  // air compressibility its air, 900 m³ at 101.325 kPa, is compressed until the water depth d balances the
+  // sea: d + a·d/(H − d) = 5 m with a = p_a/(ρg) = 10.080 m, H = 9 m, so
+  // d = [(H + a + 5) − √((H + a + 5)² − 20H)]/2 = 2.042 m. Without it (or vented) the room fills to the sea.
+  Rooms r({box_compartment("R", {45, 55}, {-5, 5}, {1, 10})});
+  fc::FloodingNetwork net;
+  net.rooms = {0};
+  net.unvented = {0};
+  net.openings.push_back({"bottom", -1, 0, 0.05, 0.6, 1.0, 1.0});
+  fc::FixedShipFloodingOptions o;
+  o.sea_level_m = 6.0;
+  o.duration_s = 3000;
+  o.dt_s = 1.0;
+  o.air.compressible = true;
+  const fc::FloodingHistory h = fc::flood_fixed_ship(r.comps, net, o);
+  ASSERT_TRUE(h.converged) << h.message;
+  const double a = 101.325 / (1.025 * kG), H = 9.0, b = H + a + 5.0;
+  const double d = 0.5 * (b - std::sqrt(b * b - 20.0 * H));
+  EXPECT_NEAR(d, 2.042, 1e-3);
+  EXPECT_NEAR(h.states.back().level_m[0], 1.0 + d, 1e-6);
+  EXPECT_NEAR(h.states.back().water_m3[0], 100.0 * d, 1e-4);
+  EXPECT_NEAR(h.sea_inflow_m3, h.states.back().water_m3[0], 1e-9 * h.states.back().water_m3[0]);
+  o.duration_s = 4000;  // vented, the room fills in 3 366 s (the closed form above)
+  o.air.compressible = false;
+  EXPECT_NEAR(fc::flood_fixed_ship(r.comps, net, o).states.back().level_m[0], 6.0, 1e-6);
+  net.unvented.clear();
+  o.air.compressible = true;
+  EXPECT_NEAR(fc::flood_fixed_ship(r.comps, net, o).states.back().level_m[0], 6.0, 1e-6);
+  net.unvented = {3};  // not a room of the network
+  EXPECT_THROW(fc::flood_fixed_ship(r.comps, net, o), floodline::InputError);
+}

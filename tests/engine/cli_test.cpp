@@ -353,6 +353,20 @@ TEST(Cli, FloodEndsAtTheStaticEquilibriumOfBothWingTanks) {
   EXPECT_EQ(stages.back()["water_m3"][1], 0.0);
 }
 
+TEST(Cli, FloodWithTrappedAirStopsShortOfUpright) {
+  // WP has no air pipe (air_vented: false): with --air its 800 m³ of air, compressed, holds the duct's inflow
+  // to a balance short of the sea's level, and the barge keeps a heel; without --air she ends upright.
+  const CliRun air = run("flood " + kCross + " --loadcase LC --case DS --air --json");
+  ASSERT_EQ(air.status, 0) << air.err;
+  const json j = json::parse(air.out);
+  EXPECT_EQ(j["status"], "settled");
+  const double heel = j["stages"].back()["result"]["heel_deg"].get<double>();
+  EXPECT_GT(std::abs(heel), 1.0);
+  EXPECT_LT(std::abs(heel), 6.859);  // less than before cross-flooding
+  const json free_air = json::parse(run("flood " + kCross + " --loadcase LC --case DS --json").out);
+  EXPECT_NEAR(free_air["stages"].back()["result"]["heel_deg"].get<double>(), 0.0, 1e-6);
+}
+
 TEST(Cli, FloodCsvHasAColumnPerRoomAndOpening) {
   const CliRun r = run("flood " + kCross + " --loadcase LC --case DS --breach-area 0.5 --time 20 --csv");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -377,6 +391,7 @@ TEST(Cli, FloodOpeningErrorsNameTheLineAndKey) {
     EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
   };
   expect_error("    to: WP\n", "    to: WX\n", "unknown compartment 'WX'");
+  expect_error("    air_vented: false", "    air_vented: sometimes", "expected true or false");
   expect_error("    collapse_head_m: 8.0\n", "", "collapse_head_m");
   expect_error("    area_m2: 0.3\n", "    area_m2: -0.3\n", "area_m2");
   expect_error("    kind: cross_flooding\n", "    kind: pipe\n", "unknown flood opening kind 'pipe'");

@@ -14,6 +14,7 @@ compartments:
   - name: WP
     box: {x_m: [40, 60], y_m: [-10, -6], z_m: [0, 10]}
     permeability: 1.0
+    air_vented: false   # no air pipe: with `flood --air` its trapped air resists the cross-flooding
   - name: HOLD
     box: {x_m: [20, 40], y_m: [-10, 10], z_m: [0, 10]}
     permeability: 1.0

@@ -42,6 +42,9 @@ struct FloodingNetwork {
   // Breached compartments flooded at once (level with the sea, lost buoyancy), for flood_progressive: they
   // are not rooms of the network; an opening into one of them is an opening to the sea (−1).
   std::vector<std::size_t> open_to_sea;
+  // Rooms (compartment indices, among `rooms`) whose air cannot escape: with air compressibility on, the
+  // air trapped above their water is compressed isothermally and pushes back on the inflow.
+  std::vector<std::size_t> unvented;
   // Throws InputError naming the opening: a room index outside the network, an opening joining a room to
   // itself or the sea to the sea, a negative area, Cd outside (0, 1], z_top below z_bottom, a door without a
   // positive collapse head; a room named twice or also open to the sea.
@@ -57,7 +60,19 @@ struct Breach {
   double discharge_coefficient = 0.6;
 };
 FloodingNetwork damage_network(const std::vector<Compartment>& compartments, const DamageCase& damage,
-                               const std::vector<FloodOpening>& ship_openings, const Breach& breach = {});
+                               const std::vector<FloodOpening>& ship_openings, const Breach& breach = {},
+                               const std::vector<std::size_t>& unvented = {});
+
+// Air compressibility (optional): the air above an unvented room's water, at the atmospheric pressure when
+// the run starts, is compressed isothermally (Boyle, p·V_air constant). Its gauge pressure acts as a head
+// p_gauge/(ρg) added to the room's level wherever the level enters a flow (and a door's head). It is exact
+// for openings below the room's water surface (a breach or a duct at the bottom); an opening into the air
+// space is taken to see the same raised level.
+struct AirModel {
+  bool compressible = false;  // false: air escapes freely from every room
+  double atmospheric_pressure_kpa = 101.325;
+  double water_density_t_per_m3 = 1.025;  // of the water whose head the pressure is counted in
+};
 
 struct FixedShipFloodingOptions {
   double sea_level_m = 0.0;  // the sea surface, z in ship axes (the ship held fixed)
@@ -70,6 +85,7 @@ struct FixedShipFloodingOptions {
   double newton_tolerance_m3 = 1e-10;  // on every room's water volume
   int max_newton_iterations = 50;
   int record_every = 1;  // keep every n-th step in the history (the last one always)
+  AirModel air;
   void validate() const;
 };
 
@@ -121,6 +137,8 @@ struct ProgressiveFloodingOptions {
   double coupling_tolerance_m = 1e-8;
   int max_coupling_iterations = 30;
   int record_every = 1;
+  bool air_compressibility = false;  // the AirModel for the network's unvented rooms (sea water density)
+  double atmospheric_pressure_kpa = 101.325;
   // Intermediate stages: the first states holding these fractions of the final water, and the state of
   // largest heel.
   std::vector<double> stage_fractions{0.25, 0.5, 0.75};

@@ -71,6 +71,8 @@ struct Ship {
   std::vector<std::string> warnings;
   // `flood_openings:` openings water flows through in time (from/to: compartment indices, −1 the sea).
   std::vector<compartments::FloodOpening> flood_openings;
+  // Compartments with `air_vented: false`: their air is trapped when they flood in time (`flood --air`).
+  std::vector<std::size_t> unvented_compartments;
 
   const LoadCase& loadcase(const std::string& name) const;  // throws InputError listing the known names
   const compartments::DamageCase& damage_case(const std::string& name) const;  // likewise
