@@ -291,7 +291,10 @@ void assess_stability(const hull::FloatingBody& body, const DamageCase& damage,
   }
 
   auto lever = [&](std::size_t k) { return d * r.gz[k].gz_m; };
-  auto along = [&](std::size_t k) { return d * (r.gz[k].heel_rad - theta_e); };  // ≥ 0, increasing
+  // The angle from θe of point k, from its index as the heels were laid out: (θe + k·step) − θe would lose
+  // the last bits, so a curve stopped at exactly 16° would count 15.999…° and give s = 0.9999999999999999,
+  // and which flooding set governs a level would then hang on round-off.
+  auto along = [&](std::size_t k) { return static_cast<double>(k) * options.gz_step_deg * kDeg; };
 
   double end = along(r.gz.size() - 1);
   for (std::size_t k = 1; k < r.gz.size(); ++k) {

@@ -404,9 +404,11 @@ IndexResult attained_subdivision_index(const hull::Hull& hull, const std::vector
         lr.h_m = lp.h;
         lr.v = lp.v;
         lr.s_min = std::numeric_limits<double>::infinity();
+        // The governing set has the least s; where several share it (often all at s = 1) the largest
+        // extent governs, the last in lp.sets: the case's own compartments over a lesser extent.
         std::size_t governing = lp.sets.front();
         for (std::size_t t : lp.sets)
-          if (tasks[t].s < lr.s_min) {
+          if (tasks[t].s <= lr.s_min) {
             lr.s_min = tasks[t].s;
             governing = t;
           }

@@ -129,8 +129,11 @@ TEST(ReferenceStudy, Table5WithinTheCalibrationTolerances) {
         EXPECT_GT(shift * study_shift, 0.0) << s.rows[d].damage_case << " LC" << l + 1 << ": study "
                                             << study_shift << ", floodline " << shift;
       } else {
-        EXPECT_LE(shift * study_shift, 0.0) << s.rows[d].damage_case << " LC" << l + 1
-                                            << " now moves the study's way: drop it from the exceptions";
+        // A shift below the solver's 1e-9 is no movement at all (D18 LC5 changes GM by ~1e-16, whose sign
+        // is round-off): only a real movement the study's way means the exception can go.
+        EXPECT_TRUE(shift * study_shift <= 0.0 || std::abs(shift) < 1e-9)
+            << s.rows[d].damage_case << " LC" << l + 1 << " now moves the study's way (" << shift
+            << " m): drop it from the exceptions";
       }
     }
   }
