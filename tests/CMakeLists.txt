@@ -57,22 +57,27 @@ target_link_libraries(test_dynamics_slow PRIVATE floodline::engine floodline_tes
                       floodline_warnings)
 gtest_discover_tests(test_dynamics_slow PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)
 
-# Every example ship runs through the command line (examples double as documentation).
+# Every example ship runs through the command line (examples double as documentation), and its output is
+# compared number by number with the committed baseline (tests/golden: commands.txt, out/, compare.cpp).
+add_executable(golden_compare golden/compare.cpp)
+target_link_libraries(golden_compare PRIVATE floodline_warnings)
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/golden/commands.txt golden_lines)
+set(golden_tests "")
+foreach(line IN LISTS golden_lines)
+  if(line MATCHES "^#" OR NOT line MATCHES "\\|")
+    continue()
+  endif()
+  string(REGEX REPLACE "^ *([^ |]+) *\\|.*$" "\\1" golden_name "${line}")
+  string(REGEX REPLACE "^[^|]*\\| *" "" golden_args "${line}")
+  separate_arguments(golden_args UNIX_COMMAND "${golden_args}")
+  add_test(NAME example.${golden_name}
+           COMMAND golden_compare ${CMAKE_CURRENT_SOURCE_DIR}/golden/out/${golden_name} -- $<TARGET_FILE:floodline>
+                   ${golden_args}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  list(APPEND golden_tests example.${golden_name})
+endforeach()
+set_tests_properties(${golden_tests} PROPERTIES LABELS example)
 set(ex ${PROJECT_SOURCE_DIR}/examples)
-add_test(NAME example.box-barge.hydrostatics COMMAND floodline hydrostatics ${ex}/box-barge/ship.yaml --drafts 1:1:9 --json)
-add_test(NAME example.box-barge.gz COMMAND floodline gz ${ex}/box-barge/ship.yaml --loadcase LC --heel 0:5:80 --json)
-add_test(NAME example.box-barge.damage COMMAND floodline damage ${ex}/box-barge/ship.yaml --loadcase LC --all --json)
-add_test(NAME example.box-barge.index COMMAND floodline index ${ex}/box-barge/ship.yaml --json)
-add_test(NAME example.wigley.hydrostatics COMMAND floodline hydrostatics ${ex}/wigley/ship.yaml --drafts 1:0.5:9 --json)
-add_test(NAME example.wigley.gz COMMAND floodline gz ${ex}/wigley/ship.yaml --loadcase LC --heel 0:2:80 --json)
-add_test(NAME example.cargo-ship.loadcase COMMAND floodline loadcase ${ex}/cargo-ship/ship.yaml --loadcase DP --json)
-add_test(NAME example.cargo-ship.damage COMMAND floodline damage ${ex}/cargo-ship/ship.yaml --loadcase DS --all --json)
-add_test(NAME example.cargo-ship.index COMMAND floodline index ${ex}/cargo-ship/ship.yaml --json)
-add_test(NAME example.ro-ro.loadcase COMMAND floodline loadcase ${ex}/ro-ro/ship.yaml --loadcase TABLE2 --json)
-add_test(NAME example.ro-ro.gz COMMAND floodline gz ${ex}/ro-ro/ship.yaml --loadcase TABLE2 --heel 0:5:80 --json)
-set_tests_properties(example.box-barge.hydrostatics example.box-barge.gz example.box-barge.damage example.box-barge.index
-                     example.wigley.hydrostatics example.wigley.gz example.cargo-ship.loadcase example.cargo-ship.damage
-                                          example.cargo-ship.index example.ro-ro.loadcase example.ro-ro.gz PROPERTIES LABELS example)
 
 # The report in headless Chromium: no console errors, every figure displayed, a screenshot (tests/report).
 add_test(NAME report.browser.box-barge
