@@ -33,6 +33,7 @@ find_package(fmt REQUIRED)
 
 include(GNUInstallDirs)
 
+add_subdirectory(src/base)
 add_subdirectory(hull)
 add_subdirectory(compartments)
 add_subdirectory(regulations)

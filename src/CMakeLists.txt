@@ -1,32 +1,18 @@
-# floodline::engine — analyses over the layers, ship-file I/O; and the floodline command line.
-add_library(floodline_engine
-  io/ship_file.cpp
-  io/offsets_csv.cpp
-  io/calibration_file.cpp
-  analysis.cpp
-  calibration.cpp
-  loadcase.cpp
-  dynamics/floquet.cpp
-  dynamics/gm_table.cpp
-  dynamics/nonlinear.cpp
-  dynamics/ship_roll.cpp
-  report/plot.cpp
-  report/report.cpp)
-add_library(floodline::engine ALIAS floodline_engine)
-set_target_properties(floodline_engine PROPERTIES EXPORT_NAME engine OUTPUT_NAME floodline_engine)
-target_include_directories(floodline_engine PUBLIC
+# The targets above the numeric layers (docs/architecture.md): dynamics, engine, io, report, the façade
+# header and the floodline program. (src/base, below hull, is added from the top level first.)
+add_subdirectory(dynamics)
+add_subdirectory(engine)
+add_subdirectory(io)
+add_subdirectory(report)
+
+# floodline::floodline — the façade for library users: floodline/floodline.hpp and every library target.
+add_library(floodline_facade INTERFACE)
+add_library(floodline::floodline ALIAS floodline_facade)
+set_target_properties(floodline_facade PROPERTIES EXPORT_NAME floodline)
+target_include_directories(floodline_facade INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(floodline_engine PUBLIC floodline::regulations floodline::hull
-                      PRIVATE yaml-cpp $<BUILD_INTERFACE:floodline_warnings>)
-find_package(Boost REQUIRED)
-find_package(NLopt REQUIRED)  # bounded least squares for calibration (BOBYQA)
-target_link_libraries(floodline_engine PRIVATE NLopt::nlopt fmt::fmt nlohmann_json::nlohmann_json)
-target_link_libraries(floodline_engine PRIVATE Boost::boost)
-
-add_executable(floodline cli/main.cpp)
-target_link_libraries(floodline PRIVATE floodline::engine CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
-                      floodline_warnings)
-
-install(TARGETS floodline_engine EXPORT floodlineTargets)
-install(TARGETS floodline)
+target_link_libraries(floodline_facade INTERFACE floodline::report)
+install(TARGETS floodline_facade EXPORT floodlineTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+add_subdirectory(cli)

@@ -28,32 +28,44 @@ target_link_libraries(test_regulations PRIVATE floodline::regulations floodline_
 gtest_discover_tests(test_regulations PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 find_package(GSL REQUIRED)  # test-only oracle: Mathieu characteristic values
-add_executable(test_engine
-  engine/ship_file_test.cpp
-  engine/cli_test.cpp
-  engine/dynamics_test.cpp
-  engine/nonlinear_test.cpp
-  engine/calibration_test.cpp)
-target_link_libraries(test_engine PRIVATE floodline::engine floodline_test_support GTest::gtest_main
-                      nlohmann_json::nlohmann_json GSL::gsl floodline_warnings)
-target_compile_definitions(test_engine PRIVATE
+add_executable(test_dynamics dynamics/dynamics_test.cpp dynamics/nonlinear_test.cpp)
+target_link_libraries(test_dynamics PRIVATE floodline::io floodline_test_support GTest::gtest_main GSL::gsl
+                      floodline_warnings)
+target_compile_definitions(test_dynamics PRIVATE FLOODLINE_EXAMPLES="${PROJECT_SOURCE_DIR}/examples"
+                           FLOODLINE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(test_dynamics PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+add_executable(test_engine engine/calibration_test.cpp)
+target_link_libraries(test_engine PRIVATE floodline::io floodline_test_support GTest::gtest_main floodline_warnings)
+gtest_discover_tests(test_engine PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+add_executable(test_io io/ship_file_test.cpp)
+target_link_libraries(test_io PRIVATE floodline::io floodline_test_support GTest::gtest_main floodline_warnings)
+target_compile_definitions(test_io PRIVATE FLOODLINE_EXAMPLES="${PROJECT_SOURCE_DIR}/examples"
+                           FLOODLINE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(test_io PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+add_executable(test_cli cli/cli_test.cpp)
+target_link_libraries(test_cli PRIVATE floodline::hull floodline_test_support GTest::gtest_main nlohmann_json::nlohmann_json
+                      floodline_warnings)
+target_compile_definitions(test_cli PRIVATE
   FLOODLINE_EXE="$<TARGET_FILE:floodline>"
   FLOODLINE_EXAMPLES="${PROJECT_SOURCE_DIR}/examples"
   FLOODLINE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-add_dependencies(test_engine floodline)
-gtest_discover_tests(test_engine PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+add_dependencies(test_cli floodline)
+gtest_discover_tests(test_cli PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # The reference study reproduced by the reconstructed Ro-Ro ship (label regression).
 add_executable(test_regression regression/reference_study_test.cpp)
-target_link_libraries(test_regression PRIVATE floodline::engine floodline_test_support GTest::gtest_main
+target_link_libraries(test_regression PRIVATE floodline::io floodline_test_support GTest::gtest_main
                       floodline_warnings)
 target_compile_definitions(test_regression PRIVATE
   FLOODLINE_EXAMPLES="${PROJECT_SOURCE_DIR}/examples"
   FLOODLINE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(test_regression PROPERTIES LABELS regression DISCOVERY_TIMEOUT 60)
 
-add_executable(test_dynamics_slow engine/lyapunov_slow_test.cpp)
-target_link_libraries(test_dynamics_slow PRIVATE floodline::engine floodline_test_support GTest::gtest_main
+add_executable(test_dynamics_slow dynamics/lyapunov_slow_test.cpp)
+target_link_libraries(test_dynamics_slow PRIVATE floodline::dynamics floodline_test_support GTest::gtest_main
                       floodline_warnings)
 gtest_discover_tests(test_dynamics_slow PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)
 
@@ -100,6 +112,7 @@ add_test(NAME package.consumer
          COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/package
                  ${CMAKE_CURRENT_BINARY_DIR}/package-consumer --build-generator Ninja
                  --build-options -DCMAKE_PREFIX_PATH=${CMAKE_CURRENT_BINARY_DIR}/package-prefix
+                                 -DFLOODLINE_EXAMPLES=${PROJECT_SOURCE_DIR}/examples
                  --test-command consumer)
 set_tests_properties(package.install PROPERTIES LABELS unit FIXTURES_SETUP floodline_package)
 set_tests_properties(package.consumer PROPERTIES LABELS unit FIXTURES_REQUIRED floodline_package)

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "carve.hpp"
-#include "floodline/hull/error.hpp"
+#include "floodline/base/error.hpp"
 
 namespace floodline::compartments {
 

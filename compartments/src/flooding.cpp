@@ -4,7 +4,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "floodline/hull/error.hpp"
+#include "floodline/base/constants.hpp"
+#include "floodline/base/error.hpp"
 
 namespace floodline::compartments {
 
@@ -18,6 +19,11 @@ const char* to_string(OpeningKind k) {
       return "watertight";
   }
   return "unknown";
+}
+
+bool has_floating_position(const DamageResult& r) {
+  return r.status != DamageStatus::sinks && r.status != DamageStatus::no_equilibrium &&
+         r.equilibrium.status == hull::EquilibriumStatus::converged;
 }
 
 const char* to_string(DamageStatus s) {
@@ -45,7 +51,7 @@ void FloodingOptions::validate() const {
 
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = kRadPerDeg;
 
 bool breached(const DamageCase& d, std::size_t i) {
   return std::find(d.compartments.begin(), d.compartments.end(), i) != d.compartments.end();

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "floodline/hull/error.hpp"
+#include "floodline/base/error.hpp"
 
 namespace floodline::compartments {
 

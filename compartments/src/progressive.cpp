@@ -7,7 +7,7 @@
 #include <numeric>
 #include <sstream>
 
-#include "floodline/hull/error.hpp"
+#include "floodline/base/error.hpp"
 #include "floodline/hull/hydrostatics.hpp"
 
 namespace floodline::compartments {
@@ -86,7 +86,7 @@ const char* to_string(ProgressiveStatus s) {
 void FixedShipFloodingOptions::validate() const {
   if (!(dt_s > 0.0) || !(duration_s >= 0.0) || !std::isfinite(dt_s) || !std::isfinite(duration_s))
     throw InputError("flooding time", "the step must be positive and the duration non-negative",
-                     "give --dt > 0 and --time >= 0");
+                     "give a time step > 0 and a duration >= 0");
   if (!(linear_head_m > 0.0))
     throw InputError("linear_head_m", "must be positive", "keep the default 1e-6 m");
   if (record_every < 1) throw InputError("record_every", "must be at least 1", "give 1 or more");
@@ -637,8 +637,9 @@ FloodingNetwork damage_network(const std::vector<Compartment>& cs, const DamageC
 void ProgressiveFloodingOptions::validate() const {
   if (!(dt_s > 0.0) || !(duration_s >= 0.0) || !std::isfinite(dt_s) || !std::isfinite(duration_s))
     throw InputError("flooding time", "the step must be positive and the duration non-negative",
-                     "give --dt > 0 and --time >= 0");
-  if (duration_s / dt_s > 1e7) throw InputError("flooding time", "more than 10 million steps", "raise --dt");
+                     "give a time step > 0 and a duration >= 0");
+  if (duration_s / dt_s > 1e7)
+    throw InputError("flooding time", "more than 10 million steps", "take a longer time step");
   if (!(linear_head_m > 0.0))
     throw InputError("linear_head_m", "must be positive", "keep the default 1e-6 m");
   if (record_every < 1) throw InputError("record_every", "must be at least 1", "give 1 or more");

@@ -13,7 +13,9 @@
 #include <sstream>
 
 #include "floodline/hull/equilibrium.hpp"
-#include "floodline/hull/error.hpp"
+
+#include "floodline/base/constants.hpp"
+#include "floodline/base/error.hpp"
 
 namespace floodline::hull {
 
@@ -37,7 +39,6 @@ const char* to_string(EquilibriumStatus s) {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kMaxAngleStep_rad = 0.15;
 
 struct System {

@@ -6,7 +6,7 @@
 #include <limits>
 #include <numeric>
 
-#include "floodline/hull/error.hpp"
+#include "floodline/base/error.hpp"
 #include "moments.hpp"
 
 namespace floodline::hull {

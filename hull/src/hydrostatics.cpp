@@ -3,17 +3,10 @@
 #include <cmath>
 #include <limits>
 
-#include "floodline/hull/error.hpp"
+#include "floodline/base/error.hpp"
 #include "moments.hpp"
 
 namespace floodline::hull {
-
-void Environment::validate() const {
-  if (!(water_density_t_per_m3 > 0) || !std::isfinite(water_density_t_per_m3))
-    throw InputError("water_density_t_per_m3", "must be a positive number", "sea water is 1.025 t/m³");
-  if (!(gravity_m_per_s2 > 0) || !std::isfinite(gravity_m_per_s2))
-    throw InputError("gravity_m_per_s2", "must be a positive number", "standard gravity is 9.80665 m/s²");
-}
 
 const char* to_string(HydrostaticsStatus s) {
   switch (s) {

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "floodline/hull/error.hpp"
+#include "floodline/base/error.hpp"
 #include "floodline/hull/mesh.hpp"
 
 namespace floodline::hull {

@@ -14,7 +14,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "floodline/hull/error.hpp"
+#include "floodline/base/error.hpp"
 #include "floodline/hull/mesh.hpp"
 
 namespace floodline::hull {

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "floodline/hull/error.hpp"
+#include "floodline/base/error.hpp"
 #include "floodline/hull/hull.hpp"
 #include "floodline/hull/hydrostatics.hpp"
 

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "floodline/base/constants.hpp"
+
 namespace floodline::regulations {
 
 namespace {
-
-constexpr double kRadPerDeg = 0.017453292519943295769;
 
 // ∫ GZ dθ (m·rad) from a to b by the trapezoidal rule on the points, the ends interpolated.
 double area(const std::vector<double>& h, const std::vector<double>& g, double a, double b) {

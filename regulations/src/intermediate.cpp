@@ -3,7 +3,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "floodline/hull/error.hpp"
+#include "floodline/base/constants.hpp"
+#include "floodline/base/error.hpp"
 
 namespace floodline::regulations {
 
@@ -39,7 +40,7 @@ IntermediateAssessment assess_intermediate_stages(const fc::ProgressiveFlooding&
     a.reason = std::string("the flooding ") + fc::to_string(run.status) + ": " + run.message;
     return a;
   }
-  constexpr double kRad = 57.295779513082320876798;
+  constexpr double kRad = kDegPerRad;
   for (std::size_t k = 0; k + 1 < run.stages.size(); ++k) {
     const fc::DamageResult& r = run.stages[k].result;
     const double heel = std::abs(r.equilibrium.attitude.heel_rad) * kRad;

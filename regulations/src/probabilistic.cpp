@@ -1,19 +1,14 @@
 #include "floodline/regulations/probabilistic.hpp"
 
-#include "floodline/regulations/intermediate.hpp"
-
-#include <unistd.h>
-
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <map>
-#include <thread>
 
-#include "floodline/hull/error.hpp"
+#include "floodline/base/constants.hpp"
+#include "floodline/base/error.hpp"
+#include "floodline/base/parallel.hpp"
+#include "floodline/regulations/intermediate.hpp"
 
 namespace floodline::regulations {
 
@@ -40,7 +35,8 @@ void SubdivisionData::validate() const {
   for (std::size_t k = 1; k < zones_x_m.size(); ++k)
     if (!(zones_x_m[k] > zones_x_m[k - 1]))
       throw InputError("subdivision.zones_x_m",
-                       "zone limits must increase (limit " + std::to_string(k + 1) + ")",
+                       "zone limits must increase; limit " + std::to_string(k + 1) + " (" +
+                           std::to_string(zones_x_m[k]) + " m) is not above the one before",
                        "list the limits from aft to forward");
   const double span = zones_x_m.back() - zones_x_m.front();
   if (std::abs(span - ls_m) > 1e-6 * ls_m)
@@ -187,11 +183,14 @@ double s_factor(const fc::DamageResult& r, const std::vector<fc::Opening>& openi
       return 0.0;
   bool roro = false;
   for (std::size_t i : set) roro |= cs[i].type == fc::SpaceType::ro_ro;
-  const double theta_e = std::abs(r.equilibrium.attitude.heel_rad) * 57.295779513082320876798;
-  const double range = r.range_rad * 57.295779513082320876798;
+  const double theta_e = std::abs(r.equilibrium.attitude.heel_rad) * kDegPerRad;
+  const double range = r.range_rad * kDegPerRad;
   double s = s_final(r.gz_max_m, range, theta_e, d.type, d.edition, roro);
   if (d.type == ShipType::passenger) {
-    double m_heel = 0.0;
+    // Reg. 7-2.4.1.2: M_heel = max(M_passenger, M_wind, M_survivalcraft); the survival-craft moment
+    // (Reg. 7-2.4.1.2.3: davit-launched craft on the side of the heel swung out, fully loaded) is the
+    // designer's figure from the ship file.
+    double m_heel = d.survival_craft_moment_tm;
     if (d.passengers) m_heel = std::max(m_heel, moment_passengers_tm(*d.passengers, d.breadth_m));
     if (d.lateral_area_m2 > 0)
       m_heel = std::max(m_heel, moment_wind_tm(d.lateral_area_m2, d.lateral_area_lever_m));
@@ -213,6 +212,12 @@ bool holds_liquid(const std::vector<std::size_t>& set, const std::vector<fc::Com
 
 }  // namespace
 
+double draught_at_mid_ls_m(const hull::Equilibrium& e, const hull::HullParticulars& hp,
+                           const SubdivisionData& d) {
+  const double x_mid = d.zones_x_m.front() + 0.5 * d.ls_m;
+  return e.waterplane.draft_m + e.waterplane.trim_m / hp.length_m * (hp.x_reference_m - x_mid);
+}
+
 IndexResult attained_subdivision_index(const hull::Hull& hull, const std::vector<fc::Compartment>& cs,
                                        const std::vector<fc::Opening>& openings, const InitialConditions& ic,
                                        const SubdivisionData& d, const hull::Environment& env,
@@ -226,7 +231,6 @@ IndexResult attained_subdivision_index(const hull::Hull& hull, const std::vector
   const fc::LoadingCondition* lcs[3] = {ic.ds, ic.dp, ic.dl};
   const fc::Draught which[3] = {fc::Draught::ds, fc::Draught::dp, fc::Draught::dl};
   double draft[3], displacement[3];
-  const double x_mid = d.zones_x_m.front() + 0.5 * d.ls_m;  // Reg. 2: d at mid-length of Ls
   for (int k = 0; k < 3; ++k) {
     const hull::FloatingBody body = fc::intact_body(hull, cs, *lcs[k]);
     const hull::Equilibrium e = hull::solve_equilibrium(body, env);
@@ -236,8 +240,7 @@ IndexResult attained_subdivision_index(const hull::Hull& hull, const std::vector
                                                                                 : "dl"),
                        "load case '" + lcs[k]->name + "' has no intact equilibrium: " + e.message,
                        "check the load case");
-    const auto& hp = hull.particulars();
-    draft[k] = e.waterplane.draft_m + e.waterplane.trim_m / hp.length_m * (hp.x_reference_m - x_mid);
+    draft[k] = draught_at_mid_ls_m(e, hull.particulars(), d);
     displacement[k] = e.displacement_t;
     result.partial[k] = {which[k], lcs[k]->name, draft[k], 0.0,
                          partial_index_floor(d.type) * result.required_index};
@@ -293,9 +296,6 @@ IndexResult attained_subdivision_index(const hull::Hull& hull, const std::vector
     }
 
   // Run every distinct flooding calculation, in parallel; each result goes to its own slot.
-  const int threads = options.threads > 0
-                          ? options.threads
-                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   // Reg. 7-2.2: s_intermediate for passenger ships, and (SOLAS 2020) for cargo ships fitted with
   // cross-flooding devices.
   const bool cross_flooding_devices =
@@ -303,9 +303,8 @@ IndexResult attained_subdivision_index(const hull::Hull& hull, const std::vector
                   [](const auto& o) { return o.kind == fc::FloodOpeningKind::cross_flooding; });
   const bool intermediate_applies =
       d.type == ShipType::passenger || (d.edition == Edition::solas2020 && cross_flooding_devices);
-  std::atomic<std::size_t> next{0}, done{0};
-  auto work = [&]() {
-    for (std::size_t t = next++; t < tasks.size(); t = next++) {
+  auto work = [&](std::size_t t) {
+    {
       Task& task = tasks[t];
       const int k = draught_index(task.draught);
       fc::FloodingOptions fo;
@@ -359,34 +358,9 @@ IndexResult attained_subdivision_index(const hull::Hull& hull, const std::vector
       }
       task.s = std::min(s, s_int);  // Reg. 7-2.1: s = min(s_intermediate, s_final · s_mom)
       task.result = std::move(r);
-      ++done;
     }
   };
-  std::vector<std::thread> pool;
-  for (int i = 1; i < threads; ++i) pool.emplace_back(work);
-  const bool bar = options.progress && isatty(STDERR_FILENO);
-  if (bar) {
-    std::thread progress([&] {
-      const auto start = std::chrono::steady_clock::now();
-      while (done < tasks.size()) {
-        const double f =
-            static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(1, tasks.size()));
-        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        const int w = static_cast<int>(40 * f);
-        std::fprintf(stderr, "\r[%-40.*s] %zu/%zu flooding calculations, %.0f s left ", w,
-                     "########################################", static_cast<std::size_t>(done), tasks.size(),
-                     f > 0 ? el * (1 - f) / f : 0.0);
-        std::this_thread::sleep_for(std::chrono::milliseconds(200));
-      }
-      std::fprintf(stderr, "\r%80s\r", "");
-    });
-    work();
-    for (auto& t : pool) t.join();
-    progress.join();
-  } else {
-    work();
-    for (auto& t : pool) t.join();
-  }
+  parallel_for(tasks.size(), options.threads, work, options.progress, "flooding calculations");
   result.evaluations = static_cast<int>(tasks.size());
 
   // Sums in case order (deterministic for any thread count).
@@ -418,9 +392,9 @@ IndexResult attained_subdivision_index(const hull::Hull& hull, const std::vector
         if (cr.levels.empty()) {
           const fc::DamageResult& r = tasks[governing].result;
           cr.status = r.status;
-          cr.theta_e_deg = std::abs(r.equilibrium.attitude.heel_rad) * 57.295779513082320876798;
+          cr.theta_e_deg = std::abs(r.equilibrium.attitude.heel_rad) * kDegPerRad;
           cr.gz_max_m = r.gz_max_m;
-          cr.range_deg = r.range_rad * 57.295779513082320876798;
+          cr.range_deg = r.range_rad * kDegPerRad;
           cr.gz_stopped_at_targets = r.stopped_early;
           cr.s_intermediate = tasks[governing].s_intermediate;
           cr.equalisation_time_s = tasks[governing].equalisation_time_s;
@@ -430,8 +404,7 @@ IndexResult attained_subdivision_index(const hull::Hull& hull, const std::vector
       }
       cr.v = cr.levels.front().v;
       cr.s = s_sum;
-      const double weight =
-          (g.side == DamageSide::both || options.sides == SideCombination::worse) ? 1.0 : 0.5;
+      const double weight = (g.side == DamageSide::both || d.sides == SideCombination::worse) ? 1.0 : 0.5;
       cr.contribution = weight * g.p * s_sum;
       partial_side[k][g.side == DamageSide::port ? 1 : 0] += g.p * s_sum;
       result.results.push_back(std::move(cr));
@@ -440,7 +413,7 @@ IndexResult attained_subdivision_index(const hull::Hull& hull, const std::vector
     double a;
     if (symmetric)
       a = partial_side[k][0];
-    else if (options.sides == SideCombination::mean)
+    else if (d.sides == SideCombination::mean)
       a = 0.5 * (partial_side[k][0] + partial_side[k][1]);
     else
       a = std::min(partial_side[k][0], partial_side[k][1]);

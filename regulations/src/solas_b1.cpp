@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "floodline/hull/error.hpp"
+#include "floodline/base/error.hpp"
 
 namespace floodline::regulations {
 
@@ -270,7 +270,7 @@ GzSummary summarize_gz_table(const std::vector<double>& heel, const std::vector<
 
 // SOLAS II-1/7.1.
 double attained_index(double a_s, double a_p, double a_l) {
-  return 0.4 * a_s + 0.4 * a_p + 0.2 * a_l;
+  return kDraughtWeight[0] * a_s + kDraughtWeight[1] * a_p + kDraughtWeight[2] * a_l;
 }
 // SOLAS II-1/2.
 double partial_draught_m(double ds, double dl) {

@@ -4,12 +4,14 @@
 
 #include "floodline/engine/analysis.hpp"
 #include "floodline/engine/calibration.hpp"
+#include "floodline/io/calibration_plan.hpp"
+#include "floodline/io/ship_file.hpp"
 
 namespace fe = floodline::engine;
 
 namespace {
 const fe::Ship& roro() {
-  static const fe::Ship s = fe::load_ship(FLOODLINE_EXAMPLES "/ro-ro/ship.yaml");
+  static const fe::Ship s = floodline::io::load_ship(FLOODLINE_EXAMPLES "/ro-ro/ship.yaml");
   return s;
 }
 }  // namespace
@@ -24,7 +26,8 @@ BENCHMARK(BM_RoRoTable5)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 static void BM_CalibrationEvaluation(benchmark::State& state) {
   const fe::Ship& s = roro();
-  const fe::CalibrationPlan plan = fe::read_calibration_plan(FLOODLINE_EXAMPLES "/ro-ro/calibration.yaml", s);
+  const fe::CalibrationPlan plan =
+      floodline::io::read_calibration_plan(FLOODLINE_EXAMPLES "/ro-ro/calibration.yaml", s);
   const fe::CalibrationGroup* g = nullptr;
   for (const auto& x : plan.groups)
     if (x.name == "D7 T4B") g = &x;

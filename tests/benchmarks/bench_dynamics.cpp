@@ -1,10 +1,10 @@
 // Roll-dynamics benchmarks. Issue budget: a 1000 × 1000 Ince–Strutt chart in ≤ 5 s on this 2-core machine.
 #include <benchmark/benchmark.h>
 
-#include "floodline/engine/dynamics/floquet.hpp"
-#include "floodline/engine/dynamics/nonlinear.hpp"
+#include "floodline/dynamics/floquet.hpp"
+#include "floodline/dynamics/nonlinear.hpp"
 
-namespace dyn = floodline::engine::dynamics;
+namespace dyn = floodline::dynamics;
 
 static void BM_InceStrutt1000x1000(benchmark::State& state) {
   dyn::ChartGrid g;

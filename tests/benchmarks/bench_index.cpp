@@ -4,10 +4,10 @@
 #include <benchmark/benchmark.h>
 
 #include "floodline/engine/analysis.hpp"
+#include "floodline/io/ship_file.hpp"
 
 static void BM_CargoShipIndex(benchmark::State& state) {
-  const floodline::engine::Ship ship =
-      floodline::engine::load_ship(FLOODLINE_EXAMPLES "/cargo-ship/ship.yaml");
+  const floodline::engine::Ship ship = floodline::io::load_ship(FLOODLINE_EXAMPLES "/cargo-ship/ship.yaml");
   floodline::regulations::IndexOptions o;
   o.threads = static_cast<int>(state.range(0));
   for (auto _ : state) {

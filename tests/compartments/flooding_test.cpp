@@ -4,8 +4,8 @@
 
 #include <cmath>
 
+#include "floodline/base/error.hpp"
 #include "floodline/compartments/flooding.hpp"
-#include "floodline/hull/error.hpp"
 #include "section2d.hpp"
 #include "test_compartments.hpp"
 #include "test_hulls.hpp"

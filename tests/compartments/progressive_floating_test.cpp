@@ -6,9 +6,9 @@
 #include <cmath>
 #include <numeric>
 
+#include "floodline/base/error.hpp"
 #include "floodline/compartments/flooding.hpp"
 #include "floodline/compartments/progressive.hpp"
-#include "floodline/hull/error.hpp"
 #include "test_compartments.hpp"
 #include "test_hulls.hpp"
 

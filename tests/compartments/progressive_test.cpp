@@ -4,8 +4,8 @@
 
 #include <cmath>
 
+#include "floodline/base/error.hpp"
 #include "floodline/compartments/progressive.hpp"
-#include "floodline/hull/error.hpp"
 #include "floodline/hull/hydrostatics.hpp"
 #include "test_compartments.hpp"
 #include "test_hulls.hpp"

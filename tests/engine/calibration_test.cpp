@@ -6,10 +6,12 @@
 #include <cmath>
 #include <fstream>
 
+#include "floodline/base/error.hpp"
 #include "floodline/engine/analysis.hpp"
 #include "floodline/engine/calibration.hpp"
 #include "floodline/engine/ship.hpp"
-#include "floodline/hull/error.hpp"
+#include "floodline/io/calibration_plan.hpp"
+#include "floodline/io/ship_file.hpp"
 #include "test_hulls.hpp"
 
 namespace fe = floodline::engine;
@@ -58,7 +60,7 @@ std::string write(const std::string& name, const std::string& text) {
 }
 
 fe::Ship barge() {
-  return fe::load_ship(write("barge.yaml", kShip));
+  return floodline::io::load_ship(write("barge.yaml", kShip));
 }
 
 }  // namespace
@@ -96,7 +98,7 @@ TEST(LoadCaseTargets, UnreachableTargetIsAnInputError) {
   const std::string from = "draft_aft_m: 5.4";
   text.replace(text.find(from), from.size(), "draft_aft_m: 40");  // deeper than the barge
   try {
-    fe::load_ship(write("deep.yaml", text));
+    floodline::io::load_ship(write("deep.yaml", text));
     FAIL() << "loaded";
   } catch (const floodline::InputError& e) {
     const std::string m = e.what();
@@ -173,7 +175,7 @@ groups:
       - {loadcase: A, damage_case: DW, gm_m: 2.3}
       - {loadcase: A, gm_m: 2.5}
 )");
-  const fe::CalibrationPlan plan = fe::read_calibration_plan(good, ship);
+  const fe::CalibrationPlan plan = floodline::io::read_calibration_plan(good, ship);
   EXPECT_EQ(plan.damaged_gm, fe::DamagedGm::added_weight);
   EXPECT_EQ(plan.sweeps, 2);
   ASSERT_EQ(plan.groups.size(), 1u);
@@ -191,7 +193,7 @@ groups:
       - {loadcase: A, gm_m: 2.5}
 )");
   try {
-    fe::read_calibration_plan(bad, ship);
+    floodline::io::read_calibration_plan(bad, ship);
     FAIL() << "read";
   } catch (const floodline::InputError& e) {
     const std::string m = e.what();

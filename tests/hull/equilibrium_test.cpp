@@ -3,8 +3,8 @@
 
 #include <cmath>
 
+#include "floodline/base/error.hpp"
 #include "floodline/hull/equilibrium.hpp"
-#include "floodline/hull/error.hpp"
 #include "test_hulls.hpp"
 
 namespace fh = floodline::hull;

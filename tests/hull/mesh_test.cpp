@@ -5,7 +5,7 @@
 #include <cstring>
 #include <fstream>
 
-#include "floodline/hull/error.hpp"
+#include "floodline/base/error.hpp"
 #include "floodline/hull/mesh.hpp"
 #include "test_hulls.hpp"
 

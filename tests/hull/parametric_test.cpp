@@ -2,7 +2,7 @@
 // reference-ship issue): ∇ ±0.5 %, Cb, Cp, Cm, Cwp ±0.005, KM ±1 %, LCB ±0.9 m, measured on the meshed hull.
 #include <gtest/gtest.h>
 
-#include "floodline/hull/error.hpp"
+#include "floodline/base/error.hpp"
 #include "floodline/hull/hydrostatics.hpp"
 #include "floodline/hull/parametric.hpp"
 

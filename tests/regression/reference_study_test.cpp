@@ -11,14 +11,17 @@
 #include <set>
 #include <sstream>
 
+#include "floodline/dynamics/floquet.hpp"
+#include "floodline/dynamics/gm_table.hpp"
 #include "floodline/engine/analysis.hpp"
 #include "floodline/engine/calibration.hpp"
-#include "floodline/engine/dynamics/floquet.hpp"
-#include "floodline/engine/dynamics/gm_table.hpp"
 #include "floodline/engine/ship.hpp"
+#include "floodline/io/calibration_plan.hpp"
+#include "floodline/io/gm_table.hpp"
+#include "floodline/io/ship_file.hpp"
 
 namespace fe = floodline::engine;
-namespace dyn = floodline::engine::dynamics;
+namespace dyn = floodline::dynamics;
 
 namespace {
 
@@ -27,14 +30,14 @@ const std::string kPlan = FLOODLINE_EXAMPLES "/ro-ro/calibration.yaml";
 const std::string kData = FLOODLINE_TEST_DATA "/reference-study/";
 
 const fe::Ship& ship() {
-  static const fe::Ship s = fe::load_ship(kShip);
+  static const fe::Ship s = floodline::io::load_ship(kShip);
   return s;
 }
 
 // The engine's Table 5 with the GM the fit used (the plan's damaged_gm), computed once.
 const dyn::GmTable& engine_table() {
   static const dyn::GmTable t = [] {
-    const fe::CalibrationPlan plan = fe::read_calibration_plan(kPlan, ship());
+    const fe::CalibrationPlan plan = floodline::io::read_calibration_plan(kPlan, ship());
     std::vector<std::string> lcs;
     for (int k = 1; k <= 8; ++k) lcs.push_back("LC" + std::to_string(k));
     return fe::damage_gm_table(ship(), plan.damaged_gm, lcs);
@@ -43,7 +46,7 @@ const dyn::GmTable& engine_table() {
 }
 
 const dyn::GmTable& study_table() {
-  static const dyn::GmTable t = dyn::read_gm_table(kData + "table5_gm_damage.csv");
+  static const dyn::GmTable t = floodline::io::read_gm_table(kData + "table5_gm_damage.csv");
   return t;
 }
 

@@ -1,7 +1,7 @@
 // The probabilistic index end to end on box ships small enough to check by hand.
 #include <gtest/gtest.h>
 
-#include "floodline/hull/error.hpp"
+#include "floodline/base/error.hpp"
 #include "floodline/regulations/probabilistic.hpp"
 #include "test_compartments.hpp"
 #include "test_hulls.hpp"

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "floodline/hull/error.hpp"
+#include "floodline/base/error.hpp"
 #include "floodline/regulations/intermediate.hpp"
 #include "test_compartments.hpp"
 #include "test_hulls.hpp"

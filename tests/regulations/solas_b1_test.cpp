@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "floodline/hull/error.hpp"
+#include "floodline/base/error.hpp"
 #include "floodline/regulations/solas_b1.hpp"
 
 namespace fr = floodline::regulations;

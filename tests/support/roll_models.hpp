@@ -1,12 +1,12 @@
 #pragma once
 // Reference roll systems shared by the dynamics tests.
-#include "floodline/engine/dynamics/nonlinear.hpp"
+#include "floodline/dynamics/nonlinear.hpp"
 
 namespace floodline::testing {
 
 // Ueda's oscillator x'' + 0.05x' + x³ = 7.5 cos t (Sprott 2003: λ₁ = 0.1034).
-inline engine::dynamics::RollModel ueda() {
-  engine::dynamics::RollModel m;
+inline dynamics::RollModel ueda() {
+  dynamics::RollModel m;
   m.damping = 0.05;
   m.c1 = 0;
   m.c3 = 1;

@@ -97,6 +97,10 @@ struct DamageResult {
   std::vector<OpeningState> openings;
 };
 
+// A result with a floating position to show: the ship neither sinks nor lacks an equilibrium, and the
+// equilibrium converged (a ship found to capsize at a converged heel has one; the report draws no GZ for it).
+bool has_floating_position(const DamageResult& r);
+
 // The floating body of a stage: the intact body less the breached tanks' liquid, with the stage's spaces open
 // to the sea and its water held inside.
 hull::FloatingBody stage_body(const hull::Hull& hull, const std::vector<Compartment>& compartments,

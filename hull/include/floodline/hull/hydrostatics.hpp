@@ -3,16 +3,13 @@
 // clipping). No CGAL and no allocation in this path.
 #include <Eigen/Core>
 
+#include "floodline/base/environment.hpp"
 #include "floodline/hull/hull.hpp"
 
 namespace floodline::hull {
 
 // Physical constants, passed explicitly (conventions.md §6).
-struct Environment {
-  double water_density_t_per_m3 = 1.025;
-  double gravity_m_per_s2 = 9.80665;
-  void validate() const;  // throws InputError if density or g is not positive and finite
-};
+using Environment = floodline::Environment;  // floodline/base/environment.hpp
 
 // A waterplane in naval-architecture terms: draft at x_reference on the centreline, heel (positive
 // starboard down), trim = draft at AP - draft at FP (positive by the stern). Drafts perpendicular to the

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "floodline/base/progress.hpp"
 #include "floodline/compartments/flooding.hpp"
 #include "floodline/compartments/progressive.hpp"
 #include "floodline/regulations/solas_b1.hpp"
@@ -26,6 +27,8 @@ struct GeneratedCase {
   double r = 0.0;                         // r(b_k) - r(b_{k-1}) over the case's interval
 };
 
+enum class SideCombination { mean, worse };
+
 struct SubdivisionData {
   ShipType type = ShipType::cargo;
   Edition edition = Edition::solas2009;
@@ -43,8 +46,14 @@ struct SubdivisionData {
   // and its intermediate stages give s_intermediate (Reg. 7-2.2) for passenger ships, and for cargo ships
   // with cross-flooding devices under SOLAS 2020.
   std::vector<compartments::FloodOpening> flood_openings;
+  SideCombination sides = SideCombination::mean;  // Reg. 7.5: mean of port and starboard, or the worse side
   void validate() const;  // throws InputError (zones not increasing, Ls <= 0, missing persons...)
 };
+
+// Reg. 2: the draught d of an initial condition is taken at mid-length of Ls (the zones' aft terminal +
+// Ls/2), from its equilibrium waterplane (drafts perpendicular to the baseline, trim by the stern positive).
+double draught_at_mid_ls_m(const hull::Equilibrium& e, const hull::HullParticulars& hp,
+                           const SubdivisionData& d);
 
 // Reg. 7-1: every group of 1..Z adjacent zones, each side needed, each barrier up to the centreline.
 // `placements` per compartment (compartments::place at ds). Cases with p <= 1e-15 are dropped.
@@ -55,14 +64,11 @@ std::vector<GeneratedCase> generate_cases(const std::vector<compartments::Compar
 // True when every compartment has a mirror image about the centreline (within 1e-6·B).
 bool arrangement_is_symmetric(const std::vector<compartments::Compartment>& compartments, double breadth_m);
 
-enum class SideCombination { mean, worse };
-
 struct IndexOptions {
-  SideCombination sides = SideCombination::mean;  // Reg. 7.5: mean of port and starboard, or the worse side
-  int threads = 0;                                // 0: all hardware threads
+  int threads = 0;  // 0: all hardware threads
   double gz_step_deg = 1.0, gz_extent_deg = 60.0;
   double flooding_time_s = 1200.0, flooding_dt_s = 1.0;  // the run of a set with flood openings
-  bool progress = false;                                 // a progress bar on stderr
+  ProgressCallback progress;  // told after each flooding calculation (task "flooding calculations")
   void validate() const;
 };
 

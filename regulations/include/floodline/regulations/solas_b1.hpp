@@ -70,7 +70,8 @@ GzSummary summarize_gz_table(const std::vector<double>& heel_deg, const std::vec
                              std::optional<double> opening_deg = std::nullopt);
 
 // ---- Reg. 7: attained index ------------------------------------------------------------------------------
-// Reg. 7.1: A = 0.4 A_s + 0.4 A_p + 0.2 A_l.
+// Reg. 7.1: A = 0.4 A_s + 0.4 A_p + 0.2 A_l; the weight of each draught's partial index.
+inline constexpr double kDraughtWeight[3] = {0.4, 0.4, 0.2};  // ds, dp, dl
 double attained_index(double a_s, double a_p, double a_l);
 // Reg. 2: dp = dl + 0.6 (ds - dl).
 double partial_draught_m(double ds_m, double dl_m);

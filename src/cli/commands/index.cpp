@@ -1,0 +1,85 @@
+// floodline index SHIP [--edition 2009|2020] [--threads N]: the attained subdivision index against R.
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+
+#include "../common.hpp"
+#include "floodline/base/error.hpp"
+#include "floodline/engine/analysis.hpp"
+
+namespace floodline::cli {
+namespace {
+
+struct IndexOptions {
+  std::string ship, edition;
+  int threads = 0;
+  OutputFlags out;
+};
+
+int run(const IndexOptions& o) {
+  std::optional<regulations::Edition> ed;
+  if (o.edition == "2009")
+    ed = regulations::Edition::solas2009;
+  else if (o.edition == "2020")
+    ed = regulations::Edition::solas2020;
+  else if (!o.edition.empty())
+    throw InputError("--edition " + o.edition, "unknown edition", "use 2009 or 2020");
+  check_threads(o.threads);
+  const engine::Ship ship = load_ship(o.ship);
+  regulations::IndexOptions io_options;
+  io_options.threads = o.threads;
+  ProgressBar bar(o.out.json || o.out.csv);
+  io_options.progress = bar.callback();
+  const regulations::IndexResult r = engine::subdivision_index(ship, ed, io_options);
+  if (o.out.json) {
+    const bool y2020 = engine::subdivision_data(ship, ed).edition == regulations::Edition::solas2020;
+    std::cout << io::index_json(ship, r, y2020 ? "2020" : "2009").dump(2) << "\n";
+  } else if (o.out.csv) {
+    std::cout << io::index_csv(ship, r);
+  } else {
+    fmt::print("{} — SOLAS II-1 Part B-1 subdivision index\n\n", ship.info.name);
+    fmt::print("{:<8} {:<10} {:>9} {:>9} {:>9}  {:>10} {:>10}\n", "draught", "loadcase", "d m", "A_c",
+               "floor", "cases", "");
+    for (const auto& p : r.partial)
+      fmt::print("{:<8} {:<10} {:9.3f} {:9.5f} {:9.5f}  {:>10}\n", io::draught_name(p.draught), p.loadcase,
+                 p.draft_m, p.index, p.floor, p.index >= p.floor ? "ok" : "BELOW");
+    fmt::print("\nA = {:.5f}   R = {:.5f}   {}\n", r.attained_index, r.required_index,
+               r.passes ? "PASSES" : "FAILS");
+    if (!r.reason.empty()) fmt::print("  {}\n", r.reason);
+    fmt::print("{} damage cases, {} flooding calculations\n\n", r.cases.size(), r.evaluations);
+    fmt::print(
+        "GZ curves stop once GZ has stayed positive over 16° and reached 0.12 m (s is then capped):\n"
+        "GZmax and range marked ≥ are at least the value shown.\n\n");
+    fmt::print("{:<3} {:>7} {:>10} {:>3} {:>7} {:>10} {:>6} {:>7} {:>10} {:>7} {:>8} {:>7}  {}\n", "d",
+               "zones", "side", "k", "b m", "p", "v", "s", "p·v·s", "θe °", "GZmax m", "range °",
+               "compartments");
+    for (const auto& c : r.results) {
+      const regulations::GeneratedCase& g = r.cases[c.case_index];
+      const char* at_least = c.gz_stopped_at_targets ? "≥" : " ";
+      fmt::print(
+          "{:<3} {:>7} {:>10} {:>3} {:7.3f} {:10.7f} {:6.4f} {:7.5f} {:10.7f} {:7.2f} {}{:7.4f} {}{:6.2f}  "
+          "{}\n",
+          io::draught_name(c.draught), io::zone_text(g), regulations::to_string(g.side), g.barrier, g.b_m,
+          g.p, c.v, c.s, c.contribution, c.theta_e_deg, at_least, c.gz_max_m, at_least, c.range_deg,
+          io::names_text(ship, g.compartments));
+    }
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_index(CLI::App& app, Commands& commands) {
+  auto o = std::make_shared<IndexOptions>();
+  auto* cmd = app.add_subcommand("index", "attained subdivision index A against the required R");
+  cmd->add_option("ship", o->ship, "ship file (YAML)")->required();
+  cmd->add_option("--edition", o->edition, "2009 (default, or the ship file's) or 2020");
+  cmd->add_option("--threads", o->threads,
+                  "worker threads (0 = every core); the result does not depend on it");
+  add_json_flag(cmd, o->out);
+  add_csv_flag(cmd, o->out, "per-case CSV on stdout");
+  commands.push_back({cmd, &o->out, [o] { return run(*o); }});
+}
+
+}  // namespace floodline::cli

@@ -1,0 +1,96 @@
+// floodline loadcase SHIP --loadcase LC: the intact condition (masses, tanks, centre of gravity, GM).
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+
+#include "../common.hpp"
+#include "floodline/base/constants.hpp"
+#include "floodline/engine/analysis.hpp"
+
+namespace floodline::cli {
+namespace {
+
+struct LoadcaseOptions {
+  std::string ship, loadcase;
+  OutputFlags out;
+};
+
+int run(const LoadcaseOptions& o) {
+  const engine::Ship ship = load_ship(o.ship);
+  const engine::LoadCase& lc = ship.loadcase(o.loadcase);
+  const compartments::LoadingSummary s = engine::loading_summary(ship, lc);
+  const bool answered = s.equilibrium.status == hull::EquilibriumStatus::converged;
+  if (o.out.json || o.out.csv) {
+    json doc;
+    doc["ship"] = ship.info.name;
+    json l;
+    l["name"] = lc.name;
+    l["displacement_t"] = s.displacement_t;
+    l["lcg_m"] = s.centre_of_gravity_m[0];
+    l["tcg_m"] = s.centre_of_gravity_m[1];
+    l["vcg_m"] = s.centre_of_gravity_m[2];
+    l["free_surface_moment_tm"] = s.free_surface_moment_tm;
+    json items = json::array();
+    for (const auto& it : lc.condition.items)
+      items.push_back({{"name", it.name},
+                       {"mass_t", it.mass_t},
+                       {"lcg_m", it.centre_m[0]},
+                       {"tcg_m", it.centre_m[1]},
+                       {"vcg_m", it.centre_m[2]}});
+    l["items"] = items;
+    json tanks = json::array();
+    for (const auto& t : lc.condition.tanks) {
+      const auto& c = ship.compartments[t.tank];
+      tanks.push_back({{"name", c.name},
+                       {"volume_m3", t.volume_m3},
+                       {"fill", t.volume_m3 / c.volume_m3},
+                       {"density_t_per_m3", t.density_t_per_m3},
+                       {"mass_t", t.volume_m3 * t.density_t_per_m3}});
+    }
+    l["tanks"] = tanks;
+    doc["loadcase"] = l;
+    json eq = io::to_json(s.equilibrium);
+    eq["gm_solid_m"] = s.equilibrium.gm_solid_m;
+    doc["equilibrium"] = eq;
+    std::cout << doc.dump(2) << "\n";
+  } else {
+    const auto& e = s.equilibrium;
+    fmt::print("{} — load case {}\n", ship.info.name, lc.name);
+    fmt::print("{:<28} {:>10} {:>9} {:>9} {:>9}\n", "item", "mass t", "LCG m", "TCG m", "VCG m");
+    for (const auto& it : lc.condition.items)
+      fmt::print("{:<28} {:10.2f} {:9.3f} {:9.3f} {:9.3f}\n", it.name, it.mass_t, it.centre_m[0],
+                 shown(it.centre_m[1], 3), it.centre_m[2]);
+    for (const auto& t : lc.condition.tanks) {
+      const auto& c = ship.compartments[t.tank];
+      fmt::print("{:<28} {:10.2f}   (fill {:.1f} %, ρ {} t/m³)\n", "tank " + c.name,
+                 t.volume_m3 * t.density_t_per_m3, 100.0 * t.volume_m3 / c.volume_m3, t.density_t_per_m3);
+    }
+    fmt::print("{:<28} {:10.2f} {:9.3f} {:9.3f} {:9.3f}\n", "total (liquids level)", s.displacement_t,
+               s.centre_of_gravity_m[0], shown(s.centre_of_gravity_m[1], 3), s.centre_of_gravity_m[2]);
+    fmt::print("free-surface moment {:.1f} t·m\n", s.free_surface_moment_tm);
+    fmt::print("equilibrium: {}  draft {:.4f} m (aft {:.4f}, fwd {:.4f}), heel {:.3f}°, trim {:.4f} m\n",
+               hull::to_string(e.status), e.waterplane.draft_m, e.draft_aft_m, e.draft_fwd_m,
+               shown(e.attitude.heel_rad * kDegPerRad, 3), shown(e.waterplane.trim_m, 4));
+    fmt::print("GM fluid {:.4f} m, GM solid {:.4f} m, GMl {:.3f} m\n", e.gm_m, e.gm_solid_m, e.gml_m);
+    if (!e.message.empty()) fmt::print("  {}\n", e.message);
+  }
+  if (!answered) {
+    std::cerr << "floodline: " << s.equilibrium.message << "\n";
+    return kExitNoAnswer;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_loadcase(CLI::App& app, Commands& commands) {
+  auto o = std::make_shared<LoadcaseOptions>();
+  auto* cmd = app.add_subcommand("loadcase", "the intact condition of a load case: masses, tanks, GM");
+  cmd->add_option("ship", o->ship, "ship file (YAML)")->required();
+  cmd->add_option("--loadcase", o->loadcase, "load case name")->required();
+  add_json_flag(cmd, o->out);
+  commands.push_back({cmd, &o->out, [o] { return run(*o); }});
+}
+
+}  // namespace floodline::cli

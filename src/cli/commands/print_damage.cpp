@@ -1,0 +1,46 @@
+#include "print_damage.hpp"
+
+#include <fmt/format.h>
+
+#include "../common.hpp"
+#include "floodline/base/constants.hpp"
+
+namespace floodline::cli {
+
+void print_gz_table(const std::vector<hull::GzPoint>& points, double sign) {
+  fmt::print("\n{:>10} {:>10} {:>10} {:>10}  {}\n", "heel °", "GZ m", "draft m", "trim m", "status");
+  for (const auto& p : points)
+    fmt::print("{:10.2f} {:10.4f} {:>10} {:>10}  {}\n", shown(p.heel_rad * kDegPerRad, 2),
+               shown(sign * p.gz_m, 4),
+               p.waterplane_defined ? fmt::format("{:.4f}", shown(p.waterplane.draft_m, 4)) : "-",
+               p.waterplane_defined ? fmt::format("{:.4f}", shown(p.waterplane.trim_m, 4)) : "-",
+               hull::to_string(p.status));
+}
+
+void print_damage(const compartments::DamageResult& r) {
+  const auto& e = r.equilibrium;
+  std::string names;
+  for (const auto& c : r.compartments) names += (names.empty() ? "" : ", ") + c;
+  fmt::print("damage {} ({}): {}\n", r.name, names, compartments::to_string(r.status));
+  if (!r.message.empty()) fmt::print("  {}\n", r.message);
+  if (!compartments::has_floating_position(r)) return;
+  fmt::print("  draft {:.4f} m (aft {:.4f}, fwd {:.4f}), heel {:.3f}°, trim {:.4f} m\n", e.waterplane.draft_m,
+             e.draft_aft_m, e.draft_fwd_m, shown(e.attitude.heel_rad * kDegPerRad, 3),
+             shown(e.waterplane.trim_m, 4));
+  fmt::print(
+      "  GM {:.4f} m (lost buoyancy), {:.4f} m (added weight), {:.4f} m (on the intact displacement);"
+      " flood water {:.1f} t\n",
+      e.gm_m, r.gm_added_weight_m, r.gm_intact_displacement_m, r.flood_water_t);
+  fmt::print("  GZmax {:.4f} m at {:.1f}°, θv {:.2f}° ({}), range {:.2f}°\n", r.gz_max_m,
+             r.heel_at_gz_max_rad * kDegPerRad, r.theta_v_rad * kDegPerRad,
+             r.theta_v_by_opening
+                 ? "opening " + r.theta_v_opening
+                 : (r.vanishing_found ? std::string("GZ vanishes") : std::string("end of range")),
+             r.range_rad * kDegPerRad);
+  for (const auto& o : r.openings)
+    if (o.immersed)
+      fmt::print("  opening {} ({}) is under water at equilibrium\n", o.name,
+                 compartments::to_string(o.kind));
+}
+
+}  // namespace floodline::cli

@@ -1,0 +1,101 @@
+#include "common.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "floodline/base/error.hpp"
+#include "floodline/base/parallel.hpp"
+#include "floodline/io/ship_file.hpp"
+
+namespace floodline::cli {
+
+void add_json_flag(CLI::App* cmd, OutputFlags& out) {
+  cmd->add_flag("--json", out.json, "one JSON document on stdout");
+}
+void add_csv_flag(CLI::App* cmd, OutputFlags& out, const std::string& what) {
+  cmd->add_flag("--csv", out.csv, what);
+}
+
+double shown(double v, int decimals) {
+  const double scale = std::pow(10.0, decimals);
+  return std::round(v * scale) == 0.0 ? 0.0 : v;
+}
+
+engine::Ship load_ship(const std::string& path) {
+  engine::Ship ship = io::load_ship(path);
+  for (const auto& w : ship.warnings) std::cerr << "warning: " << w << "\n";
+  return ship;
+}
+
+void add_flooding_flags(CLI::App* cmd, FloodingFlags& f) {
+  cmd->add_option("--method", f.method, "lost-buoyancy (SOLAS) or added-weight")->capture_default_str();
+  cmd->add_option("--draught", f.draught, "ds, dp or dl: which SOLAS permeabilities")->capture_default_str();
+  cmd->add_option("--tanks", f.tanks, "a breached tank's liquid: lose (it floods) or keep")
+      ->capture_default_str();
+}
+
+compartments::Draught parse_draught(const std::string& text) {
+  if (text == "ds") return compartments::Draught::ds;
+  if (text == "dp") return compartments::Draught::dp;
+  if (text == "dl") return compartments::Draught::dl;
+  throw InputError("--draught " + text, "unknown draught", "use ds, dp or dl (SOLAS permeabilities)");
+}
+
+compartments::FloodingOptions flooding_options(const FloodingFlags& f) {
+  compartments::FloodingOptions o;
+  if (f.method == "lost-buoyancy")
+    o.method = compartments::FloodingMethod::lost_buoyancy;
+  else if (f.method == "added-weight")
+    o.method = compartments::FloodingMethod::added_weight;
+  else
+    throw InputError("--method " + f.method, "unknown method", "use lost-buoyancy or added-weight");
+  o.draught = parse_draught(f.draught);
+  if (f.tanks == "lose")
+    o.breached_tanks_keep_liquid = false;
+  else if (f.tanks == "keep")
+    o.breached_tanks_keep_liquid = true;
+  else
+    throw InputError("--tanks " + f.tanks, "unknown choice", "use lose or keep");
+  return o;
+}
+
+void check_threads(int threads, const std::string& flag) {
+  if (threads < 0) throw InputError(flag, "must not be negative", "0 uses every core");
+  if (threads > kMaxThreads)
+    throw InputError(flag + " " + std::to_string(threads),
+                     "more than " + std::to_string(kMaxThreads) + " threads",
+                     "give at most the number of cores (0 uses every core)");
+}
+
+ProgressBar::ProgressBar(bool quiet)
+    : enabled_(!quiet && isatty(fileno(stderr)) != 0),
+      start_(std::chrono::steady_clock::now()),
+      last_(start_) {}
+
+ProgressBar::~ProgressBar() {
+  if (drawn_) std::cerr << "\r" << std::string(90, ' ') << "\r" << std::flush;
+}
+
+ProgressCallback ProgressBar::callback() {
+  if (!enabled_) return {};
+  return [this](const Progress& p) { draw(p); };
+}
+
+void ProgressBar::draw(const Progress& p) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  const auto now = std::chrono::steady_clock::now();
+  if (p.done < p.total && now - last_ < std::chrono::milliseconds(200)) return;  // at most 5 frames a second
+  last_ = now;
+  drawn_ = true;
+  const double f =
+      p.total > 0 ? std::min(1.0, static_cast<double>(p.done) / static_cast<double>(p.total)) : 0.0;
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  std::cerr << fmt::format("\r[{:<30}] {} {}/{} {:>6.0f} s left", std::string(static_cast<int>(30 * f), '#'),
+                           p.task, p.done, p.total, f > 0 ? elapsed * (1 - f) / f : 0.0)
+            << std::flush;
+}
+
+}  // namespace floodline::cli

@@ -1,0 +1,87 @@
+#pragma once
+// What every command of the floodline program shares: exit codes, output flags, loading a ship with its
+// warnings on stderr, the progress bar. Only the command line prints and knows flags (architecture.md).
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <functional>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "floodline/base/progress.hpp"
+#include "floodline/compartments/flooding.hpp"
+#include "floodline/engine/ship.hpp"
+#include "floodline/io/json.hpp"
+
+namespace floodline::cli {
+
+using json = io::Json;
+
+constexpr int kExitOk = 0, kExitBadInput = 2, kExitNoAnswer = 3;
+
+struct OutputFlags {
+  bool json = false, csv = false;
+};
+void add_json_flag(CLI::App* cmd, OutputFlags& out);
+void add_csv_flag(CLI::App* cmd, OutputFlags& out, const std::string& what = "CSV on stdout");
+
+// A subcommand and what runs it once parsed. `out` is checked for --json with --csv before it runs.
+struct Command {
+  CLI::App* app = nullptr;
+  const OutputFlags* out = nullptr;
+  std::function<int()> run;
+};
+using Commands = std::vector<Command>;
+
+// For human tables: a value that rounds to zero at the printed precision prints as 0, not -0.
+double shown(double v, int decimals);
+
+// Reads a ship file and prints its warnings to stderr.
+engine::Ship load_ship(const std::string& path);
+
+// --method, --draught, --tanks of the flooding commands.
+struct FloodingFlags {
+  std::string method = "lost-buoyancy", draught = "ds", tanks = "lose";
+};
+void add_flooding_flags(CLI::App* cmd, FloodingFlags& f);
+compartments::FloodingOptions flooding_options(const FloodingFlags& f);
+compartments::Draught parse_draught(const std::string& text);  // ds, dp, dl (--draught)
+
+// --threads N: 0 uses every core; more than floodline::kMaxThreads is refused.
+void check_threads(int threads, const std::string& flag = "--threads");
+
+// A progress bar with an estimate of the time left, drawn on stderr from the library's progress callback —
+// on a terminal only (never when stderr is a file or a pipe), and never with `quiet`.
+class ProgressBar {
+ public:
+  explicit ProgressBar(bool quiet);
+  ~ProgressBar();  // clears the bar
+  ProgressBar(const ProgressBar&) = delete;
+  ProgressBar& operator=(const ProgressBar&) = delete;
+  // The callback to hand to the library (empty when no bar is drawn).
+  ProgressCallback callback();
+  bool drawing() const { return enabled_; }
+
+ private:
+  void draw(const Progress& p);
+  bool enabled_ = false, drawn_ = false;
+  std::chrono::steady_clock::time_point start_, last_;
+  std::mutex mutex_;
+};
+
+// The subcommands, one file each under commands/.
+void add_hydrostatics(CLI::App& app, Commands& commands);
+void add_gz(CLI::App& app, Commands& commands);
+void add_kn(CLI::App& app, Commands& commands);
+void add_loadcase(CLI::App& app, Commands& commands);
+void add_damage(CLI::App& app, Commands& commands);
+void add_flood(CLI::App& app, Commands& commands);
+void add_cases(CLI::App& app, Commands& commands);
+void add_index(CLI::App& app, Commands& commands);
+void add_gm_table(CLI::App& app, Commands& commands);
+void add_calibrate(CLI::App& app, Commands& commands);
+void add_report(CLI::App& app, Commands& commands);
+void add_roll(CLI::App& app, Commands& commands);  // roll floquet|chart|gamma|mathieu and roll_models.cpp
+
+}  // namespace floodline::cli

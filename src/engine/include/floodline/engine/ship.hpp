@@ -1,0 +1,85 @@
+#pragma once
+// A ship as the engine sees it after reading its file: plain structs, validated, with the hull built.
+// The numeric layers never parse files; this is the one place that turns a ship file into these structs.
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "floodline/compartments/compartment.hpp"
+#include "floodline/compartments/flooding.hpp"
+#include "floodline/compartments/loading.hpp"
+#include "floodline/compartments/progressive.hpp"
+#include "floodline/dynamics/ship_roll.hpp"
+#include "floodline/hull/equilibrium.hpp"
+#include "floodline/hull/hull.hpp"
+#include "floodline/hull/hydrostatics.hpp"
+#include "floodline/regulations/probabilistic.hpp"
+
+namespace floodline::engine {
+
+using ShipType = regulations::ShipType;  // cargo | passenger (SOLAS II-1/2)
+
+struct ShipInfo {
+  std::string name;
+  ShipType type = ShipType::cargo;
+  double subdivision_length_m = 0.0;  // Ls
+  double breadth_m = 0.0;             // B
+};
+
+// The simple form of a load case: the whole condition's displacement and centre of gravity, the tanks'
+// contents included (levelled with the ship upright). The KG may be given instead as the intact GM (fluid)
+// it must produce, and the LCG as the intact draft at the aft perpendicular; resolve_totals() solves for
+// them.
+struct LoadCaseTotals {
+  double displacement_t = 0.0;
+  double lcg_m = 0.0, tcg_m = 0.0, vcg_m = 0.0;  // given, or as resolved for the targets below
+  std::optional<double> gm_m;                    // target intact GM (fluid); vcg_m is solved for
+  std::optional<double> draft_aft_m;             // target draft at the aft perpendicular; lcg_m is solved for
+  std::string where;                             // for messages: the load case in its file
+};
+
+// A load case as the ship file gives it, resolved into masses and tank contents.
+struct LoadCase {
+  std::string name;
+  compartments::LoadingCondition condition;
+  std::optional<LoadCaseTotals> totals;  // the simple form; then condition.items is the one derived item
+};
+
+// `subdivision:` — what SOLAS II-1/7-1 needs: the regulation's data (zones, edition, persons, wind,
+// survival craft, sides; type, Ls and B from `ship:`) and the load cases of the three initial conditions.
+// The data's flood_openings are filled from Ship::flood_openings when an analysis takes it.
+struct SubdivisionSpec {
+  regulations::SubdivisionData data;
+  std::string ds, dp, dl;  // load case names for the deepest, partial and light draughts
+};
+
+struct Ship {
+  std::string source_path;
+  ShipInfo info;
+  hull::Environment environment;
+  hull::Hull hull;
+  std::string hull_description;  // "box 100 x 20 x 10 m", "offsets hull.csv (41 stations)", ...
+  std::vector<compartments::Compartment> compartments;
+  std::vector<LoadCase> loadcases;
+  std::vector<compartments::DamageCase> damage_cases;
+  std::vector<compartments::Opening> openings;
+  std::optional<SubdivisionSpec> subdivision;
+  std::optional<dynamics::RollProperties> roll;  // `roll:` — inertia and damping for the roll dynamics
+  std::vector<std::string> warnings;
+  // `flood_openings:` openings water flows through in time (from/to: compartment indices, −1 the sea).
+  std::vector<compartments::FloodOpening> flood_openings;
+  // Compartments with `air_vented: false`: their air is trapped when they flood in time (`flood --air`).
+  std::vector<std::size_t> unvented_compartments;
+
+  const LoadCase& loadcase(const std::string& name) const;  // throws InputError listing the known names
+  const compartments::DamageCase& damage_case(const std::string& name) const;  // likewise
+};
+
+// Derives the fixed item of a simple-form load case ("ship less tank contents") from its totals and the
+// current tank contents, first solving for the KG that gives the target GM and the LCG that gives the target
+// aft draft (to 1e-9 m). Call it again after changing a tank's fill or geometry. Throws InputError (naming
+// totals.where) when the tanks outweigh the displacement or a target cannot be reached.
+void resolve_totals(const Ship& ship, LoadCase& lc);
+
+}  // namespace floodline::engine

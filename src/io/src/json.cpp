@@ -1,0 +1,363 @@
+#include "floodline/io/json.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "floodline/base/constants.hpp"
+
+namespace floodline::io {
+
+Json to_json(const hull::Hydrostatics& h, std::optional<double> mct_with_kg) {
+  Json j;
+  j["status"] = hull::to_string(h.status);
+  j["draft_m"] = h.waterplane.draft_m;
+  j["heel_deg"] = h.waterplane.heel_rad * kDegPerRad;
+  j["trim_m"] = h.waterplane.trim_m;
+  j["volume_m3"] = h.volume_m3;
+  j["displacement_t"] = h.displacement_t;
+  j["lcb_m"] = h.lcb_m;
+  j["tcb_m"] = h.tcb_m;
+  j["kb_m"] = h.kb_m;
+  j["waterplane_area_m2"] = h.waterplane_area_m2;
+  j["lcf_m"] = h.lcf_m;
+  j["tcf_m"] = h.tcf_m;
+  j["it_m4"] = h.it_m4;
+  j["il_m4"] = h.il_m4;
+  j["bmt_m"] = h.bmt_m;
+  j["bml_m"] = h.bml_m;
+  j["kmt_m"] = h.kmt_m;
+  j["kml_m"] = h.kml_m;
+  j["tpc_t_per_cm"] = h.tpc_t_per_cm;
+  j["mct_tm_per_cm"] = mct_with_kg ? *mct_with_kg : h.mct_tm_per_cm;
+  j["cb"] = h.cb;
+  j["cp"] = h.cp;
+  j["cm"] = h.cm;
+  j["cwp"] = h.cwp;
+  j["wetted_area_m2"] = h.wetted_area_m2;
+  j["midship_area_m2"] = h.midship_area_m2;
+  return j;
+}
+
+Json to_json(const hull::Equilibrium& e) {
+  Json j;
+  j["status"] = hull::to_string(e.status);
+  if (!e.message.empty()) j["message"] = e.message;
+  j["draft_m"] = e.waterplane.draft_m;
+  j["draft_aft_m"] = e.draft_aft_m;
+  j["draft_fwd_m"] = e.draft_fwd_m;
+  j["heel_deg"] = e.attitude.heel_rad * kDegPerRad;
+  j["trim_m"] = e.waterplane.trim_m;
+  j["gm_m"] = e.gm_m;
+  j["gml_m"] = e.gml_m;
+  j["lcb_m"] = e.centre_of_buoyancy_m[0];
+  j["tcb_m"] = e.centre_of_buoyancy_m[1];
+  j["kb_m"] = e.centre_of_buoyancy_m[2];
+  return j;
+}
+
+Json gz_points_json(const std::vector<hull::GzPoint>& points, double sign) {
+  Json pts = Json::array();
+  for (const auto& p : points) {
+    Json j;
+    j["heel_deg"] = p.heel_rad * kDegPerRad;
+    j["status"] = hull::to_string(p.status);
+    j["gz_m"] = sign * p.gz_m;
+    j["draft_m"] = p.waterplane_defined ? Json(p.waterplane.draft_m) : Json(nullptr);
+    j["trim_m"] = p.waterplane_defined ? Json(p.waterplane.trim_m) : Json(nullptr);
+    pts.push_back(j);
+  }
+  return pts;
+}
+
+Json to_json(const compartments::DamageResult& r) {
+  const auto& e = r.equilibrium;
+  Json j;
+  j["name"] = r.name;
+  j["compartments"] = r.compartments;
+  j["status"] = compartments::to_string(r.status);
+  if (!r.message.empty()) j["message"] = r.message;
+  j["method"] = r.method == compartments::FloodingMethod::lost_buoyancy ? "lost_buoyancy" : "added_weight";
+  j["draft_m"] = e.waterplane.draft_m;
+  j["draft_aft_m"] = e.draft_aft_m;
+  j["draft_fwd_m"] = e.draft_fwd_m;
+  j["heel_deg"] = e.attitude.heel_rad * kDegPerRad;
+  j["trim_m"] = e.waterplane.trim_m;
+  j["gm_m"] = r.method == compartments::FloodingMethod::added_weight ? r.gm_added_weight_m : e.gm_m;
+  j["gm_lost_buoyancy_m"] = e.gm_m;
+  j["gm_added_weight_m"] = r.gm_added_weight_m;
+  j["gm_intact_displacement_m"] = r.gm_intact_displacement_m;
+  j["flood_water_t"] = r.flood_water_t;
+  j["gz_max_m"] = r.gz_max_m;
+  j["heel_at_gz_max_deg"] = r.heel_at_gz_max_rad * kDegPerRad;
+  j["theta_v_deg"] = r.theta_v_rad * kDegPerRad;
+  j["theta_v_by"] = r.theta_v_by_opening ? "opening " + r.theta_v_opening
+                                         : (r.vanishing_found ? "gz" : "end of computed range");
+  j["range_deg"] = r.range_rad * kDegPerRad;
+  Json ops = Json::array();
+  for (const auto& o : r.openings) {
+    Json oj;
+    oj["name"] = o.name;
+    oj["kind"] = compartments::to_string(o.kind);
+    oj["height_above_waterline_m"] = o.height_above_waterline_m;
+    oj["immersed"] = o.immersed;
+    oj["immersion_heel_deg"] = o.immerses_in_range ? Json(o.immersion_heel_rad * kDegPerRad) : Json(nullptr);
+    ops.push_back(oj);
+  }
+  j["openings"] = ops;
+  j["gz"] = gz_points_json(r.gz, r.heel_direction);
+  return j;
+}
+
+Json case_json(const engine::Ship& ship, const regulations::GeneratedCase& g) {
+  Json j;
+  j["zones"] = {g.first_zone, g.last_zone};
+  j["side"] = regulations::to_string(g.side);
+  j["barrier"] = g.barrier;
+  j["b_m"] = g.b_m;
+  Json names = Json::array();
+  for (std::size_t i : g.compartments) names.push_back(ship.compartments[i].name);
+  j["compartments"] = names;
+  j["p"] = g.p;
+  j["r"] = g.r;
+  return j;
+}
+
+const char* draught_name(compartments::Draught d) {
+  return d == compartments::Draught::ds ? "ds" : d == compartments::Draught::dp ? "dp" : "dl";
+}
+
+std::string zone_text(const regulations::GeneratedCase& g) {
+  return g.first_zone == g.last_zone ? std::to_string(g.first_zone)
+                                     : std::to_string(g.first_zone) + "-" + std::to_string(g.last_zone);
+}
+
+std::string names_text(const engine::Ship& ship, const std::vector<std::size_t>& idx) {
+  std::string s;
+  for (std::size_t i : idx) s += (s.empty() ? "" : ",") + ship.compartments[i].name;
+  return s.empty() ? "-" : s;
+}
+
+std::string hydrostatics_csv(const std::vector<hull::Hydrostatics>& table,
+                             const std::vector<std::optional<double>>& mct_with_kg) {
+  std::string csv;
+  bool header = true;
+  for (std::size_t k = 0; k < table.size(); ++k) {
+    const Json j = to_json(table[k], mct_with_kg[k]);
+    if (header) {
+      std::string line;
+      for (auto it = j.begin(); it != j.end(); ++it) line += (line.empty() ? "" : ",") + it.key();
+      csv += line + "\n";
+      header = false;
+    }
+    std::string line;
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      line += line.empty() ? "" : ",";
+      line += it->is_string() ? it->get<std::string>() : fmt::format("{:.10g}", it->get<double>());
+    }
+    csv += line + "\n";
+  }
+  return csv;
+}
+
+std::string gz_points_csv(const std::vector<hull::GzPoint>& points, double sign) {
+  std::string csv = "heel_deg,gz_m,draft_m,trim_m,status\n";
+  for (const auto& p : points)
+    csv += fmt::format("{:.10g},{:.10g},{},{},{}\n", p.heel_rad * kDegPerRad, sign * p.gz_m,
+                       p.waterplane_defined ? fmt::format("{:.10g}", p.waterplane.draft_m) : "",
+                       p.waterplane_defined ? fmt::format("{:.10g}", p.waterplane.trim_m) : "",
+                       hull::to_string(p.status));
+  return csv;
+}
+
+std::string damage_csv(const std::vector<compartments::DamageResult>& results) {
+  std::string csv = "name,compartments,status,draft_m,heel_deg,trim_m,gm_m,gz_max_m,theta_v_deg,range_deg\n";
+  for (const auto& r : results) {
+    std::string names;
+    for (const auto& c : r.compartments) names += (names.empty() ? "" : ";") + c;
+    csv += fmt::format("{},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", r.name, names,
+                       compartments::to_string(r.status), r.equilibrium.waterplane.draft_m,
+                       r.equilibrium.attitude.heel_rad * kDegPerRad, r.equilibrium.waterplane.trim_m,
+                       r.equilibrium.gm_m, r.gz_max_m, r.theta_v_rad * kDegPerRad, r.range_rad * kDegPerRad);
+  }
+  return csv;
+}
+
+Json index_json(const engine::Ship& ship, const regulations::IndexResult& r, const std::string& edition) {
+  Json doc;
+  doc["ship"] = ship.info.name;
+  doc["edition"] = edition;
+  doc["required_index"] = r.required_index;
+  doc["attained_index"] = r.attained_index;
+  doc["passes"] = r.passes;
+  if (!r.reason.empty()) doc["reason"] = r.reason;
+  Json partial;
+  for (const auto& p : r.partial)
+    partial[draught_name(p.draught)] = {
+        {"loadcase", p.loadcase}, {"draft_m", p.draft_m}, {"index", p.index}, {"floor", p.floor}};
+  doc["partial"] = partial;
+  Json arr = Json::array();
+  for (const auto& c : r.results) {
+    const regulations::GeneratedCase& g = r.cases[c.case_index];
+    Json j = case_json(ship, g);
+    j["draught"] = draught_name(c.draught);
+    j["v"] = c.v;
+    j["s"] = c.s;
+    j["contribution"] = c.contribution;
+    j["status"] = compartments::to_string(c.status);
+    j["theta_e_deg"] = c.theta_e_deg;
+    j["gz_max_m"] = c.gz_max_m;
+    j["range_deg"] = c.range_deg;
+    j["gz_stopped_at_targets"] = c.gz_stopped_at_targets;
+    j["s_intermediate"] = c.s_intermediate;
+    j["equalisation_time_s"] = c.equalisation_time_s ? Json(*c.equalisation_time_s) : Json(nullptr);
+    Json final_names = Json::array();
+    for (std::size_t i : c.final_set) final_names.push_back(ship.compartments[i].name);
+    j["final_compartments"] = final_names;
+    Json levels = Json::array();
+    for (const auto& l : c.levels) {
+      Json names = Json::array();
+      for (std::size_t i : l.governing) names.push_back(ship.compartments[i].name);
+      levels.push_back({{"h_m", l.h_m}, {"v", l.v}, {"s_min", l.s_min}, {"governing", names}});
+    }
+    j["levels"] = levels;
+    arr.push_back(j);
+  }
+  doc["cases"] = arr;
+  doc["flooding_calculations"] = r.evaluations;
+  return doc;
+}
+
+std::string index_csv(const engine::Ship& ship, const regulations::IndexResult& r) {
+  std::string csv =
+      "draught,zones,side,barrier,b_m,compartments,p,r,v,s,contribution,status,theta_e_deg,gz_max_m,range_"
+      "deg\n";
+  for (const auto& c : r.results) {
+    const regulations::GeneratedCase& g = r.cases[c.case_index];
+    std::string names = names_text(ship, g.compartments);
+    std::replace(names.begin(), names.end(), ',', ';');
+    csv += fmt::format(
+        "{},{},{},{},{:.10g},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{},{:.10g},{:.10g},{:.10g}\n",
+        draught_name(c.draught), zone_text(g), regulations::to_string(g.side), g.barrier, g.b_m, names, g.p,
+        g.r, c.v, c.s, c.contribution, compartments::to_string(c.status), c.theta_e_deg, c.gz_max_m,
+        c.range_deg);
+  }
+  return csv;
+}
+
+std::pair<std::string, std::string> opening_sides(const engine::Ship& ship,
+                                                  const compartments::ProgressiveFlooding& run,
+                                                  const compartments::FloodOpening& o) {
+  auto name = [&](int k) {
+    return k < 0 ? std::string("sea") : ship.compartments[static_cast<std::size_t>(k)].name;
+  };
+  for (const auto& f : ship.flood_openings)
+    if (f.name == o.name) return std::make_pair(name(f.from), name(f.to));
+  // A breach: from the sea into a room of the network.
+  return std::make_pair(std::string("sea"),
+                        ship.compartments[run.network.rooms[static_cast<std::size_t>(o.to)]].name);
+}
+
+Json flood_json(const engine::Ship& ship, const std::string& loadcase, const compartments::DamageCase& dc,
+                const compartments::ProgressiveFlooding& run, const regulations::IntermediateAssessment& a,
+                double dt_s) {
+  const auto& net = run.network;
+  std::vector<std::string> rooms, open;
+  for (std::size_t i : net.rooms) rooms.push_back(ship.compartments[i].name);
+  for (std::size_t i : net.open_to_sea) open.push_back(ship.compartments[i].name);
+  Json doc;
+  doc["ship"] = ship.info.name;
+  doc["loadcase"] = loadcase;
+  doc["case"] = dc.name;
+  doc["status"] = compartments::to_string(run.status);
+  doc["message"] = run.message;
+  doc["end_time_s"] = run.end_time_s;
+  doc["dt_s"] = dt_s;
+  Json nj;
+  nj["rooms"] = rooms;
+  nj["open_to_sea"] = open;
+  Json oj = Json::array();
+  for (const auto& o : net.openings) {
+    const auto sides = opening_sides(ship, run, o);
+    oj.push_back({{"name", o.name},
+                  {"kind", compartments::to_string(o.kind)},
+                  {"from", sides.first},
+                  {"to", sides.second},
+                  {"area_m2", o.area_m2},
+                  {"discharge_coefficient", o.discharge_coefficient}});
+  }
+  nj["openings"] = oj;
+  doc["network"] = nj;
+  doc["equalisation_time_s"] = run.equalisation_time_s ? Json(*run.equalisation_time_s) : Json(nullptr);
+  doc["s_intermediate"] = a.s_intermediate;
+  doc["s_intermediate_reason"] = a.reason;
+  Json ev = Json::array();
+  for (const auto& e : run.history.events)
+    ev.push_back({{"time_s", e.time_s}, {"opening", e.opening}, {"what", e.what}});
+  doc["events"] = ev;
+  Json hist = Json::array();
+  for (const auto& st : run.history.states) {
+    Json h;
+    h["time_s"] = st.time_s;
+    h["draft_m"] = st.waterplane.draft_m;
+    h["heel_deg"] = st.attitude.heel_rad * kDegPerRad;
+    h["trim_m"] = st.waterplane.trim_m;
+    h["water_m3"] = st.water_m3;
+    h["level_m"] = st.level_m;
+    h["flow_m3_per_s"] = st.flow_m3_per_s;
+    hist.push_back(h);
+  }
+  doc["history"] = hist;
+  Json stages = Json::array();
+  for (const auto& st : run.stages) {
+    Json sj;
+    sj["label"] = st.label;
+    sj["time_s"] = st.time_s;
+    sj["water_m3"] = st.water_m3;
+    sj["result"] = to_json(st.result);
+    stages.push_back(sj);
+  }
+  doc["stages"] = stages;
+  return doc;
+}
+
+std::string flood_csv(const engine::Ship& ship, const compartments::ProgressiveFlooding& run) {
+  std::string csv = "time_s,draft_m,heel_deg,trim_m";
+  for (std::size_t i : run.network.rooms) {
+    const std::string& r = ship.compartments[i].name;
+    csv += ",water_m3:" + r + ",level_m:" + r;
+  }
+  for (const auto& o : run.network.openings) csv += ",flow_m3_per_s:" + o.name;
+  csv += "\n";
+  for (const auto& st : run.history.states) {
+    csv += fmt::format("{:.10g},{:.10g},{:.10g},{:.10g}", st.time_s, st.waterplane.draft_m,
+                       st.attitude.heel_rad * kDegPerRad, st.waterplane.trim_m);
+    for (std::size_t i = 0; i < run.network.rooms.size(); ++i)
+      csv += fmt::format(",{:.10g},{:.10g}", st.water_m3[i], st.level_m[i]);
+    for (double q : st.flow_m3_per_s) csv += fmt::format(",{:.10g}", q);
+    csv += "\n";
+  }
+  return csv;
+}
+
+namespace {
+Json complex_json(const std::complex<double>& z) {
+  return Json::array({z.real(), z.imag()});
+}
+}  // namespace
+
+Json to_json(const dynamics::FloquetResult& r, const dynamics::MathieuParameters& p) {
+  Json doc;
+  doc["alpha"] = p.alpha;
+  doc["gamma"] = p.gamma;
+  doc["mu"] = p.mu;
+  doc["multipliers"] = Json::array({complex_json(r.multipliers[0]), complex_json(r.multipliers[1])});
+  doc["max_modulus"] = r.max_modulus;
+  doc["growth_per_period"] = r.growth_per_period;
+  doc["stable"] = r.stable();
+  doc["verdict"] = dynamics::to_string(r.verdict);
+  return doc;
+}
+
+}  // namespace floodline::io

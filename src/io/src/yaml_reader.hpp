@@ -1,0 +1,178 @@
+#pragma once
+// Private: strict reading of YAML maps. Every key read is recorded; finish() rejects the rest, so a typo is
+// an error with its line, never a silently ignored setting.
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "floodline/base/error.hpp"
+#include "text_detail.hpp"
+
+namespace floodline::io {
+
+// Parses a YAML file; a syntax error is an InputError naming the file and line. `what` names the file's role
+// in the messages ("ship file", "calibration plan").
+inline YAML::Node load_yaml_file(const std::string& path, const std::string& what) {
+  std::ifstream in = open_text_file(path, what);
+  try {
+    return YAML::Load(in);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1), "malformed YAML: " + e.msg,
+                     "fix the YAML syntax on that line (indentation, colons, brackets)");
+  }
+}
+
+// Names are bad input when empty, longer than 200 bytes or holding a control character (a newline in a
+// name would end a gnuplot command and start another; escape sequences would drive the terminal).
+inline void check_name(const std::string& name, const std::string& where) {
+  if (name.empty()) throw InputError(where, "the name is empty", "give a name");
+  if (name.size() > 200)
+    throw InputError(where, "the name is longer than 200 characters", "give a shorter name");
+  for (unsigned char c : name)
+    if (c < 0x20 || c == 0x7f)
+      throw InputError(where, "the name '" + printable_excerpt(name) + "' holds a control character",
+                       "use letters, digits, spaces and punctuation only");
+}
+
+inline std::string where(const std::string& file, const YAML::Node& node, const std::string& key) {
+  const YAML::Mark m = node.Mark();
+  std::string w = file;
+  if (m.line >= 0) {
+    w += ':';  // appended piecewise: GCC 12 warns falsely (-Wrestrict) on ":" + std::to_string(...)
+    w += std::to_string(m.line + 1);
+  }
+  if (!key.empty()) w += " (key " + key + ")";
+  return w;
+}
+
+class MapReader {
+ public:
+  MapReader(const YAML::Node& node, std::string file, std::string path)
+      : node_(node), file_(std::move(file)), path_(std::move(path)) {
+    if (!node_.IsMap())
+      throw InputError(where(file_, node_, path_), "expected a map of keys",
+                       "write `key: value` lines under it");
+  }
+
+  const std::string& file() const { return file_; }
+  std::string key_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  std::string where_key(const std::string& key) const {
+    const YAML::Node n = node_[key];
+    return where(file_, n ? n : node_, key_path(key));
+  }
+
+  bool has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+
+  YAML::Node child(const std::string& key, bool required = true) {
+    seen_.insert(key);
+    YAML::Node n = node_[key];
+    if (!n && required)
+      throw InputError(where(file_, node_, key_path(key)), "required key '" + key + "' is missing",
+                       "add it (see docs/ship-file.md)");
+    return n;
+  }
+
+  double number(const std::string& key) { return to_number(child(key), key_path(key)); }
+  std::optional<double> optional_number(const std::string& key) {
+    YAML::Node n = child(key, false);
+    if (!n) return std::nullopt;
+    return to_number(n, key_path(key));
+  }
+  double positive(const std::string& key) {
+    const double v = number(key);
+    if (!(v > 0))
+      throw InputError(where_key(key), "must be positive, got " + std::to_string(v), "give a positive value");
+    return v;
+  }
+  std::optional<double> optional_positive(const std::string& key) {
+    auto v = optional_number(key);
+    if (v && !(*v > 0))
+      throw InputError(where_key(key), "must be positive, got " + std::to_string(*v),
+                       "give a positive value");
+    return v;
+  }
+  std::string text(const std::string& key) { return to_text(child(key), key_path(key)); }
+  // A name (of the ship, a compartment, a load case, a damage case, an opening): not empty, at most 200
+  // bytes, and no control characters — a name reaches terminals, HTML and gnuplot scripts.
+  std::string name(const std::string& key) {
+    const YAML::Node n = child(key);
+    const std::string t = to_text(n, key_path(key));
+    check_name(t, where(file_, n, key_path(key)));
+    return t;
+  }
+  std::optional<std::string> optional_text(const std::string& key) {
+    YAML::Node n = child(key, false);
+    if (!n) return std::nullopt;
+    return to_text(n, key_path(key));
+  }
+  std::optional<bool> optional_bool(const std::string& key) {
+    YAML::Node n = child(key, false);
+    if (!n) return std::nullopt;
+    const std::string t = to_text(n, key_path(key));
+    if (t == "true") return true;
+    if (t == "false") return false;
+    throw InputError(where(file_, n, key_path(key)), "expected true or false, got '" + t + "'",
+                     "write true or false");
+  }
+  int integer(const std::string& key, int fallback) {
+    YAML::Node n = child(key, false);
+    if (!n) return fallback;
+    const double v = to_number(n, key_path(key));
+    if (v != std::floor(v) || std::abs(v) > 1e9)
+      throw InputError(where(file_, n, key_path(key)), "must be a whole number", "write an integer");
+    return static_cast<int>(v);
+  }
+  std::vector<double> numbers(const std::string& key, std::size_t exact_size = 0) {
+    YAML::Node n = child(key);
+    if (!n.IsSequence())
+      throw InputError(where(file_, n, key_path(key)), "expected a list of numbers", "write [a, b, ...]");
+    std::vector<double> out;
+    for (std::size_t i = 0; i < n.size(); ++i) out.push_back(to_number(n[i], key_path(key)));
+    if (exact_size && out.size() != exact_size)
+      throw InputError(
+          where(file_, n, key_path(key)),
+          "expected " + std::to_string(exact_size) + " numbers, got " + std::to_string(out.size()),
+          "write [min, max]");
+    return out;
+  }
+
+  // Rejects every key that was not read.
+  void finish() const {
+    for (auto it = node_.begin(); it != node_.end(); ++it) {
+      const std::string k = it->first.as<std::string>();
+      if (!seen_.count(k)) {
+        std::string known;
+        for (const auto& s : seen_) known += (known.empty() ? "" : ", ") + s;
+        throw InputError(where(file_, it->first, key_path(k)), "unknown key '" + k + "'",
+                         "remove it or correct its spelling (known here: " + known + ")");
+      }
+    }
+  }
+
+  double to_number(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar())
+      throw InputError(where(file_, n, key), "expected a number", "write a plain number in SI units");
+    const std::string s = n.Scalar();
+    double v = 0;
+    if (!parse_finite(s, &v))
+      throw InputError(where(file_, n, key), "'" + s + "' is not a number (or not finite)",
+                       "write a plain number in SI units");
+    return v;
+  }
+  std::string to_text(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) throw InputError(where(file_, n, key), "expected a text value", "write a plain word");
+    return n.Scalar();
+  }
+
+ private:
+  YAML::Node node_;
+  std::string file_, path_;
+  std::set<std::string> seen_;
+};
+
+}  // namespace floodline::io

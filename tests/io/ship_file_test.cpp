@@ -1,0 +1,276 @@
+// Ship files: the minimum of interfaces.md loads; every kind of bad input is an InputError that names the
+// file, the line or key, and what is wrong.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "floodline/engine/ship.hpp"
+#include "floodline/base/error.hpp"
+#include "floodline/hull/hydrostatics.hpp"
+#include "floodline/io/ship_file.hpp"
+#include "test_hulls.hpp"
+
+namespace fe = floodline::engine;
+namespace fh = floodline::hull;
+namespace ft = floodline::testing;
+
+namespace {
+
+const char* kMinimum = R"(ship:
+  name: box barge
+  type: cargo
+  subdivision_length_m: 100
+  breadth_m: 20
+hull:
+  box: {length_m: 100, breadth_m: 20, depth_m: 10}
+compartments:
+  - name: C1
+    box: {x_m: [40, 60], y_m: [-10, 10], z_m: [0, 10]}
+    permeability: 0.95
+loadcases:
+  - name: LC
+    displacement_t: 10250
+    lcg_m: 50
+    tcg_m: 0
+    vcg_m: 6
+damage_cases:
+  - name: D1
+    compartments: [C1]
+subdivision:
+  zones_x_m: [0, 20, 40, 60, 80, 100]
+  initial_conditions: {ds: LC, dp: LC, dl: LC}
+)";
+
+std::string write(const std::string& name, const std::string& text) {
+  const auto path = ft::temp_dir("ship-files") / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const auto p = s.find(from);
+  EXPECT_NE(p, std::string::npos) << from;
+  return s.replace(p, from.size(), to);
+}
+
+// Loads `text` and returns the error message (fails the test when it loads).
+std::string error_of(const std::string& name, const std::string& text) {
+  const std::string path = write(name, text);
+  try {
+    floodline::io::load_ship(path);
+  } catch (const floodline::InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(name), std::string::npos) << "message does not name the file: " << msg;
+    EXPECT_NE(msg.find("Fix:"), std::string::npos) << "message does not say how to fix it: " << msg;
+    return msg;
+  }
+  ADD_FAILURE() << name << " loaded without error";
+  return "";
+}
+
+}  // namespace
+
+TEST(ShipFile, MinimumLoads) {
+  const fe::Ship s = floodline::io::load_ship(write("minimum.yaml", kMinimum));
+  EXPECT_EQ(s.info.name, "box barge");
+  EXPECT_EQ(s.loadcases.size(), 1u);
+  EXPECT_EQ(s.compartments.size(), 1u);
+  EXPECT_EQ(s.compartments[s.damage_cases[0].compartments[0]].name, "C1");
+  ASSERT_TRUE(s.subdivision.has_value());
+  EXPECT_EQ(s.subdivision->data.zones_x_m.size(), 6u);
+  EXPECT_NEAR(s.hull.total_volume_m3(), 20000.0, 1e-9);
+}
+
+TEST(ShipFile, MissingFileAndEmptyFile) {
+  EXPECT_THROW(floodline::io::load_ship("/nonexistent/ship.yaml"), floodline::InputError);
+  EXPECT_NE(error_of("empty.yaml", "").find("empty"), std::string::npos);
+}
+
+TEST(ShipFile, MalformedYamlNamesTheLine) {
+  const std::string msg =
+      error_of("malformed.yaml", replace(kMinimum, "  breadth_m: 20\n", "  breadth_m: [20\n"));
+  EXPECT_NE(msg.find("malformed YAML"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("malformed.yaml:"), std::string::npos) << msg;
+}
+
+TEST(ShipFile, UnknownKeyNamesLineAndKey) {
+  const std::string msg =
+      error_of("unknown.yaml", replace(kMinimum, "    tcg_m: 0\n", "    tcg_m: 0\n    kg_m: 6\n"));
+  EXPECT_NE(msg.find("unknown.yaml:17"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("loadcases[0].kg_m"), std::string::npos) << msg;
+}
+
+TEST(ShipFile, BadValuesNameTheirKey) {
+  EXPECT_NE(error_of("negative.yaml", replace(kMinimum, "{length_m: 100", "{length_m: -100"))
+                .find("hull.box.length_m"),
+            std::string::npos);
+  EXPECT_NE(error_of("zero.yaml", replace(kMinimum, "depth_m: 10}", "depth_m: 0}")).find("must be positive"),
+            std::string::npos);
+  EXPECT_NE(error_of("nan.yaml", replace(kMinimum, "vcg_m: 6", "vcg_m: .nan")).find("vcg_m"),
+            std::string::npos);
+  EXPECT_NE(error_of("text.yaml", replace(kMinimum, "vcg_m: 6", "vcg_m: six")).find("not a number"),
+            std::string::npos);
+  EXPECT_NE(error_of("type.yaml", replace(kMinimum, "type: cargo", "type: yacht")).find("ship.type"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of("perm.yaml", replace(kMinimum, "permeability: 0.95", "permeability: 1.5")).find("[0, 1]"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of("missing.yaml", replace(kMinimum, "    displacement_t: 10250\n", "")).find("displacement_t"),
+      std::string::npos);
+  EXPECT_NE(error_of("twohulls.yaml", replace(kMinimum, "hull:\n", "hull:\n  mesh: hull.stl\n"))
+                .find("exactly one"),
+            std::string::npos);
+  EXPECT_NE(error_of("zones.yaml", replace(kMinimum, "[0, 20, 40, 60, 80, 100]", "[0, 40, 20, 100]"))
+                .find("increase"),
+            std::string::npos);
+  EXPECT_NE(error_of("ic.yaml", replace(kMinimum, "ds: LC,", "ds: LC9,")).find("LC9"), std::string::npos);
+  EXPECT_NE(error_of("dc.yaml", replace(kMinimum, "compartments: [C1]", "compartments: [C7]")).find("C7"),
+            std::string::npos);
+}
+
+const char* kTanks = R"(ship: {name: tanker barge, type: cargo, subdivision_length_m: 100, breadth_m: 20}
+hull:
+  box: {length_m: 100, breadth_m: 20, depth_m: 10}
+compartments:
+  - name: T1
+    box: {x_m: [40, 60], y_m: [-5, 5], z_m: [1, 4]}
+    type: liquid
+  - name: W1
+    box: {x_m: [60, 80], y_m: [6, 10], z_m: [0, 10]}
+    type: void
+loadcases:
+  - name: SIMPLE
+    displacement_t: 10250
+    lcg_m: 50
+    tcg_m: 0
+    vcg_m: 6
+    tanks:
+      - {name: T1, fill: 0.5, density_t_per_m3: 1.0}
+  - name: ITEMS
+    lightship: {mass_t: 6000, lcg_m: 50, tcg_m: 0, vcg_m: 6}
+    items:
+      - {name: cargo, mass_t: 3950, lcg_m: 50, tcg_m: 0, vcg_m: 6}
+    tanks:
+      - {name: T1, sounding_m: 1.5, density_t_per_m3: 1.0}
+damage_cases:
+  - name: D1
+    compartments: [W1]
+openings:
+  - name: vent
+    position_m: [70, 9, 11]
+    kind: unprotected
+    leads_to: W1
+)";
+
+TEST(ShipFile, LoadCasesWithTanksInBothForms) {
+  const fe::Ship s = floodline::io::load_ship(write("tanks.yaml", kTanks));
+  ASSERT_EQ(s.loadcases.size(), 2u);
+  // The simple form's displacement and centre include the tank contents.
+  const auto& simple = s.loadcase("SIMPLE").condition;
+  ASSERT_EQ(simple.tanks.size(), 1u);
+  EXPECT_NEAR(simple.tanks[0].volume_m3, 300.0, 1e-9);
+  const fh::FloatingBody a = floodline::compartments::intact_body(s.hull, s.compartments, simple);
+  EXPECT_NEAR(a.displacement_t(), 10250.0, 1e-9);
+  EXPECT_LT((a.centre_of_gravity_m({0, 0, 1}) - Eigen::Vector3d(50, 0, 6)).norm(), 1e-9);
+  // Lightship + items + tank by sounding: the same condition in the other form.
+  const auto& items = s.loadcase("ITEMS").condition;
+  const fh::FloatingBody b = floodline::compartments::intact_body(s.hull, s.compartments, items);
+  EXPECT_NEAR(b.displacement_t(), 10250.0, 1e-9);
+  ASSERT_EQ(s.openings.size(), 1u);
+  EXPECT_EQ(s.openings[0].leads_to, 1);
+}
+
+TEST(ShipFile, CompartmentAndTankErrors) {
+  const std::string t = kTanks;
+  EXPECT_NE(
+      error_of("outside.yaml", replace(t, "x_m: [60, 80], y_m: [6, 10]", "x_m: [160, 180], y_m: [6, 10]"))
+          .find("outside the hull"),
+      std::string::npos);
+  EXPECT_NE(error_of("overlap.yaml", replace(t, "x_m: [60, 80], y_m: [6, 10]", "x_m: [50, 80], y_m: [4, 10]"))
+                .find("overlap"),
+            std::string::npos);
+  EXPECT_NE(error_of("overfill.yaml", replace(t, "fill: 0.5", "fill: 1.5")).find("overfilled"),
+            std::string::npos);
+  EXPECT_NE(error_of("sounding.yaml", replace(t, "sounding_m: 1.5", "sounding_m: 4.5")).find("overfilled"),
+            std::string::npos);
+  EXPECT_NE(error_of("density.yaml",
+                     replace(t, "fill: 0.5, density_t_per_m3: 1.0", "fill: 0.5, density_t_per_m3: 0"))
+                .find("density"),
+            std::string::npos);
+  EXPECT_NE(error_of("tankname.yaml", replace(t, "{name: T1, fill", "{name: T9, fill")).find("T9"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of("twofills.yaml", replace(t, "fill: 0.5,", "fill: 0.5, volume_m3: 10,")).find("exactly one"),
+      std::string::npos);
+  EXPECT_NE(error_of("kind.yaml", replace(t, "kind: unprotected", "kind: porthole")).find("porthole"),
+            std::string::npos);
+  EXPECT_NE(error_of("spacetype.yaml", replace(t, "type: void", "type: garage")).find("garage"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of("forms.yaml", replace(t, "  - name: ITEMS\n", "  - name: ITEMS\n    displacement_t: 100\n"))
+          .find("either"),
+      std::string::npos);
+}
+
+TEST(ShipFile, UnknownLoadCaseListsTheKnownOnes) {
+  const fe::Ship s = floodline::io::load_ship(write("minimum.yaml", kMinimum));
+  try {
+    s.loadcase("LC2");
+    FAIL();
+  } catch (const floodline::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("use one of: LC"), std::string::npos) << e.what();
+  }
+}
+
+TEST(OffsetsCsv, WigleyTableEqualsThePrimitive) {
+  fh::WigleyParameters p;
+  p.stations = 41;
+  p.waterlines = 21;
+  std::ofstream csv(ft::temp_dir("offsets") / "wigley.csv");
+  csv.precision(17);
+  csv << "x_m,z_m,half_breadth_m\n";
+  for (const auto& st : fh::wigley_stations(p))
+    for (std::size_t k = 0; k < st.z_m.size(); ++k)
+      csv << st.x_m << "," << st.z_m[k] << "," << st.half_breadth_m[k] << "\n";
+  csv.close();
+  const std::string yaml = replace(replace(kMinimum, "box: {length_m: 100, breadth_m: 20, depth_m: 10}",
+                                           "offsets: ../floodline-test-offsets/wigley.csv"),
+                                   "  box: {x_m: [40, 60], y_m: [-10, 10], z_m: [0, 10]}",
+                                   "  box: {x_m: [40, 60], y_m: [-5, 5], z_m: [0, 10]}");
+  const fe::Ship s =
+      floodline::io::load_ship(write("offsets.yaml", replace(yaml, "displacement_t: 10250", "displacement_t: 2847")));
+  const fh::Hull primitive(fh::make_wigley_mesh(p), {100, 10, 10, 50});
+  const fh::Hydrostatics a = fh::hydrostatics(s.hull, {6.25, 0.2, 0.3}, {});
+  const fh::Hydrostatics b = fh::hydrostatics(primitive, {6.25, 0.2, 0.3}, {});
+  EXPECT_NEAR(a.volume_m3, b.volume_m3, 1e-9 * b.volume_m3);
+  EXPECT_NEAR(a.kb_m, b.kb_m, 1e-9);
+  EXPECT_NEAR(a.bmt_m, b.bmt_m, 1e-9);
+  EXPECT_NEAR(a.bml_m, b.bml_m, 1e-7);
+  EXPECT_NEAR(a.lcf_m, b.lcf_m, 1e-9);
+}
+
+TEST(OffsetsCsv, BadTablesNameTheLine) {
+  const auto dir = ft::temp_dir("offsets-bad");
+  auto err = [&](const std::string& name, const std::string& text) {
+    std::ofstream((dir / name).string()) << text;
+    try {
+      floodline::io::read_offsets_csv((dir / name).string());
+    } catch (const floodline::InputError& e) {
+      return std::string(e.what());
+    }
+    ADD_FAILURE() << name;
+    return std::string();
+  };
+  EXPECT_NE(err("header.csv", "x,z,y\n0,0,0\n").find("header"), std::string::npos);
+  EXPECT_NE(err("order.csv", "x_m,z_m,half_breadth_m\n10,0,0\n10,5,3\n0,0,0\n0,5,3\n").find("order.csv:4"),
+            std::string::npos);
+  EXPECT_NE(err("z.csv", "x_m,z_m,half_breadth_m\n0,5,0\n0,0,3\n10,0,0\n10,5,3\n").find("z.csv:3"),
+            std::string::npos);
+  EXPECT_NE(err("nan.csv", "x_m,z_m,half_breadth_m\n0,0,0\n0,nan,3\n10,0,0\n10,5,3\n").find("nan.csv:3"),
+            std::string::npos);
+  EXPECT_NE(err("text.csv", "x_m,z_m,half_breadth_m\n0,0,0\n0,five,3\n").find("not a number"),
+            std::string::npos);
+  EXPECT_NE(err("cols.csv", "x_m,z_m,half_breadth_m\n0,0\n").find("expected 3"), std::string::npos);
+  EXPECT_NE(err("one.csv", "x_m,z_m,half_breadth_m\n0,0,0\n0,5,3\n").find("at least two"), std::string::npos);
+}
