@@ -54,6 +54,10 @@ target_compile_definitions(test_cli PRIVATE
   FLOODLINE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(test_cli floodline)
 gtest_discover_tests(test_cli PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+add_test(NAME cli.index_is_deterministic
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism_test.sh $<TARGET_FILE:floodline> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/determinism)
+set_tests_properties(cli.index_is_deterministic PROPERTIES LABELS unit TIMEOUT 300)
 
 # The reference study reproduced by the reconstructed Ro-Ro ship (label regression).
 add_executable(test_regression regression/reference_study_test.cpp)

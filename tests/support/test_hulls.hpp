@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <unistd.h>
 
 #include "floodline/hull/hull.hpp"
 #include "floodline/hull/mesh.hpp"
@@ -88,8 +89,11 @@ inline hull::TriangleMesh refined(const hull::TriangleMesh& m) {
   return r;
 }
 
+// A folder of this test process's own: CTest runs the tests of one binary as separate processes in
+// parallel, and two of them writing the same file was a race (a test read another's half-written ship).
 inline std::filesystem::path temp_dir(const std::string& name) {
-  auto d = std::filesystem::temp_directory_path() / ("floodline-test-" + name);
+  auto d = std::filesystem::temp_directory_path() /
+           ("floodline-test-" + name + "-" + std::to_string(static_cast<long>(::getpid())));
   std::filesystem::create_directories(d);
   return d;
 }
