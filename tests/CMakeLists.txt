@@ -104,6 +104,11 @@ add_test(NAME report.browser.capsizing
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/report/capsizing-barge.yaml ${CMAKE_CURRENT_BINARY_DIR}/report-capsizing 10
                  "capsizes" "sinks" "Findings to note")
 set_tests_properties(report.browser.box-barge report.browser.capsizing PROPERTIES LABELS report TIMEOUT 300)
+# Hostile names: markup, gnuplot and shell syntax in every name (the report escapes them and runs nothing).
+add_test(NAME report.hostile_names
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report/hostile_names_test.sh $<TARGET_FILE:floodline>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/hostile ${CMAKE_CURRENT_BINARY_DIR}/hostile-names)
+set_tests_properties(report.hostile_names PROPERTIES LABELS report TIMEOUT 300)
 
 if(FLOODLINE_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

@@ -400,3 +400,73 @@ TEST(Cli, FloodOpeningErrorsNameTheLineAndKey) {
   const CliRun r = run("flood " + kCross + " --loadcase LC --case DS --dt 0");
   EXPECT_EQ(r.status, 2) << r.err;
 }
+
+// ---- #19: hostile and careless input ------------------------------------------------------------------
+
+TEST(CliReliability, ThreadCountsBeyondTheLimitAreBadInput) {
+  // Used to abort ("terminate called without an active exception", exit 134).
+  for (const char* cmd : {"index ",
+                          "roll basin --damping 0.1 --forcing 0.1 --omega 0.85 --phi -1:0.5:1 "
+                          "--rate -1:0.5:1 --periods 2 "}) {
+    const std::string ship = std::string(cmd) == "index " ? kBox : std::string();
+    const CliRun r = run(std::string(cmd) + ship + " --threads 2147483647");
+    EXPECT_EQ(r.status, 2) << cmd << r.err;
+    EXPECT_NE(r.err.find("1024"), std::string::npos) << r.err;
+  }
+  const CliRun ok = run("roll chart --alpha 0:0.5:1 --gamma 0:0.5:1 --threads 1000");
+  EXPECT_EQ(ok.status, 0) << ok.err;  // within the limit: clamped to the cores, same answer
+}
+
+TEST(CliReliability, ADirectoryIsNotAShipFile) {
+  // Used to exit 1 with "internal error: basic_filebuf::underflow".
+  const CliRun r = run("gz " + ft::temp_dir("cli").string() + " --loadcase LC");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("is a directory"), std::string::npos) << r.err;
+}
+
+TEST(CliReliability, FileContentsDoNotLeakIntoMessages) {
+  // An offsets file that is not a table: the message says so without quoting it (it quoted the first line
+  // of /etc/shadow) and without raw control bytes; a device is refused before it is read (/dev/zero).
+  const auto dir = ft::temp_dir("cli");
+  {
+    std::ofstream(dir / "secret.csv") << "root:$6$secret-hash-do-not-print:19000:0:99999:7:::\n";
+    std::ofstream(dir / "binary.csv") << std::string("\x1b[31m\x07\x01\x02 junk", 13) << "\n";
+  }
+  for (const std::string& f :
+       {std::string("secret.csv"), std::string("binary.csv"), std::string("/dev/zero")}) {
+    const std::string path = f[0] == '/' ? f : (dir / f).string();
+    {
+      std::ofstream(dir / "leak.yaml")
+          << "ship: {name: x, type: cargo, subdivision_length_m: 100, breadth_m: 20}\n"
+          << "hull:\n  offsets: " << path << "\n";
+    }
+    const CliRun r = run("hydrostatics " + (dir / "leak.yaml").string() + " --draft 1");
+    EXPECT_EQ(r.status, 2) << f << r.err;
+    EXPECT_EQ(r.err.find("secret-hash"), std::string::npos) << r.err;
+    for (char c : r.err) EXPECT_TRUE(c == '\n' || static_cast<unsigned char>(c) >= 0x20) << f;
+  }
+}
+
+TEST(CliReliability, ControlCharactersInANameAreBadInput) {
+  const auto dir = ft::temp_dir("cli");
+  {
+    std::ofstream(dir / "bell.yaml")
+        << "ship: {name: \"barge\\u001b[2J\", type: cargo, subdivision_length_m: 100, "
+           "breadth_m: 20}\nhull:\n  box: {length_m: 100, breadth_m: 20, depth_m: 10}\n";
+  }
+  const CliRun r = run("hydrostatics " + (dir / "bell.yaml").string() + " --draft 1");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("ship.name"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find('\x1b'), std::string::npos) << "the escape reached the terminal";
+}
+
+TEST(CliReliability, ACsvWithAByteOrderMarkIsRead) {
+  const auto dir = ft::temp_dir("cli");
+  {
+    std::ofstream out(dir / "bom.csv");
+    out << "\xEF\xBB\xBF"
+        << "case,compartment,LC1\nIntact,,2.0\nD1,C1,1.5\n";
+  }
+  const CliRun r = run("roll gamma --gm-table " + (dir / "bom.csv").string() + " --alpha 1 --json");
+  EXPECT_EQ(r.status, 0) << r.err;
+}

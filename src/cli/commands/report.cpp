@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "../common.hpp"
+#include "floodline/base/error.hpp"
 #include "floodline/engine/analysis.hpp"
 #include "floodline/report/report.hpp"
 
@@ -13,7 +14,7 @@ namespace {
 
 struct ReportCommandOptions {
   std::string ship, dir, damage_loadcase, which = "lost_buoyancy";
-  bool no_index = false;
+  bool no_index = false, force = false;
   double omega = 0.0, alpha = 0.0;
   OutputFlags out;
 };
@@ -22,6 +23,7 @@ int run(const ReportCommandOptions& o) {
   const engine::Ship ship = load_ship(o.ship);
   report::ReportOptions ro;
   ro.output_dir = o.dir;
+  ro.overwrite = o.force;
   ro.damage_loadcase = o.damage_loadcase;
   ro.index = !o.no_index;
   if (o.omega > 0) ro.omega_rad_s = o.omega;
@@ -29,7 +31,12 @@ int run(const ReportCommandOptions& o) {
   ro.damaged_gm = engine::parse_damaged_gm(o.which, "--gm " + o.which);
   ProgressBar bar(o.out.json);
   ro.progress = bar.callback();
-  const report::ReportResult r = report::write_report(ship, ro);
+  report::ReportResult r;
+  try {
+    r = report::write_report(ship, ro);
+  } catch (const report::ReportFolderInUse& e) {
+    throw InputError("-o " + o.dir, e.problem(), "give a new or empty folder, or add --force");
+  }
   if (o.out.json) {
     json j;
     j["html"] = r.html_path;
@@ -58,6 +65,7 @@ void add_report(CLI::App& app, Commands& commands) {
   cmd->add_option("--damage-loadcase", o->damage_loadcase,
                   "load case of the damage curves and the roll model (default: ds)");
   cmd->add_flag("--no-index", o->no_index, "skip the SOLAS index");
+  cmd->add_flag("--force", o->force, "write into a non-empty folder that holds no previous report");
   cmd->add_option("--omega", o->omega,
                   "encounter frequency, rad/s (default: twice the natural roll frequency)");
   cmd->add_option("--alpha", o->alpha, "α for the γ radial plot (default: (ω_m/ω)² per load case)");

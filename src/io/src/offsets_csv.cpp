@@ -22,7 +22,9 @@ std::vector<hull::Station> read_offsets_csv(const std::string& path) {
   }
   const auto header = split_csv(line);
   if (header != std::vector<std::string>{"x_m", "z_m", "half_breadth_m"})
-    throw InputError(path + ":" + std::to_string(line_no), "the header is '" + printable_excerpt(trim(line)) + "'",
+    throw InputError(path + ":" + std::to_string(line_no),
+                     "the first line is not the header x_m,z_m,half_breadth_m (it holds " +
+                         std::to_string(header.size()) + " comma-separated cell(s))",
                      "the first line must be x_m,z_m,half_breadth_m");
   std::vector<hull::Station> stations;
   while (read_line(in, line, path)) {
@@ -37,16 +39,18 @@ std::vector<hull::Station> read_offsets_csv(const std::string& path) {
     static const char* names[3] = {"x_m", "z_m", "half_breadth_m"};
     for (int k = 0; k < 3; ++k)
       if (!io::parse_finite(cells[static_cast<std::size_t>(k)], &v[k]))
-        throw InputError(where + " (column " + names[k] + ")",
-                         "'" + printable_excerpt(cells[static_cast<std::size_t>(k)]) + "' is not a number (or not finite)",
-                         "write a number in metres");
+        throw InputError(
+            where + " (column " + names[k] + ")",
+            "'" + printable_excerpt(cells[static_cast<std::size_t>(k)]) + "' is not a number (or not finite)",
+            "write a number in metres");
     if (v[2] < 0)
       throw InputError(where + " (column half_breadth_m)", "negative half-breadth",
                        "give the port half-breadth (>= 0); the hull is mirrored");
     if (stations.empty() || v[0] != stations.back().x_m) {
       if (!stations.empty() && v[0] < stations.back().x_m)
         throw InputError(where + " (column x_m)",
-                         "station x = " + printable_excerpt(cells[0]) + " m comes after a station at a larger x (" +
+                         "station x = " + printable_excerpt(cells[0]) +
+                             " m comes after a station at a larger x (" +
                              std::to_string(stations.back().x_m) + " m)",
                          "sort the stations by increasing x, from aft to forward");
       stations.push_back({v[0], {}, {}});

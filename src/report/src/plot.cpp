@@ -1,7 +1,14 @@
 #include "plot.hpp"
 
+#include <fcntl.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
+#include <set>
+
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -14,17 +21,6 @@ namespace floodline::report::detail {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) {
-    if (c == '\'')
-      q += "'\\''";
-    else
-      q += c;
-  }
-  return q + "'";
-}
 
 std::string read_file(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -60,13 +56,75 @@ std::string gp_text(const std::string& s) {
   std::string q;
   for (char c : s) {
     if (c == '\'')
-      q += "''";
+      q += "\u2019";  // ’ : gnuplot 5.4 misreads a doubled quote next to another one
+    else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      q += ' ';
     else if (c == '_' || c == '^' || c == '{' || c == '}' || c == '@' || c == '&')
       q += std::string("\\\\") + c;  // literal in gnuplot's enhanced text mode
     else
       q += c;
   }
   return q;
+}
+
+void check_script_is_inert(const std::string& script) {
+  enum { code, single, dbl } state = code;
+  bool line_start = true;
+  std::size_t quote_start = 0;
+  auto refuse = [&](const std::string& why) {
+    throw std::runtime_error("refusing a gnuplot script that could run a program (" + why +
+                             "); this is a floodline bug, please report it");
+  };
+  for (std::size_t i = 0; i < script.size(); ++i) {
+    const char c = script[i];
+    if (state == single) {
+      if (c == '\'') {
+        if (i + 1 < script.size() && script[i + 1] == '\'')
+          ++i;
+        else
+          state = code;
+      } else if (c == '\n') {
+        refuse("a line ends inside a quoted string");
+      } else if (c == '<' && i == quote_start + 1) {
+        refuse("a file name starting with '<' (a pipe)");
+      }
+      continue;
+    }
+    if (state == dbl) {
+      if (c == '\\') {
+        ++i;
+      } else if (c == '"') {
+        state = code;
+      } else if (c == '`') {
+        refuse("a backquote inside double quotes");
+      } else if (c == '\n') {
+        refuse("a line ends inside a quoted string");
+      } else if (c == '<' && i == quote_start + 1) {
+        refuse("a file name starting with '<' (a pipe)");
+      }
+      continue;
+    }
+    if (c == '\n') {
+      line_start = true;
+      continue;
+    }
+    if (c == ' ' || c == '\t') continue;
+    if (line_start && c == '!') refuse("a line starting with '!'");
+    line_start = false;
+    if (c == '#') {  // a comment to the end of the line
+      while (i + 1 < script.size() && script[i + 1] != '\n') ++i;
+      continue;
+    }
+    if (c == '`') refuse("a backquote");
+    if (c == '@') refuse("a macro");
+    if (c == '\'' || c == '"') {
+      state = c == '\'' ? single : dbl;
+      quote_start = i;
+      continue;
+    }
+    if (script.compare(i, 6, "system") == 0) refuse("system");
+  }
+  if (state != code) refuse("an unterminated string");
 }
 
 std::string message_plot(const std::string& title, const std::string& message) {
@@ -94,9 +152,30 @@ std::string render_svg(const fs::path& dir, const std::string& gnuplot, const st
       << "set style line 7 lc rgb '#e377c2' lw 2\nset style line 8 lc rgb '#7f7f7f' lw 2\n"
       << body << "\nunset output\n";
   }
-  const std::string cmd = "cd " + shell_quote(dir.string()) + " && " + shell_quote(gnuplot) + " " +
-                          shell_quote(gp) + " > " + shell_quote(log) + " 2>&1";
-  const int rc = std::system(cmd.c_str());
+  check_script_is_inert(read_file(dir / gp));
+  // gnuplot runs without a shell, in the report folder, its output to the log: nothing of the script or of
+  // a file name is ever parsed by /bin/sh.
+  int rc = -1;
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = open((dir / log).c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      dup2(fd, STDOUT_FILENO);
+      dup2(fd, STDERR_FILENO);
+      close(fd);
+    }
+    const int null_in = open("/dev/null", O_RDONLY);
+    if (null_in >= 0) dup2(null_in, STDIN_FILENO);
+    if (chdir(dir.c_str()) != 0) _exit(126);
+    execlp(gnuplot.c_str(), gnuplot.c_str(), gp.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  if (pid > 0) {
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    rc = status;
+  }
   const bool ok = rc != -1 && WIFEXITED(rc) && WEXITSTATUS(rc) == 0 && fs::exists(dir / svg) &&
                   fs::file_size(dir / svg) > 0;
   if (!ok) {
@@ -131,6 +210,78 @@ std::string html_escape(const std::string& s) {
     }
   }
   return o;
+}
+
+namespace {
+
+// One tag the report writes, or nothing: `<name attr="value" ...>` or `</name>`, with known names and
+// attributes and values that can hold no script.
+bool is_report_tag(const std::string& tag) {
+  static const std::set<std::string> elements = {
+      "section",    "h2", "h3",   "p",       "table",   "thead", "tbody",  "tr",
+      "th",         "td", "span", "sub",     "sup",     "b",     "figure", "img",
+      "figcaption", "a",  "div",  "details", "summary", "ul",    "li",     "nav"};
+  static const std::set<std::string> attributes = {"class", "id", "href", "alt", "width", "height", "src"};
+  std::size_t i = 1;
+  const bool closing = tag.size() > 1 && tag[1] == '/';
+  if (closing) ++i;
+  std::size_t j = i;
+  while (j < tag.size() && std::isalnum(static_cast<unsigned char>(tag[j]))) ++j;
+  if (!elements.count(tag.substr(i, j - i))) return false;
+  if (closing) return tag.compare(j, std::string::npos, ">") == 0;
+  while (true) {
+    while (j < tag.size() && tag[j] == ' ') ++j;
+    if (j >= tag.size()) return false;
+    if (tag[j] == '>') return j + 1 == tag.size();
+    std::size_t k = j;
+    while (k < tag.size() && std::isalpha(static_cast<unsigned char>(tag[k]))) ++k;
+    const std::string name = tag.substr(j, k - j);
+    if (!attributes.count(name) || tag.compare(k, 2, "=\"") != 0) return false;
+    const std::size_t end = tag.find('"', k + 2);
+    if (end == std::string::npos) return false;
+    const std::string value = tag.substr(k + 2, end - k - 2);
+    if (value.find_first_of("<>") != std::string::npos) return false;
+    if (name == "href" &&
+        !(value.rfind("data/", 0) == 0 || value.rfind("figures/", 0) == 0 || value.rfind("#", 0) == 0))
+      return false;
+    if (name == "src" && value.rfind("data:image/svg+xml;base64,", 0) != 0) return false;
+    j = end + 1;
+  }
+}
+
+bool is_entity(const std::string& s, std::size_t at) {
+  std::size_t k = at + 1;
+  if (k < s.size() && s[k] == '#') ++k;
+  const std::size_t first = k;
+  while (k < s.size() && std::isalnum(static_cast<unsigned char>(s[k])) && k - first < 10) ++k;
+  return k > first && k < s.size() && s[k] == ';';
+}
+
+}  // namespace
+
+std::string sanitize_html(const std::string& html) {
+  std::string out;
+  out.reserve(html.size());
+  for (std::size_t i = 0; i < html.size(); ++i) {
+    const char c = html[i];
+    if (c == '<') {
+      const std::size_t end = html.find('>', i);
+      if (end != std::string::npos && html.find('<', i + 1) > end &&
+          is_report_tag(html.substr(i, end - i + 1))) {
+        out.append(html, i, end - i + 1);
+        i = end;
+      } else {
+        out += "&lt;";
+      }
+    } else if (c == '>') {
+      out += "&gt;";
+    } else if (c == '&' && !is_entity(html, i)) {
+      out += "&amp;";
+    } else {
+      out += c;
+    }
+  }
+  return out;
 }
 
 std::string base64(const std::string& in) {

@@ -31,6 +31,7 @@ namespace fs = std::filesystem;
 using json = nlohmann::json;
 using detail::gp_text;
 using detail::html_escape;
+using detail::sanitize_html;
 
 namespace {
 
@@ -62,7 +63,8 @@ struct Builder {
 
   void progress(const std::string& what) {
     ++step;
-    if (opt.progress) opt.progress({what, static_cast<std::size_t>(std::min(step, steps)), static_cast<std::size_t>(steps)});
+    if (opt.progress)
+      opt.progress({what, static_cast<std::size_t>(std::min(step, steps)), static_cast<std::size_t>(steps)});
   }
 
   // Draws a figure and returns its HTML (to place where the caller wants it).
@@ -143,9 +145,9 @@ void particulars(Builder& b) {
   }
   b.doc["hydrostatics"] = jh;
   const std::string data = plot::write_csv(b.dir, "hydrostatics",
-                                             "draft_m,displacement_t,volume_m3,kb_m,kmt_m,lcb_m,lcf_m,"
-                                             "waterplane_area_m2,tpc_t_per_cm,mct_tm_per_cm,cb,cwp",
-                                             rows);
+                                           "draft_m,displacement_t,volume_m3,kb_m,kmt_m,lcb_m,lcf_m,"
+                                           "waterplane_area_m2,tpc_t_per_cm,mct_tm_per_cm,cb,cwp",
+                                           rows);
   const std::string f = "'" + data + "'";
   b.figure("hydrostatics", "Hydrostatic curves",
            "Upright, even keel; drafts amidships. KM<sub>t</sub> = KB + BM<sub>t</sub>.", 900, 640,
@@ -303,9 +305,9 @@ void damage(Builder& b) {
       const std::string msg = "damage " + dc.name + " (" + names + "): " + compartments::to_string(r.status) +
                               (r.message.empty() ? "" : " — " + r.message);
       b.notes.push_back(msg);
-      figures_html +=
-          b.figure_html(id, title, html_escape(msg), 560, 340,
-                        plot::message_plot(title, "the ship " + std::string(compartments::to_string(r.status))), "");
+      figures_html += b.figure_html(
+          id, title, html_escape(msg), 560, 340,
+          plot::message_plot(title, "the ship " + std::string(compartments::to_string(r.status))), "");
       rows_html.push_back(
           {html_escape(dc.name), html_escape(names),
            "<span class=\"fail\">" + std::string(compartments::to_string(r.status)) + "</span>", "–", "–",
@@ -336,11 +338,12 @@ void damage(Builder& b) {
         "fc rgb '#c6dbef' title 'range {:.1f}°', '{}' using 1:2 skip 1 with lines ls 1 title 'GZ'\n",
         gp_text(title), te, te, te, te, tv, tv, tv, tv, tmax, r.gz_max_m, r.gz_max_m, tmax, r.gz_max_m, data,
         te, tv, r.range_rad * kDegPerRad, data);
-    figures_html += b.figure_html(id, title,
-             fmt::format("{}: heel {:.2f}°, GM {:.3f} m, GZ<sub>max</sub> {:.3f} m, range {:.1f}°.",
-                         compartments::to_string(r.status), e.attitude.heel_rad * kDegPerRad, e.gm_m,
-                         r.gz_max_m, r.range_rad * kDegPerRad),
-             560, 340, body, data);
+    figures_html +=
+        b.figure_html(id, title,
+                      fmt::format("{}: heel {:.2f}°, GM {:.3f} m, GZ<sub>max</sub> {:.3f} m, range {:.1f}°.",
+                                  compartments::to_string(r.status), e.attitude.heel_rad * kDegPerRad, e.gm_m,
+                                  r.gz_max_m, r.range_rad * kDegPerRad),
+                      560, 340, body, data);
     rows_html.push_back(
         {html_escape(dc.name), html_escape(names),
          r.status == compartments::DamageStatus::survives
@@ -378,7 +381,8 @@ void index(Builder& b) {
     return;
   }
   if (!b.opt.index) {
-    b.html += "<p>The index was not computed: the report was asked to leave it out.</p>\n";  // a choice, not a finding
+    b.html += "<p>The index was not computed: the report was asked to leave it out.</p>\n";  // a choice, not
+                                                                                             // a finding
     b.html += "</section>\n";
     return;
   }
@@ -487,8 +491,8 @@ void index(Builder& b) {
     case_rows += fmt::format(
         "<tr><td>{}</td><td>{}–{}</td><td>{}</td><td>{}</td><td>{:.3f}</td><td>{:.6f}</td><td>{:.4f}</td>"
         "<td>{:.4f}</td><td>{:.6f}</td><td>{:.2f}</td><td>{}{:.3f}</td><td>{}{:.1f}</td><td>{}</td></tr>\n",
-        io::draught_name(cr.draught), gc.first_zone, gc.last_zone, side_name[side], gc.barrier, gc.b_m, gc.p, cr.v,
-        cr.s, cr.contribution, cr.theta_e_deg, cr.gz_stopped_at_targets ? "≥ " : "", cr.gz_max_m,
+        io::draught_name(cr.draught), gc.first_zone, gc.last_zone, side_name[side], gc.barrier, gc.b_m, gc.p,
+        cr.v, cr.s, cr.contribution, cr.theta_e_deg, cr.gz_stopped_at_targets ? "≥ " : "", cr.gz_max_m,
         cr.gz_stopped_at_targets ? "≥ " : "", cr.range_deg, html_escape(names));
   }
   const std::string cdata = plot::write_csv(
@@ -653,8 +657,8 @@ void roll(Builder& b, double omega_e, const dynamics::GmTable& t) {
         const auto h2 = dynamics::simulate(md, {0.0, 0.0}, 40, 60);
         std::vector<std::vector<double>> r2;
         for (const auto& p : h2.points) r2.push_back({p.t, p.phi * kDegPerRad, p.rate * kDegPerRad});
-        dd = plot::write_csv(b.dir, "roll_history_damaged", "t_s,phi_deg_from_equilibrium,rate_deg_per_s",
-                               r2);
+        dd =
+            plot::write_csv(b.dir, "roll_history_damaged", "t_s,phi_deg_from_equilibrium,rate_deg_per_s", r2);
         dverdict = h2.capsized ? fmt::format("after {} it capsizes at t = {:.1f} s", dname, h2.capsize_time)
                                : fmt::format("after {} it does not capsize", dname);
         if (h2.capsized) b.notes.push_back("roll: " + dverdict);
@@ -831,14 +835,33 @@ window.addEventListener('load', function () {
 
 }  // namespace
 
+void ReportOptions::validate() const {
+  if (output_dir.empty()) throw InputError("report output folder", "none given", "name a folder");
+  if (gnuplot.empty()) throw InputError("report gnuplot", "no program named", "gnuplot");
+  if (omega_rad_s && !(*omega_rad_s > 0 && std::isfinite(*omega_rad_s)))
+    throw InputError("report encounter frequency", "must be positive and finite", "give ω in rad/s");
+  if (alpha && !(*alpha > 0 && std::isfinite(*alpha)))
+    throw InputError("report alpha", "must be positive and finite", "the study's α is 3.783");
+}
+
 ReportResult write_report(const Ship& ship, const ReportOptions& options) {
-  if (options.output_dir.empty()) throw InputError("-o", "no output folder given", "give -o DIR");
+  options.validate();
   const fs::path dir = fs::absolute(options.output_dir);
   std::error_code ec;
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec))
+      throw InputError(options.output_dir, "the report folder is a file", "give the path of a folder");
+    const bool empty = fs::is_empty(dir, ec);
+    if (!empty && !fs::exists(dir / kReportMarker, ec) && !options.overwrite)
+      throw ReportFolderInUse(options.output_dir,
+                              "the folder is not empty and holds no previous floodline report",
+                              "give a new or empty folder, or allow overwriting it");
+  }
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir))
     throw InputError(options.output_dir, "cannot create the report folder: " + ec.message(),
                      "give a folder you can write");
+  std::ofstream(dir / kReportMarker) << "floodline report of " << ship.source_path << "\n";
   Builder b{ship, options, dir, {}, {}, {}, json::object(), 0, 0};
   // The steps the sections report: particulars, each load case, each damage case, the index, γ, and the six
   // of the roll section (a section that stops early leaves the count short: the last call completes it).
@@ -880,11 +903,12 @@ ReportResult write_report(const Ship& ship, const ReportOptions& options) {
       "<a href=\"#damage\">damage</a><a href=\"#index\">index</a><a href=\"#gamma\">γ</a>"
       "<a href=\"#roll\">roll</a></nav>\n";
   if (!b.notes.empty()) {
-    page += "<div class=\"notes\"><h2>Findings to note</h2><ul>";
-    for (const auto& n : b.notes) page += "<li class=\"note\">" + html_escape(n) + "</li>";
-    page += "</ul></div>\n";
+    std::string notes = "<div class=\"notes\"><h2>Findings to note</h2><ul>";
+    for (const auto& n : b.notes) notes += "<li class=\"note\">" + html_escape(n) + "</li>";
+    page += plot::sanitize_html(notes + "</ul></div>\n");
   }
-  page += b.html + kCheck + "\n</body></html>\n";
+  // The one place text reaches the page: whatever a section forgot to escape is escaped here.
+  page += plot::sanitize_html(b.html) + kCheck + "\n</body></html>\n";
   ReportResult out;
   out.html_path = (dir / "report.html").string();
   out.json_path = (dir / "report.json").string();

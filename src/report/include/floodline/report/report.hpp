@@ -7,14 +7,26 @@
 #include <string>
 #include <vector>
 
+#include "floodline/base/error.hpp"
 #include "floodline/base/progress.hpp"
 #include "floodline/engine/analysis.hpp"
 #include "floodline/engine/ship.hpp"
 
 namespace floodline::report {
 
+// The file that marks a folder as a floodline report: a report is written only into a folder that is new,
+// empty, or holds this file (a previous report), unless `overwrite` is set.
+inline constexpr const char* kReportMarker = ".floodline-report";
+
+// The report folder holds other files and no previous report (and ReportOptions::overwrite is not set).
+class ReportFolderInUse : public InputError {
+ public:
+  using InputError::InputError;
+};
+
 struct ReportOptions {
   std::string output_dir;
+  bool overwrite = false;  // write into a non-empty folder that holds no previous report
   std::string
       damage_loadcase;  // load case of the damage GZ curves; empty: the subdivision's ds, else the first
   bool index = true;    // the SOLAS index (when the ship file has `subdivision:`)
@@ -25,6 +37,7 @@ struct ReportOptions {
   engine::DamagedGm damaged_gm = engine::DamagedGm::lost_buoyancy;  // which damaged GM γ is computed from
   std::string gnuplot = "gnuplot";
   ProgressCallback progress;  // told after each step (task: the step just finished)
+  void validate() const;  // throws InputError: no folder, gnuplot not named, ω or α not positive and finite
 };
 
 struct ReportFigure {
