@@ -212,6 +212,10 @@ bool holds_liquid(const std::vector<std::size_t>& set, const std::vector<fc::Com
 
 }  // namespace
 
+const char* to_string(IndexStatus s) {
+  return s == IndexStatus::computed ? "computed" : "no_initial_condition";
+}
+
 double draught_at_mid_ls_m(const hull::Equilibrium& e, const hull::HullParticulars& hp,
                            const SubdivisionData& d) {
   const double x_mid = d.zones_x_m.front() + 0.5 * d.ls_m;
@@ -234,12 +238,19 @@ IndexResult attained_subdivision_index(const hull::Hull& hull, const std::vector
   for (int k = 0; k < 3; ++k) {
     const hull::FloatingBody body = fc::intact_body(hull, cs, *lcs[k]);
     const hull::Equilibrium e = hull::solve_equilibrium(body, env);
-    if (e.status != hull::EquilibriumStatus::converged)
-      throw InputError("subdivision.initial_conditions." + std::string(k == 0   ? "ds"
-                                                                       : k == 1 ? "dp"
-                                                                                : "dl"),
-                       "load case '" + lcs[k]->name + "' has no intact equilibrium: " + e.message,
-                       "check the load case");
+    if (e.status != hull::EquilibriumStatus::converged) {
+      // A physical outcome, not bad input: the condition sinks (or floats nowhere), so there is no index.
+      result.status = IndexStatus::no_initial_condition;
+      result.message = std::string("the ") +
+                       (k == 0   ? "ds"
+                        : k == 1 ? "dp"
+                                 : "dl") +
+                       " initial condition (load case '" + lcs[k]->name + "') " +
+                       (e.status == hull::EquilibriumStatus::sinks ? "sinks" : "has no equilibrium") + ": " +
+                       e.message;
+      result.reason = result.message;
+      return result;
+    }
     draft[k] = draught_at_mid_ls_m(e, hull.particulars(), d);
     displacement[k] = e.displacement_t;
     result.partial[k] = {which[k], lcs[k]->name, draft[k], 0.0,

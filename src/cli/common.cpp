@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 
 #include "floodline/base/error.hpp"
@@ -68,6 +69,23 @@ void check_threads(int threads, const std::string& flag) {
     throw InputError(flag + " " + std::to_string(threads),
                      "more than " + std::to_string(kMaxThreads) + " threads",
                      "give at most the number of cores (0 uses every core)");
+}
+
+void check_numbers_everywhere(CLI::App& app) {
+  const CLI::Validator finite(
+      [](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (end == text.c_str() || *end != '\0') return {};  // not a number: the option's own parsing decides
+        if (!std::isfinite(v)) return "'" + printable_excerpt(text) + "' is not a finite number";
+        if (std::abs(v) > 1e12)
+          return "'" + printable_excerpt(text) + "' is beyond any value this option takes (|x| <= 1e12)";
+        return {};
+      },
+      "NUMBER", "finite");
+  for (CLI::Option* opt : app.get_options())
+    if (opt->get_expected_min() > 0) opt->check(finite);
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) check_numbers_everywhere(*sub);
 }
 
 ProgressBar::ProgressBar(bool quiet)

@@ -70,6 +70,11 @@ class ProgressBar {
   std::mutex mutex_;
 };
 
+// Every value given to an option that reads as a number must be finite and of magnitude at most 1e12 (no
+// length, mass, angle or count of this program is larger): `--draft nan`, `--heel inf`, `--alpha 1e308`
+// are bad input instead of NaN results. Ranges (A:STEP:B) are checked by io::parse_range the same way.
+void check_numbers_everywhere(CLI::App& app);
+
 // The subcommands, one file each under commands/.
 void add_hydrostatics(CLI::App& app, Commands& commands);
 void add_gz(CLI::App& app, Commands& commands);

@@ -470,3 +470,65 @@ TEST(CliReliability, ACsvWithAByteOrderMarkIsRead) {
   const CliRun r = run("roll gamma --gm-table " + (dir / "bom.csv").string() + " --alpha 1 --json");
   EXPECT_EQ(r.status, 0) << r.err;
 }
+
+TEST(CliReliability, NonFiniteAndAbsurdNumbersAreBadInput) {
+  // They gave NaN results with exit 0 (|ρ| = -nan for α = 1e308).
+  for (const std::string& args :
+       {"hydrostatics " + kBox + " --draft nan", "hydrostatics " + kBox + " --draft inf",
+        "hydrostatics " + kBox + " --draft 1e308", "hydrostatics " + kBox + " --draft 5 --heel nan",
+        "hydrostatics " + kBox + " --draft 5 --trim nan", "hydrostatics " + kBox + " --draft 5 --vcg nan",
+        std::string("roll floquet --alpha 1e308 --gamma 1e308"), std::string("roll simulate --x0 nan"),
+        std::string("roll simulate --forcing 1e308"), "gz " + kBox + " --loadcase LC --heel 0:5:inf"}) {
+    const CliRun r = run(args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.out << r.err;
+    EXPECT_EQ(r.out.find("nan"), std::string::npos) << args;
+  }
+}
+
+TEST(CliReliability, AnIndexWhoseDeepestConditionSinksHasNoAnswer) {
+  // It exited 2 (bad input) although the file is valid: the ship simply sinks. interfaces.md: exit 3.
+  const auto dir = ft::temp_dir("cli");
+  std::ifstream in(kBox);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  text.replace(text.find("displacement_t: 10250"), 21, "displacement_t: 30000");
+  std::ofstream(dir / "sinking.yaml") << text;
+  const CliRun r = run("index " + (dir / "sinking.yaml").string());
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_NE(r.err.find("sinks"), std::string::npos) << r.err;
+  const CliRun j = run("index " + (dir / "sinking.yaml").string() + " --json");
+  EXPECT_EQ(j.status, 3);
+  EXPECT_EQ(json::parse(j.out)["status"], "no_initial_condition");
+}
+
+TEST(CliReliability, DuplicatesAreBadInput) {
+  // Each was accepted: C1 listed twice flooded twice, a tank listed twice was loaded twice, the second of two
+  // equal keys was ignored.
+  const auto dir = ft::temp_dir("cli");
+  std::ifstream in(kBox);
+  const std::string box((std::istreambuf_iterator<char>(in)), {});
+  auto variant = [&](const std::string& from, const std::string& to) {
+    std::string t = box;
+    t.replace(t.find(from), from.size(), to);
+    return t;
+  };
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {variant("compartments: [C1]", "compartments: [C1, C1]"), "twice"},
+      {variant("  breadth_m: 20\n", "  breadth_m: 20\n  breadth_m: 30\n"), "given twice"},
+      {variant("  - name: D1\n    compartments: [C1]",
+               "  - name: D1\n    compartments: [C1]\n  - name: D1\n    compartments: [C1]"),
+       "defined twice"},
+      {variant(
+           "    permeability: 0.95\n",
+           "    permeability: 0.95\n  - name: C1\n    box: {x_m: [0, 10], y_m: [-10, 10], z_m: [0, 10]}\n"),
+       "defined twice"},
+  };
+  int k = 0;
+  for (const auto& [text, what] : cases) {
+    const auto path = dir / ("dup" + std::to_string(++k) + ".yaml");
+    std::ofstream(path) << text;
+    const CliRun r = run("damage " + path.string() + " --loadcase LC --all");
+    EXPECT_EQ(r.status, 2) << k << r.err;
+    EXPECT_NE(r.err.find(what), std::string::npos) << k << r.err;
+    EXPECT_NE(r.err.find(path.string() + ":"), std::string::npos) << "names the file and line: " << r.err;
+  }
+}

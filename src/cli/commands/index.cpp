@@ -32,6 +32,17 @@ int run(const IndexOptions& o) {
   ProgressBar bar(o.out.json || o.out.csv);
   io_options.progress = bar.callback();
   const regulations::IndexResult r = engine::subdivision_index(ship, ed, io_options);
+  if (r.status != regulations::IndexStatus::computed) {
+    // interfaces.md: exit 3, a computation that has no answer.
+    if (o.out.json)
+      std::cout << json{{"ship", ship.info.name},
+                        {"status", regulations::to_string(r.status)},
+                        {"message", r.message}}
+                       .dump(2)
+                << "\n";
+    std::cerr << "floodline: no index: " << r.message << "\n";
+    return kExitNoAnswer;
+  }
   if (o.out.json) {
     const bool y2020 = engine::subdivision_data(ship, ed).edition == regulations::Edition::solas2020;
     std::cout << io::index_json(ship, r, y2020 ? "2020" : "2009").dump(2) << "\n";

@@ -188,6 +188,7 @@ Json index_json(const engine::Ship& ship, const regulations::IndexResult& r, con
   Json doc;
   doc["ship"] = ship.info.name;
   doc["edition"] = edition;
+  if (r.status != regulations::IndexStatus::computed) doc["status"] = regulations::to_string(r.status);
   doc["required_index"] = r.required_index;
   doc["attained_index"] = r.attained_index;
   doc["passes"] = r.passes;

@@ -1,4 +1,5 @@
 // Reading ship files (YAML, interfaces.md "Ship file"): the one I/O place that turns a file into structs.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -7,9 +8,9 @@
 #include <sstream>
 
 #include "floodline/base/error.hpp"
-#include "floodline/io/ship_file.hpp"
 #include "floodline/hull/mesh.hpp"
 #include "floodline/hull/parametric.hpp"
+#include "floodline/io/ship_file.hpp"
 #include "floodline/regulations/intermediate.hpp"
 #include "yaml_reader.hpp"
 
@@ -170,6 +171,11 @@ void read_compartments(MapReader& top, const std::string& path, Ship& ship) {
     compartments::CompartmentDefinition d;
     d.name = c.name("name");
     d.where = c.where_key("name");
+    for (const auto& earlier : defs)
+      if (earlier.name == d.name)
+        throw InputError(d.where,
+                         "compartment '" + d.name + "' is defined twice (first at " + earlier.where + ")",
+                         "rename one");
     if (c.has("box") == c.has("mesh"))
       throw InputError(d.where, "compartment '" + d.name + "' needs exactly one of box and mesh",
                        "give box: {x_m, y_m, z_m} or mesh: FILE (a closed mesh, clipped by the hull)");
@@ -221,6 +227,11 @@ void read_loadcases(MapReader& top, const std::string& path, Ship& ship) {
         const std::string tank_name = t.name("name");
         compartments::TankFill fill;
         fill.tank = compartment_index(ship.compartments, tank_name, t.where_key("name"), "tank fill");
+        for (const auto& earlier : lc.condition.tanks)
+          if (earlier.tank == fill.tank)  // twice it would be loaded twice (140 % of its volume)
+            throw InputError(t.where_key("name"),
+                             "load case '" + lc.name + "' fills tank '" + tank_name + "' twice",
+                             "give each tank once");
         const auto fraction = t.optional_number("fill");
         const auto volume = t.optional_number("volume_m3");
         const auto sounding = t.optional_number("sounding_m");
@@ -320,15 +331,22 @@ void read_damage_cases(MapReader& top, const std::string& path, Ship& ship) {
     MapReader d(ds[i], path, "damage_cases[" + std::to_string(i) + "]");
     compartments::DamageCase dc;
     dc.name = d.name("name");
+    for (const auto& earlier : ship.damage_cases)
+      if (earlier.name == dc.name)
+        throw InputError(d.where_key("name"), "damage case '" + dc.name + "' is defined twice", "rename one");
     YAML::Node list = d.child("compartments");
     if (!list.IsSequence() || list.size() == 0)
       throw InputError(d.where_key("compartments"), "expected a non-empty list of compartment names",
                        "write [C1, C2]");
     for (std::size_t k = 0; k < list.size(); ++k) {
       const std::string n = d.to_text(list[k], d.key_path("compartments"));
-      dc.compartments.push_back(compartment_index(ship.compartments, n,
-                                                  io::where(path, list[k], d.key_path("compartments")),
-                                                  "damage case '" + dc.name + "'"));
+      const std::string at = io::where(path, list[k], d.key_path("compartments"));
+      const std::size_t c = compartment_index(ship.compartments, n, at, "damage case '" + dc.name + "'");
+      // Listed twice it would be flooded twice (C1 twice gave a draft of 8.06 m instead of 6.17 m).
+      if (std::find(dc.compartments.begin(), dc.compartments.end(), c) != dc.compartments.end())
+        throw InputError(at, "damage case '" + dc.name + "' lists compartment '" + n + "' twice",
+                         "list it once");
+      dc.compartments.push_back(c);
     }
     d.finish();
     ship.damage_cases.push_back(dc);
@@ -344,6 +362,9 @@ void read_openings(MapReader& top, const std::string& path, Ship& ship) {
     MapReader o(os[i], path, "openings[" + std::to_string(i) + "]");
     compartments::Opening op;
     op.name = o.name("name");
+    for (const auto& earlier : ship.openings)
+      if (earlier.name == op.name)
+        throw InputError(o.where_key("name"), "opening '" + op.name + "' is defined twice", "rename one");
     const auto p = o.numbers("position_m", 3);
     op.position_m = {p[0], p[1], p[2]};
     const std::string kind = o.text("kind");

@@ -11,8 +11,10 @@ namespace floodline::io {
 namespace {
 double parse_number(const std::string& s, const std::string& option, const std::string& text) {
   double v = 0;
-  if (!io::parse_finite(s, &v))
-    throw InputError(option + " " + text, "'" + s + "' is not a number", "write A:STEP:B or a single number");
+  if (!io::parse_finite(s, &v) || std::abs(v) > 1e12)
+    throw InputError(option + " " + text,
+                     "'" + printable_excerpt(s) + "' is not a finite number of magnitude at most 1e12",
+                     "write A:STEP:B or a single number");
   return v;
 }
 }  // namespace

@@ -57,6 +57,14 @@ class MapReader {
     if (!node_.IsMap())
       throw InputError(where(file_, node_, path_), "expected a map of keys",
                        "write `key: value` lines under it");
+    // yaml-cpp keeps every copy of a repeated key and lookups find the first: the second would be ignored.
+    std::set<std::string> keys;
+    for (auto it = node_.begin(); it != node_.end(); ++it) {
+      const std::string k = it->first.IsScalar() ? it->first.Scalar() : std::string();
+      if (!keys.insert(k).second)
+        throw InputError(where(file_, it->first, key_path(k)), "the key '" + k + "' is given twice",
+                         "keep one of them");
+    }
   }
 
   const std::string& file() const { return file_; }

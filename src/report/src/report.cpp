@@ -388,6 +388,12 @@ void index(Builder& b) {
   }
   b.progress("SOLAS index");
   const auto r = subdivision_index(s);
+  if (r.status != regulations::IndexStatus::computed) {
+    b.note("No SOLAS index: " + r.message + ".");
+    b.doc["index"] = {{"status", regulations::to_string(r.status)}, {"message", r.message}};
+    b.html += "</section>\n";
+    return;
+  }
   std::vector<std::vector<std::string>> rows;
   json jp = json::array();
   for (int k = 0; k < 3; ++k) {

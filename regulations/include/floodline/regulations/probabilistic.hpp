@@ -105,7 +105,14 @@ struct PartialIndex {
   double floor = 0.0;  // 0.5 R or 0.9 R
 };
 
+// computed: A is known (it may still fail R); no_initial_condition: an initial condition (ds, dp or dl)
+// has no intact floating position (it sinks or finds no equilibrium), so there is no index to attain.
+enum class IndexStatus { computed, no_initial_condition };
+const char* to_string(IndexStatus s);
+
 struct IndexResult {
+  IndexStatus status = IndexStatus::computed;
+  std::string message;  // why there is no index (status no_initial_condition)
   double required_index = 0.0, attained_index = 0.0;
   bool passes = false;
   std::string reason;  // why it fails
