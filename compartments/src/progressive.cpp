@@ -1,3 +1,8 @@
+// Flooding in time: the network of rooms and openings (Bernoulli flows, partly submerged openings integrated
+// over their height, doors, trapped air), its implicit steps by a sparse Newton (UMFPACK), and the ship free
+// to float between steps with its stages. Why one file of ~850 lines: the fixed-ship network solver and the
+// floating run share the private Network state, its Jacobian and the level solver; splitting them would put
+// that state in a header for two users. The next split, when either grows, is network.cpp / floating.cpp.
 #include "floodline/compartments/progressive.hpp"
 
 #include <Eigen/Sparse>

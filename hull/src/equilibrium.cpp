@@ -1,4 +1,6 @@
 // Floating equilibrium and free-trim GZ by Newton's method with the analytic Jacobian.
+// (~620 lines, one file: the equilibrium, the GZ curve and the KN curves share the private System, its
+// Jacobian and the loll walk; they are one solver seen three ways.)
 //
 // Unknowns: the plane offset c, the trim angle t and (for free floating) the heel h, with the upward
 // normal n = (sin t, cos t sin h, cos t cos h). With D = ∫p dV - V·G (the buoyancy moment about G):

@@ -172,5 +172,7 @@ TEST(BoxBarge, TooHeavySinksWithAStatus) {
   EXPECT_FALSE(e.message.empty());
   const fh::GzPoint p = fh::gz_at_heel(hull, {20600.0, {50.0, 0.0, KG}}, 0.3, {});
   EXPECT_EQ(p.status, fh::EquilibriumStatus::sinks);
-  EXPECT_TRUE(std::isfinite(p.gz_m));
+  // A sunk point carries no lever and no waterplane (it used to be checked only for isfinite of its default).
+  EXPECT_EQ(p.gz_m, 0.0);
+  EXPECT_FALSE(p.waterplane_defined);
 }

@@ -7,9 +7,9 @@
 #include <limits>
 #include <set>
 
-#include "floodline/engine/analysis.hpp"
 #include "floodline/base/error.hpp"
 #include "floodline/base/parallel.hpp"
+#include "floodline/engine/analysis.hpp"
 
 namespace floodline::engine {
 
@@ -225,9 +225,21 @@ double objective(unsigned n, const double* x, double*, void* data) {
 
 }  // namespace
 
+void CalibrationOptions::validate() const {
+  if (max_evaluations < 1 || max_evaluations > 1000000)
+    throw InputError("calibration max_evaluations", "must lie in 1..1 000 000", "the default is 2000");
+  if (!(x_tolerance_abs > 0) || !std::isfinite(x_tolerance_abs) || !(f_tolerance_abs > 0) ||
+      !std::isfinite(f_tolerance_abs))
+    throw InputError("calibration tolerances", "must be positive and finite",
+                     "the defaults are 1e-5 and 1e-12");
+  if (!(initial_step_fraction > 0 && initial_step_fraction <= 1))
+    throw InputError("calibration initial_step_fraction", "must lie in (0, 1]", "the default is 0.1");
+}
+
 CalibrationResult calibrate(const Ship& base, const std::vector<CalibrationParameter>& parameters,
                             const std::vector<CalibrationTarget>& targets,
                             const CalibrationOptions& options) {
+  options.validate();
   if (parameters.empty()) throw InputError("calibration", "no parameters", "give at least one parameter");
   if (targets.empty()) throw InputError("calibration", "no targets", "give at least one target");
   std::vector<double> lo, hi, x, step;

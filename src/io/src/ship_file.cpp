@@ -1,4 +1,6 @@
 // Reading ship files (YAML, interfaces.md "Ship file"): the one I/O place that turns a file into structs.
+// (~610 lines: one reader per section of the file, in the order of the file; the next section that grows
+// gets a file of its own, as offsets_csv.cpp did.)
 #include <algorithm>
 #include <cmath>
 #include <filesystem>

@@ -53,6 +53,8 @@ struct CalibrationOptions {
   double x_tolerance_abs = 1e-5;       // on each parameter
   double f_tolerance_abs = 1e-12;      // on the weighted sum of squares
   double initial_step_fraction = 0.1;  // BOBYQA's first trust radius, as a fraction of each parameter's range
+  void validate()
+      const;  // throws InputError: evaluations outside 1..1e6, tolerances not positive, step not in (0, 1]
 };
 
 enum class CalibrationStatus { converged, max_evaluations, failed };
