@@ -1,8 +1,9 @@
 // Flooding in time: the network of rooms and openings (Bernoulli flows, partly submerged openings integrated
 // over their height, doors, trapped air), its implicit steps by a sparse Newton (UMFPACK), and the ship free
-// to float between steps with its stages. Why one file of ~850 lines: the fixed-ship network solver and the
-// floating run share the private Network state, its Jacobian and the level solver; splitting them would put
-// that state in a header for two users. The next split, when either grows, is network.cpp / floating.cpp.
+// to float between steps with its stages. Why one file of ~850 lines: the fixed-ship run and the floating run
+// share the private Room and Level solvers, opening_flow with its Jacobian and the Stepper (the implicit
+// step); splitting them would put those in a header for two users. The next split, when either grows, is
+// stepper.cpp (Room, Level, opening_flow, Stepper) beside the two runs.
 #include "floodline/compartments/progressive.hpp"
 
 #include <Eigen/Sparse>
