@@ -683,7 +683,7 @@ ProgressiveFlooding flood_progressive(const hull::Hull& hull, const std::vector<
   for (const FloodOpening& o : net.openings)
     out.has_cross_flooding |= o.kind == FloodOpeningKind::cross_flooding;
   const FloodingOptions& fo = opt.flooding;
-  Stepper st(cs, net, fo.draught, false, opt.gravity_m_per_s2, opt.linear_head_m, opt.newton_tolerance_m3,
+  Stepper st(cs, net, fo.draught, false, env.gravity_m_per_s2, opt.linear_head_m, opt.newton_tolerance_m3,
              opt.max_newton_iterations);
   const double lpp = hull.particulars().length_m;
 

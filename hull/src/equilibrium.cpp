@@ -45,7 +45,6 @@ constexpr double kMaxAngleStep_rad = 0.15;
 
 struct System {
   const FloatingBody& body;
-  double rho;                    // sea water density
   double target_volume_m3;       // ∇ = Δ/ρ
   double displacement_t;         // Δ, liquids included
   Eigen::Vector3d fixed_moment;  // Δ_fixed · G_fixed
@@ -340,7 +339,6 @@ System make_system(const FloatingBody& body, const Environment& env) {
   if (!(displacement > 0))
     throw InputError("displacement_t", "must be a positive number", "give the displacement in tonnes");
   return {body,
-          env.water_density_t_per_m3,
           displacement / env.water_density_t_per_m3,
           displacement,
           mass.displacement_t * mass.centre_of_gravity_m,

@@ -128,7 +128,7 @@ FloodingHistory flood_fixed_ship(const std::vector<Compartment>& compartments, c
 struct ProgressiveFloodingOptions {
   double duration_s = 600.0, dt_s = 0.5;
   FloodingOptions flooding;  // draught (permeabilities), the stages' GZ curves, the equilibrium solver
-  double gravity_m_per_s2 = 9.80665;
+  // (g comes from the Environment flood_progressive is given, as for the floating body.)
   double linear_head_m = 1e-6;  // as FixedShipFloodingOptions
   double newton_tolerance_m3 = 1e-10;
   int max_newton_iterations = 50;
