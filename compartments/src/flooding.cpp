@@ -6,6 +6,7 @@
 
 #include "floodline/base/constants.hpp"
 #include "floodline/base/error.hpp"
+#include "floodline/base/interpolation.hpp"
 
 namespace floodline::compartments {
 
@@ -125,10 +126,10 @@ bool solve_stage(const hull::FloatingBody& body, const hull::Environment& env, c
     hull::GzPoint prev;
     bool have_prev = false;
     for (int deg = -89; deg <= 89 && !righting_somewhere; deg += 2) {
-      hull::Attitude guess;
-      const bool warm = have_prev && hull::next_gz_guess(prev, deg * kDeg, &guess);
+      const std::optional<hull::Attitude> guess =
+          have_prev ? hull::next_gz_guess(prev, deg * kDeg) : std::nullopt;
       const hull::GzPoint p =
-          hull::gz_at_heel(body, deg * kDeg, env, options.equilibrium, warm ? &guess : nullptr);
+          hull::gz_at_heel(body, deg * kDeg, env, options.equilibrium, guess ? &*guess : nullptr);
       if (p.status != hull::EquilibriumStatus::converged) {
         every_point_solved = false;
         break;
@@ -176,8 +177,7 @@ DamageResult flood_stage(const hull::Hull& hull, const std::vector<Compartment>&
   const double intact = intact_body(hull, compartments, lc).displacement_t();
   r.gm_added_weight_m = r.equilibrium.gm_m;
   r.gm_intact_displacement_m = r.equilibrium.gm_m * body.displacement_t() / intact;
-  assess_stability(body, damage, openings, env, options, &r);
-  return r;
+  return assess_stability(std::move(r), body, damage, openings, env, options);
 }
 
 DamageResult flood(const hull::Hull& hull, const std::vector<Compartment>& compartments,
@@ -235,14 +235,12 @@ DamageResult flood(const hull::Hull& hull, const std::vector<Compartment>& compa
   }
   r.gm_intact_displacement_m = e.gm_m * displacement / intact_body(hull, compartments, lc).displacement_t();
 
-  assess_stability(body, damage, openings, env, options, &r);
-  return r;
+  return assess_stability(std::move(r), body, damage, openings, env, options);
 }
 
-void assess_stability(const hull::FloatingBody& body, const DamageCase& damage,
-                      const std::vector<Opening>& openings, const hull::Environment& env,
-                      const FloodingOptions& options, DamageResult* out) {
-  DamageResult& r = *out;
+DamageResult assess_stability(DamageResult r, const hull::FloatingBody& body, const DamageCase& damage,
+                              const std::vector<Opening>& openings, const hull::Environment& env,
+                              const FloodingOptions& options) {
   const hull::Equilibrium& e = r.equilibrium;
   // Openings at the equilibrium.
   for (const Opening& o : openings) {
@@ -257,13 +255,13 @@ void assess_stability(const hull::FloatingBody& body, const DamageCase& damage,
   if (e.gm_m <= 0.0 || std::abs(e.attitude.heel_rad) >= 90 * kDeg) {
     r.status = DamageStatus::capsizes;
     r.message = "no stable floating position after flooding";
-    return;
+    return r;
   }
   if (std::abs(e.attitude.trim_angle_rad) >= 90 * kDeg - 1e-9) {
     // The only balance left is the ship standing on its end: it has pitchpoled.
     r.status = DamageStatus::capsizes;
     r.message = "the ship floats only standing on end (trim beyond 90°): it founders by the head or stern";
-    return;
+    return r;
   }
 
   // GZ from θe in the direction of the heel (SOLAS II-1/7-2.3).
@@ -277,9 +275,9 @@ void assess_stability(const hull::FloatingBody& body, const DamageCase& damage,
   r.gz.reserve(heels.size());
   double best = 0.0;
   for (std::size_t k = 0; k < heels.size(); ++k) {
-    hull::Attitude guess;
-    const bool warm = k > 0 && hull::next_gz_guess(r.gz.back(), heels[k], &guess);
-    r.gz.push_back(hull::gz_at_heel(body, heels[k], env, options.equilibrium, warm ? &guess : nullptr));
+    const std::optional<hull::Attitude> guess =
+        k > 0 ? hull::next_gz_guess(r.gz.back(), heels[k]) : std::nullopt;
+    r.gz.push_back(hull::gz_at_heel(body, heels[k], env, options.equilibrium, guess ? &*guess : nullptr));
     const hull::GzPoint& p = r.gz.back();
     const bool stopping = options.stop_range_deg > 0;
     if (p.status != hull::EquilibriumStatus::converged) break;
@@ -309,7 +307,7 @@ void assess_stability(const hull::FloatingBody& body, const DamageCase& damage,
       break;
     }
     if (lever(k) < 0.0 && lever(k - 1) >= 0.0) {
-      end = along(k - 1) + (along(k) - along(k - 1)) * lever(k - 1) / (lever(k - 1) - lever(k));
+      end = zero_crossing(along(k - 1), lever(k - 1), along(k), lever(k));
       r.vanishing_found = true;
       break;
     }
@@ -325,7 +323,7 @@ void assess_stability(const hull::FloatingBody& body, const DamageCase& damage,
       double at = along(k);
       if (k > 0) {
         const double h0 = height_above(r.gz[k - 1].attitude, o.position_m);
-        at = along(k - 1) + (along(k) - along(k - 1)) * h0 / (h0 - h);
+        at = zero_crossing(along(k - 1), h0, along(k), h);
       }
       if (at <= end) {
         r.openings[j].immerses_in_range = true;
@@ -366,6 +364,7 @@ void assess_stability(const hull::FloatingBody& body, const DamageCase& damage,
   r.status =
       (r.range_rad > 0.0 && r.gz_max_m > 0.0) ? DamageStatus::survives : DamageStatus::no_positive_stability;
   if (r.status == DamageStatus::no_positive_stability) r.message = "GZ does not rise above zero beyond θe";
+  return r;
 }
 
 }  // namespace floodline::compartments

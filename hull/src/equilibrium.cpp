@@ -18,6 +18,7 @@
 
 #include "floodline/base/constants.hpp"
 #include "floodline/base/error.hpp"
+#include "floodline/base/interpolation.hpp"
 
 namespace floodline::hull {
 
@@ -371,7 +372,8 @@ Equilibrium make_result(const System& s, const Solution& sol) {
   r.iterations = sol.iterations;
   r.attitude = {wrap_angle(sol.h), sol.t, sol.c};
   const HullParticulars& hp = s.body.hull->particulars();
-  to_waterplane(r.attitude, hp, &r.waterplane);
+  // On its side or on end the waterplane has no draft or trim: they read 0 there.
+  r.waterplane = to_waterplane(r.attitude, hp).value_or(Waterplane{0.0, r.attitude.heel_rad, 0.0});
   const double slope = r.waterplane.trim_m / hp.length_m;
   r.draft_aft_m = r.waterplane.draft_m + slope * hp.x_reference_m;
   r.draft_fwd_m = r.waterplane.draft_m - slope * (hp.length_m - hp.x_reference_m);
@@ -542,7 +544,9 @@ GzPoint gz_at_heel(const FloatingBody& body, double heel_rad, const Environment&
   p.status = sol.ok ? EquilibriumStatus::converged : EquilibriumStatus::no_equilibrium;
   p.gz_m = -sol.eval.f[2] / sol.eval.volume;
   p.attitude = {heel_rad, sol.t, sol.c};
-  p.waterplane_defined = to_waterplane(p.attitude, body.hull->particulars(), &p.waterplane);
+  const std::optional<Waterplane> wp = to_waterplane(p.attitude, body.hull->particulars());
+  p.waterplane_defined = wp.has_value();
+  p.waterplane = wp.value_or(Waterplane{0.0, heel_rad, 0.0});
   p.waterplane_centroid_m = sol.eval.waterplane_centroid;
   return p;
 }
@@ -559,9 +563,8 @@ GzCurve gz_curve(const FloatingBody& body, const std::vector<double>& heels_rad,
   curve.points.reserve(heels_rad.size());
   const GzPoint* prev = nullptr;
   for (double heel : heels_rad) {
-    Attitude guess;
-    const bool warm = prev && next_gz_guess(*prev, heel, &guess);
-    GzPoint p = gz_at_heel(body, heel, env, options, warm ? &guess : nullptr);
+    const std::optional<Attitude> guess = prev ? next_gz_guess(*prev, heel) : std::nullopt;
+    GzPoint p = gz_at_heel(body, heel, env, options, guess ? &*guess : nullptr);
     if (p.status != EquilibriumStatus::converged && curve.status == EquilibriumStatus::converged) {
       curve.status = p.status;
       curve.message = std::string("GZ not found at heel ") + std::to_string(heel * 180.0 / kPi) + "°";
@@ -582,8 +585,7 @@ GzCurve gz_curve(const FloatingBody& body, const std::vector<double>& heels_rad,
   for (std::size_t k = 0; k < side.size(); ++k) {
     if (k > 0 && side[k]->gz_m < 0.0 && side[k - 1]->gz_m >= 0.0 &&
         side[k - 1]->heel_rad > from_heel_rad - 1e-12 && !curve.vanishing_found) {
-      const double g0 = side[k - 1]->gz_m, g1 = side[k]->gz_m;
-      end = side[k - 1]->heel_rad + (side[k]->heel_rad - side[k - 1]->heel_rad) * g0 / (g0 - g1);
+      end = zero_crossing(side[k - 1]->heel_rad, side[k - 1]->gz_m, side[k]->heel_rad, side[k]->gz_m);
       curve.vanishing_found = true;
     }
     if (curve.vanishing_found) break;
@@ -597,14 +599,15 @@ GzCurve gz_curve(const FloatingBody& body, const std::vector<double>& heels_rad,
   return curve;
 }
 
-bool next_gz_guess(const GzPoint& prev, double heel, Attitude* guess) {
+std::optional<Attitude> next_gz_guess(const GzPoint& prev, double heel) {
   if (prev.status != EquilibriumStatus::converged || !prev.waterplane_centroid_m.allFinite() ||
       std::abs(heel - prev.heel_rad) > 0.2)
-    return false;
-  guess->heel_rad = heel;
-  guess->trim_angle_rad = prev.attitude.trim_angle_rad;
-  guess->offset_m = attitude_normal(heel, guess->trim_angle_rad).dot(prev.waterplane_centroid_m);
-  return true;
+    return std::nullopt;
+  Attitude guess;
+  guess.heel_rad = heel;
+  guess.trim_angle_rad = prev.attitude.trim_angle_rad;
+  guess.offset_m = attitude_normal(heel, guess.trim_angle_rad).dot(prev.waterplane_centroid_m);
+  return guess;
 }
 
 std::vector<GzPoint> kn_curve(const Hull& hull, double displacement_t, double lcg_m,

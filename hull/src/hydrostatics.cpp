@@ -35,17 +35,15 @@ Attitude to_attitude(const Waterplane& wp, const HullParticulars& hp) {
   return a;
 }
 
-bool to_waterplane(const Attitude& a, const HullParticulars& hp, Waterplane* wp) {
+std::optional<Waterplane> to_waterplane(const Attitude& a, const HullParticulars& hp) {
+  if (std::abs(std::cos(a.heel_rad)) < 1e-9 || std::abs(std::cos(a.trim_angle_rad)) < 1e-9)
+    return std::nullopt;
   const Eigen::Vector3d n = attitude_normal(a.heel_rad, a.trim_angle_rad);
-  wp->heel_rad = a.heel_rad;
-  if (std::abs(std::cos(a.heel_rad)) < 1e-9 || std::abs(std::cos(a.trim_angle_rad)) < 1e-9) {
-    wp->draft_m = 0.0;
-    wp->trim_m = 0.0;
-    return false;
-  }
-  wp->draft_m = (a.offset_m - n[0] * hp.x_reference_m) / n[2];
-  wp->trim_m = hp.length_m * std::tan(a.trim_angle_rad) / std::cos(a.heel_rad);
-  return true;
+  Waterplane wp;
+  wp.heel_rad = a.heel_rad;
+  wp.draft_m = (a.offset_m - n[0] * hp.x_reference_m) / n[2];
+  wp.trim_m = hp.length_m * std::tan(a.trim_angle_rad) / std::cos(a.heel_rad);
+  return wp;
 }
 
 namespace {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "floodline/base/error.hpp"
+#include "floodline/base/interpolation.hpp"
 
 namespace floodline::regulations {
 
@@ -252,7 +253,7 @@ GzSummary summarize_gz_table(const std::vector<double>& heel, const std::vector<
   double end = heel.back();
   for (std::size_t k = 1; k < heel.size(); ++k)
     if (gz[k] < 0.0 && gz[k - 1] >= 0.0) {
-      end = heel[k - 1] + (heel[k] - heel[k - 1]) * gz[k - 1] / (gz[k - 1] - gz[k]);
+      end = zero_crossing(heel[k - 1], gz[k - 1], heel[k], gz[k]);
       break;
     }
   if (opening && *opening < end) end = *opening;

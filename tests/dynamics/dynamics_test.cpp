@@ -9,11 +9,11 @@
 #include <fstream>
 #include <tuple>
 
-#include "floodline/engine/analysis.hpp"
+#include "floodline/base/error.hpp"
 #include "floodline/dynamics/floquet.hpp"
 #include "floodline/dynamics/gm_table.hpp"
 #include "floodline/dynamics/ship_roll.hpp"
-#include "floodline/base/error.hpp"
+#include "floodline/engine/analysis.hpp"
 #include "floodline/io/gm_table.hpp"
 #include "floodline/io/ship_file.hpp"
 #include "test_hulls.hpp"
@@ -246,9 +246,7 @@ TEST(Floquet, ChartInShipTermsMapsToMathieuParameters) {
 
 TEST(ShipRoll, GzModelOfTheBoxBargeHasItsGmAndVanishingAngle) {
   const auto ship = floodline::io::load_ship(FLOODLINE_EXAMPLES "/box-barge/ship.yaml");
-  dyn::GzFit fit;
-  const dyn::RollModel m =
-      floodline::engine::roll_model_from_ship(ship, ship.loadcase("LC"), nullptr, 1.0, &fit);
+  const auto [m, fit] = floodline::engine::roll_model_from_ship(ship, ship.loadcase("LC"), nullptr, 1.0);
   // The fit keeps GM (3.1667 m) as the initial slope and the vanishing angle exactly; ω0² = g·GM/k² with
   // k = 7 m; the shape between them is least squares (rms error reported).
   EXPECT_NEAR(fit.a1, 3.0 + 1.0 / 6.0, 1e-9);

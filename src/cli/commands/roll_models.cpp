@@ -41,7 +41,8 @@ dyn::RollModel make_model(const ModelFlags& f) {
                        "drop --zeta/--damping");
     const engine::Ship ship = load_ship(f.ship);
     m = engine::roll_model_from_ship(ship, ship.loadcase(f.loadcase),
-                                     f.damage.empty() ? nullptr : &ship.damage_case(f.damage), f.omega);
+                                     f.damage.empty() ? nullptr : &ship.damage_case(f.damage), f.omega)
+            .model;
   } else if (f.model == "cubic") {
     m = dyn::softening_cubic(f.omega0, f.phi_v, beta);
   } else if (f.model == "quintic") {

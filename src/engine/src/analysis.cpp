@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "floodline/base/error.hpp"
+#include "floodline/base/interpolation.hpp"
 #include "floodline/base/parallel.hpp"
 
 namespace floodline::engine {
@@ -68,7 +69,8 @@ FloodStudy flood_study(const Ship& ship, const LoadCase& lc, const compartments:
     f.stage_s_intermediate.push_back(
         !final_stage && r.status == compartments::DamageStatus::survives
             ? regulations::s_intermediate(r.gz_max_m, r.range_rad * kDegPerRad,
-                                          std::abs(r.equilibrium.attitude.heel_rad) * kDegPerRad, ship.info.type)
+                                          std::abs(r.equilibrium.attitude.heel_rad) * kDegPerRad,
+                                          ship.info.type)
             : std::numeric_limits<double>::quiet_NaN());
   }
   return f;
@@ -152,7 +154,6 @@ dynamics::GmTable damage_gm_table(const Ship& ship, DamagedGm which,
   return t;
 }
 
-
 regulations::SubdivisionData subdivision_data(const Ship& ship, std::optional<regulations::Edition> edition) {
   if (!ship.subdivision)
     throw InputError(ship.source_path, "the ship file has no `subdivision` section",
@@ -206,7 +207,8 @@ double natural_roll_frequency(const Ship& ship, const LoadCase& lc) {
   return omega;
 }
 
-const compartments::DamageCase* largest_gm_change_case(const Ship& ship, const LoadCase& lc, DamagedGm which) {
+const compartments::DamageCase* largest_gm_change_case(const Ship& ship, const LoadCase& lc,
+                                                       DamagedGm which) {
   const compartments::FloodingOptions fo = gm_only_flooding_options();
   const double gi = loading_summary(ship, lc).equilibrium.gm_m;
   const compartments::DamageCase* worst = nullptr;
@@ -231,15 +233,14 @@ MathieuStudy mathieu_study(const Ship& ship, const LoadCase& lc, const compartme
   const auto intact = loading_summary(ship, lc);
   m.gm_m = intact.equilibrium.gm_m;
   if (damage) m.gm_amplitude_m = damage_stability(ship, lc, *damage).equilibrium.gm_m - m.gm_m;
-  m.mathieu = dynamics::mathieu_from_ship(intact.displacement_t, m.gm_m, m.gm_amplitude_m, *ship.roll, omega_rad_s,
-                                          ship.environment.gravity_m_per_s2);
+  m.mathieu = dynamics::mathieu_from_ship(intact.displacement_t, m.gm_m, m.gm_amplitude_m, *ship.roll,
+                                          omega_rad_s, ship.environment.gravity_m_per_s2);
   m.floquet = dynamics::floquet(m.mathieu.params);
   return m;
 }
 
-dynamics::RollModel roll_model_from_ship(const Ship& ship, const LoadCase& lc,
-                                         const compartments::DamageCase* damage, double omega,
-                                         dynamics::GzFit* fit_out) {
+ShipRollModel roll_model_from_ship(const Ship& ship, const LoadCase& lc,
+                                   const compartments::DamageCase* damage, double omega) {
   if (!ship.roll)
     throw InputError(ship.source_path, "the ship file has no `roll:` section", "add roll: {kxx_m, zeta}");
   if (!(omega > 0)) throw InputError("excitation frequency", "must be positive", "give ω > 0");
@@ -280,7 +281,7 @@ dynamics::RollModel roll_model_from_ship(const Ship& ship, const LoadCase& lc,
   std::size_t n = psi.size();
   for (std::size_t k = 1; k < psi.size(); ++k)
     if (lever[k] < 0.0 && lever[k - 1] >= 0.0) {
-      vanishing = psi[k - 1] + (psi[k] - psi[k - 1]) * lever[k - 1] / (lever[k - 1] - lever[k]);
+      vanishing = zero_crossing(psi[k - 1], lever[k - 1], psi[k], lever[k]);
       n = k;
       break;
     }
@@ -288,7 +289,6 @@ dynamics::RollModel roll_model_from_ship(const Ship& ship, const LoadCase& lc,
   lever.resize(n);
   // Initial slope (GM) and vanishing angle exact, the shape between them by least squares.
   const dynamics::GzFit fit = dynamics::fit_gz_quintic(psi, lever, vanishing, gm);
-  if (fit_out) *fit_out = fit;
   const dynamics::RollProperties& rp = *ship.roll;
   const double dry = displacement * rp.kxx_m * rp.kxx_m;
   const double added = rp.added_inertia_t_m2.at(omega);
@@ -297,7 +297,7 @@ dynamics::RollModel roll_model_from_ship(const Ship& ship, const LoadCase& lc,
   const double omega0 = std::sqrt(std::max(0.0, m.c1));
   m.damping = rp.zeta ? 2.0 * *rp.zeta * omega0 : rp.damping_t_m2_per_s.at(omega) / (dry + added);
   m.frequency = omega;
-  return m;
+  return {m, fit};
 }
 
 }  // namespace floodline::engine

@@ -113,7 +113,9 @@ void roll(Builder& b, double omega_e, const dynamics::GmTable& t) {
     return;
   }
   try {
-    m = roll_model_from_ship(s, lc, nullptr, wm, &fit);
+    const ShipRollModel sm = roll_model_from_ship(s, lc, nullptr, wm);
+    m = sm.model;
+    fit = sm.fit;
   } catch (const InputError& e) {
     b.note(std::string("No roll model for load case ") + lc.name + ": " + e.what());
     b.html += "</section>\n";
@@ -153,7 +155,7 @@ void roll(Builder& b, double omega_e, const dynamics::GmTable& t) {
     if (worst) {
       dname = worst->name;
       try {
-        dynamics::RollModel md = roll_model_from_ship(s, lc, worst, w0);
+        dynamics::RollModel md = roll_model_from_ship(s, lc, worst, w0).model;
         md.frequency = m.frequency;
         md.forcing = m.forcing;
         const auto h2 = dynamics::simulate(md, {0.0, 0.0}, 40, 60);

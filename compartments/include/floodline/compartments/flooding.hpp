@@ -121,10 +121,10 @@ DamageResult flood_stage(const hull::Hull& hull, const std::vector<Compartment>&
                          const std::vector<StageFilling>& stage, const std::vector<Opening>& openings,
                          const hull::Environment& env, const FloodingOptions& options = {});
 
-// The stability part of flood() and flood_stage(): given r->equilibrium (converged) of `body`, fills the
-// openings, the GZ curve, θv, GZmax, range and the status.
-void assess_stability(const hull::FloatingBody& body, const DamageCase& damage,
-                      const std::vector<Opening>& openings, const hull::Environment& env,
-                      const FloodingOptions& options, DamageResult* r);
+// The stability part of flood() and flood_stage(): `r` with its equilibrium (converged) of `body` in, the
+// same result with the openings, the GZ curve, θv, GZmax, range and the status out.
+DamageResult assess_stability(DamageResult r, const hull::FloatingBody& body, const DamageCase& damage,
+                              const std::vector<Opening>& openings, const hull::Environment& env,
+                              const FloodingOptions& options);
 
 }  // namespace floodline::compartments

@@ -114,8 +114,8 @@ GzCurve gz_curve(const Hull& hull, const MassProperties& mass, const std::vector
                  const Environment& env, const EquilibriumOptions& options = {}, double from_heel_rad = 0.0);
 
 // The starting plane for the GZ point at `heel_rad` after `previous`: its plane turned about its waterplane
-// centroid. False (no useful guess) when the previous point did not converge or the step exceeds 0.2 rad.
-bool next_gz_guess(const GzPoint& previous, double heel_rad, Attitude* guess);
+// centroid. Nothing (no useful guess) when the previous point did not converge or the step exceeds 0.2 rad.
+std::optional<Attitude> next_gz_guess(const GzPoint& previous, double heel_rad);
 GzCurve gz_curve(const FloatingBody& body, const std::vector<double>& heels_rad, const Environment& env,
                  const EquilibriumOptions& options = {}, double from_heel_rad = 0.0);
 

@@ -2,6 +2,7 @@
 // Exact hydrostatics of a closed hull mesh cut by a plane (divergence theorem, triangle-by-triangle
 // clipping). No CGAL and no allocation in this path.
 #include <Eigen/Core>
+#include <optional>
 
 #include "floodline/base/environment.hpp"
 #include "floodline/hull/hull.hpp"
@@ -32,8 +33,8 @@ struct Attitude {
 Eigen::Vector3d attitude_normal(double heel_rad, double trim_angle_rad);
 Attitude to_attitude(const Waterplane& wp, const HullParticulars& hp);
 // Inverse of to_attitude. With the ship on its side or on end (|cos| < 1e-9 of heel or trim angle) draft and
-// trim are not defined: returns false there (and sets them to 0).
-bool to_waterplane(const Attitude& a, const HullParticulars& hp, Waterplane* wp);
+// trim are not defined: returns nothing there.
+std::optional<Waterplane> to_waterplane(const Attitude& a, const HullParticulars& hp);
 
 // Raw integrals of the immersed body and its waterplane, in ship axes (not relative to any origin).
 struct ImmersedIntegrals {

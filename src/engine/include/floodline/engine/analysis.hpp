@@ -101,10 +101,14 @@ const compartments::DamageCase* largest_gm_change_case(const Ship& ship, const L
 // A nonlinear roll model of a condition (intact, or after a damage case): its GZ curve from the equilibrium
 // in the direction of the heel fitted by an odd quintic keeping the vanishing angle, with the inertia and
 // damping of the ship file's `roll:` section at the excitation frequency. φ in the model is measured from
-// the equilibrium. Throws InputError without a `roll:` section or without a positive range to fit.
-dynamics::RollModel roll_model_from_ship(const Ship& ship, const LoadCase& lc,
-                                         const compartments::DamageCase* damage, double omega_rad_s,
-                                         dynamics::GzFit* fit = nullptr);
+// the equilibrium; with the fit it came from. Throws InputError without a `roll:` section or without a
+// positive range to fit.
+struct ShipRollModel {
+  dynamics::RollModel model;
+  dynamics::GzFit fit;
+};
+ShipRollModel roll_model_from_ship(const Ship& ship, const LoadCase& lc,
+                                   const compartments::DamageCase* damage, double omega_rad_s);
 
 using floodline::kDegPerRad;  // floodline/base/constants.hpp
 using floodline::kRadPerDeg;
