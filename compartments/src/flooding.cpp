@@ -153,10 +153,12 @@ bool solve_stage(const hull::FloatingBody& body, const hull::Environment& env, c
 
 }  // namespace
 
-DamageResult flood_stage(const hull::Hull& hull, const std::vector<Compartment>& compartments,
-                         const LoadingCondition& lc, const DamageCase& damage,
-                         const std::vector<StageFilling>& stage, const std::vector<Opening>& openings,
-                         const hull::Environment& env, const FloodingOptions& options) {
+DamageResult flood_stage(const Arrangement& ship, const LoadingCondition& lc, const DamageCase& damage,
+                         const std::vector<StageFilling>& stage, const FloodingOptions& options) {
+  const hull::Hull& hull = ship.hull;
+  const std::vector<Compartment>& compartments = ship.compartments;
+  const std::vector<Opening>& openings = ship.openings;
+  const hull::Environment& env = ship.environment;
   options.validate();
   DamageResult r;
   r.name = damage.name;
@@ -180,9 +182,12 @@ DamageResult flood_stage(const hull::Hull& hull, const std::vector<Compartment>&
   return assess_stability(std::move(r), body, damage, openings, env, options);
 }
 
-DamageResult flood(const hull::Hull& hull, const std::vector<Compartment>& compartments,
-                   const LoadingCondition& lc, const DamageCase& damage, const std::vector<Opening>& openings,
-                   const hull::Environment& env, const FloodingOptions& options) {
+DamageResult flood(const Arrangement& ship, const LoadingCondition& lc, const DamageCase& damage,
+                   const FloodingOptions& options) {
+  const hull::Hull& hull = ship.hull;
+  const std::vector<Compartment>& compartments = ship.compartments;
+  const std::vector<Opening>& openings = ship.openings;
+  const hull::Environment& env = ship.environment;
   options.validate();
   DamageResult r;
   r.name = damage.name;

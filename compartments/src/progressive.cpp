@@ -659,11 +659,13 @@ void ProgressiveFloodingOptions::validate() const {
   flooding.validate();
 }
 
-ProgressiveFlooding flood_progressive(const hull::Hull& hull, const std::vector<Compartment>& cs,
-                                      const LoadingCondition& lc, const DamageCase& damage,
-                                      const FloodingNetwork& net, const std::vector<Opening>& openings,
-                                      const hull::Environment& env, const ProgressiveFloodingOptions& opt,
+ProgressiveFlooding flood_progressive(const Arrangement& ship, const LoadingCondition& lc,
+                                      const DamageCase& damage, const FloodingNetwork& net,
+                                      const ProgressiveFloodingOptions& opt,
                                       const std::vector<double>& initial) {
+  const hull::Hull& hull = ship.hull;
+  const std::vector<Compartment>& cs = ship.compartments;
+  const hull::Environment& env = ship.environment;
   opt.validate();
   net.validate(cs.size());
   const std::size_t n = net.rooms.size();
@@ -703,7 +705,7 @@ ProgressiveFlooding flood_progressive(const hull::Hull& hull, const std::vector<
     ProgressiveStage s;
     s.time_s = t;
     s.water_m3.assign(w.data(), w.data() + w.size());
-    s.result = flood_stage(hull, cs, lc, damage, stage_of(w), openings, env, fo);
+    s.result = flood_stage(ship, lc, damage, stage_of(w), fo);
     s.label = "t = " + seconds(t) + " s: " + to_string(s.result.status);
     out.status = s.result.status == DamageStatus::sinks      ? ProgressiveStatus::sinks
                  : s.result.status == DamageStatus::capsizes ? ProgressiveStatus::capsizes
@@ -846,7 +848,7 @@ ProgressiveFlooding flood_progressive(const hull::Hull& hull, const std::vector<
     s.time_s = all[k].time_s;
     s.water_m3 = all[k].water_m3;
     Eigen::VectorXd wk = Eigen::Map<const Eigen::VectorXd>(s.water_m3.data(), static_cast<Eigen::Index>(n));
-    s.result = flood_stage(hull, cs, lc, damage, stage_of(wk), openings, env, fo);
+    s.result = flood_stage(ship, lc, damage, stage_of(wk), fo);
     out.stages.push_back(std::move(s));
   }
   return out;

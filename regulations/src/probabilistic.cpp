@@ -222,10 +222,12 @@ double draught_at_mid_ls_m(const hull::Equilibrium& e, const hull::HullParticula
   return e.waterplane.draft_m + e.waterplane.trim_m / hp.length_m * (hp.x_reference_m - x_mid);
 }
 
-IndexResult attained_subdivision_index(const hull::Hull& hull, const std::vector<fc::Compartment>& cs,
-                                       const std::vector<fc::Opening>& openings, const InitialConditions& ic,
-                                       const SubdivisionData& d, const hull::Environment& env,
-                                       const IndexOptions& options) {
+IndexResult attained_subdivision_index(const fc::Arrangement& ship, const InitialConditions& ic,
+                                       const SubdivisionData& d, const IndexOptions& options) {
+  const hull::Hull& hull = ship.hull;
+  const std::vector<fc::Compartment>& cs = ship.compartments;
+  const std::vector<fc::Opening>& openings = ship.openings;
+  const hull::Environment& env = ship.environment;
   d.validate();
   options.validate();
   if (!ic.ds || !ic.dp || !ic.dl)
@@ -342,8 +344,7 @@ IndexResult attained_subdivision_index(const hull::Hull& hull, const std::vector
           po.flooding = fo;
           po.flooding.stop_range_deg = 7.0;  // s_intermediate caps range at 7° and GZmax at 0.05 m
           po.flooding.stop_gz_m = 0.05;
-          const fc::ProgressiveFlooding run =
-              fc::flood_progressive(hull, cs, *lcs[k], dc, net, openings, env, po);
+          const fc::ProgressiveFlooding run = fc::flood_progressive(ship, *lcs[k], dc, net, po);
           if (intermediate_applies) s_int = assess_intermediate_stages(run, d.type).s_intermediate;
           task.equalisation_time_s = run.equalisation_time_s;
           if (!run.stages.empty() && run.status == fc::ProgressiveStatus::settled)
@@ -355,12 +356,12 @@ IndexResult attained_subdivision_index(const hull::Hull& hull, const std::vector
       }
       task.s_intermediate = s_int;
       task.final_set = final_set;
-      fc::DamageResult r = fc::flood(hull, cs, *lcs[k], {"", final_set}, openings, env, fo);
+      fc::DamageResult r = fc::flood(ship, *lcs[k], {"", final_set}, fo);
       double s = s_factor(r, openings, final_set, cs, d, displacement[k]);
       // Reg. 7-3.1: liquids at 0 or 0.95, whichever is more severe: also the tanks taken intact.
       if (holds_liquid(task.set, cs, *lcs[k])) {
         fo.breached_tanks_keep_liquid = true;
-        fc::DamageResult kept = fc::flood(hull, cs, *lcs[k], {"", final_set}, openings, env, fo);
+        fc::DamageResult kept = fc::flood(ship, *lcs[k], {"", final_set}, fo);
         const double s_kept = s_factor(kept, openings, final_set, cs, d, displacement[k]);
         if (s_kept < s) {
           s = s_kept;

@@ -44,7 +44,7 @@ static void BM_ThreeCompartmentDamage20k(benchmark::State& state) {
   o.gz_step_deg = 1.0;
   o.gz_extent_deg = 60.0;
   for (auto _ : state) {
-    const fc::DamageResult r = fc::flood(s.hull, s.comps, s.lc, dc, {}, {}, o);
+    const fc::DamageResult r = fc::flood({s.hull, s.comps, {}, {}}, s.lc, dc, o);
     benchmark::DoNotOptimize(r.gz_max_m);
     if (r.status != fc::DamageStatus::survives) state.SkipWithError(fc::to_string(r.status));
   }
@@ -118,7 +118,7 @@ static void BM_ProgressiveFloatingWigley20k(benchmark::State& state) {
   o.dt_s = 0.5;
   double end = 0.0, steps = 0.0;
   for (auto _ : state) {
-    const auto p = fc::flood_progressive(s.hull, s.comps, s.lc, d, net, {}, {}, o);
+    const auto p = fc::flood_progressive({s.hull, s.comps, {}, {}}, s.lc, d, net, o);
     end = p.end_time_s;
     steps = static_cast<double>(p.history.states.size() - 1);
     benchmark::DoNotOptimize(p);

@@ -34,7 +34,7 @@ struct Barge {
                          const std::vector<std::size_t>& breached, fc::FloodingOptions o = {},
                          const std::vector<fc::Opening>& openings = {}) {
     comps = fc::build_compartments(hull, defs);
-    return fc::flood(hull, comps, barge_load(), {"D", breached}, openings, {}, o);
+    return fc::flood({hull, comps, openings, {}}, barge_load(), {"D", breached}, o);
   }
 };
 
@@ -201,10 +201,10 @@ TEST(Tanks, BreachedTankLosesItsLiquidOrKeepsIt) {
   lc.items.push_back({"barge", 10250.0 - 1.025 * 800.0, {50.0, 0.0, KG}});
   lc.tanks.push_back({0, 800.0, 1.025});  // full of sea water
   // Full of sea water and wholly below the waterline: breaching it changes nothing (water for water).
-  const fc::DamageResult lose = fc::flood(b.hull, b.comps, lc, {"D", {0}}, {}, {}, {});
+  const fc::DamageResult lose = fc::flood({b.hull, b.comps, {}, {}}, lc, {"D", {0}}, {});
   fc::FloodingOptions keep;
   keep.breached_tanks_keep_liquid = true;
-  const fc::DamageResult kept = fc::flood(b.hull, b.comps, lc, {"D", {0}}, {}, {}, keep);
+  const fc::DamageResult kept = fc::flood({b.hull, b.comps, {}, {}}, lc, {"D", {0}}, keep);
   ASSERT_EQ(lose.status, fc::DamageStatus::survives);
   EXPECT_NEAR(lose.equilibrium.waterplane.draft_m, T, 1e-9);
   EXPECT_NEAR(kept.equilibrium.waterplane.draft_m, T, 1e-9);
@@ -308,7 +308,7 @@ TEST(Capsize, NoStableHeelAnywhereIsCapsizeNotAFailure) {
   const auto comps = fc::build_compartments(hull, {box_compartment("MP", {30, 70}, {0, 10}, {0, 6}, 1.0)});
   fc::LoadingCondition lc;
   lc.items.push_back({"barge", 8200.0, {50.0, 0.0, 6.5}});
-  const fc::DamageResult r = fc::flood(hull, comps, lc, {"HALF", {0}}, {}, {});
+  const fc::DamageResult r = fc::flood({hull, comps, {}, {}}, lc, {"HALF", {0}});
   EXPECT_EQ(r.status, fc::DamageStatus::capsizes) << r.message;
   EXPECT_NE(r.message.find("capsizes"), std::string::npos);
 }

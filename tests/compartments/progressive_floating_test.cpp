@@ -36,10 +36,10 @@ struct Barge {
   fc::ProgressiveFlooding run(const fc::DamageCase& d, const std::vector<fc::FloodOpening>& openings,
                               fc::Breach breach, fc::ProgressiveFloodingOptions o = {}) {
     const fc::FloodingNetwork net = fc::damage_network(comps, d, openings, breach);
-    return fc::flood_progressive(hull, comps, barge_load(), d, net, {}, {}, o);
+    return fc::flood_progressive({hull, comps, {}, {}}, barge_load(), d, net, o);
   }
   fc::DamageResult stat(const std::vector<std::size_t>& set) {
-    return fc::flood(hull, comps, barge_load(), {"static", set}, {}, {});
+    return fc::flood({hull, comps, {}, {}}, barge_load(), {"static", set});
   }
 };
 
@@ -184,7 +184,7 @@ TEST(ProgressiveFloating, BadNetworksAreInputErrors) {
   fc::FloodOpening open{"doorway", 0, 1, 0.3, 0.6, 0.0, 2.0};
   const fc::FloodingNetwork net = fc::damage_network(b.comps, {"D", {0}}, {open}, {});
   try {
-    fc::flood_progressive(b.hull, b.comps, lc, {"D", {0}}, net, {}, {}, {});
+    fc::flood_progressive({b.hull, b.comps, {}, {}}, lc, {"D", {0}}, net, {});
     FAIL() << "expected an InputError";
   } catch (const floodline::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("'B'"), std::string::npos) << e.what();
@@ -213,7 +213,7 @@ TEST(ProgressiveFloating, AHeelPastTheDeckEdgeIsFollowed) {
   const fc::FloodingNetwork net = fc::damage_network(b.comps, d, {duct, door});
   fc::ProgressiveFloodingOptions o;
   o.duration_s = 60;
-  const fc::ProgressiveFlooding p = fc::flood_progressive(b.hull, b.comps, lc, d, net, {}, {}, o);
+  const fc::ProgressiveFlooding p = fc::flood_progressive({b.hull, b.comps, {}, {}}, lc, d, net, o);
   ASSERT_EQ(p.history.events.size(), 1u);
   EXPECT_EQ(p.history.events[0].opening, "door");
   EXPECT_GT(p.end_time_s, 30.0) << p.message;

@@ -35,7 +35,7 @@ struct FourZoneShip {
   fr::IndexResult index(const std::vector<fc::Opening>& openings = {}, int threads = 0) {
     fr::IndexOptions o;
     o.threads = threads;
-    return fr::attained_subdivision_index(hull, comps, openings, {&lc, &lc, &lc}, data, {}, o);
+    return fr::attained_subdivision_index({hull, comps, openings, {}}, {&lc, &lc, &lc}, data, o);
   }
 };
 
@@ -196,7 +196,8 @@ struct CrossFloodedBarge {
   // one side stands for both).
   fr::CaseResult wing_case(fr::Edition edition) {
     data.edition = edition;
-    const fr::IndexResult r = fr::attained_subdivision_index(hull, comps, {}, {&lc, &lc, &lc}, data, {}, {});
+    const fr::IndexResult r =
+        fr::attained_subdivision_index({hull, comps, {}, {}}, {&lc, &lc, &lc}, data, {});
     for (const auto& c : r.results)
       if (c.draught == fc::Draught::ds && c.levels.front().governing.size() == 1) return c;
     ADD_FAILURE() << "no case floods one wing tank alone";

@@ -127,7 +127,7 @@ TEST(IntermediateStages, WingTankDamageWithADuctOnTheBoxBarge) {
     fc::ProgressiveFloodingOptions o;
     o.duration_s = 6000;
     o.dt_s = 1.0;
-    return fc::flood_progressive(hull, comps, lc, d, net, {}, {}, o);
+    return fc::flood_progressive({hull, comps, {}, {}}, lc, d, net, o);
   };
   const auto small = run(0.05), large = run(0.5);
   ASSERT_EQ(small.status, fc::ProgressiveStatus::settled) << small.message;

@@ -44,8 +44,7 @@ compartments::LoadingSummary loading_summary(const Ship& ship, const LoadCase& l
 compartments::DamageResult damage_stability(const Ship& ship, const LoadCase& lc,
                                             const compartments::DamageCase& dc,
                                             const compartments::FloodingOptions& options) {
-  return compartments::flood(ship.hull, ship.compartments, lc.condition, dc, ship.openings, ship.environment,
-                             options);
+  return compartments::flood(ship.arrangement(), lc.condition, dc, options);
 }
 
 compartments::ProgressiveFlooding progressive_flooding(
@@ -53,8 +52,7 @@ compartments::ProgressiveFlooding progressive_flooding(
     const compartments::ProgressiveFloodingOptions& options, const compartments::Breach& breach) {
   const compartments::FloodingNetwork net = compartments::damage_network(
       ship.compartments, dc, ship.flood_openings, breach, ship.unvented_compartments);
-  return compartments::flood_progressive(ship.hull, ship.compartments, lc.condition, dc, net, ship.openings,
-                                         ship.environment, options);
+  return compartments::flood_progressive(ship.arrangement(), lc.condition, dc, net, options);
 }
 
 FloodStudy flood_study(const Ship& ship, const LoadCase& lc, const compartments::DamageCase& dc,
@@ -187,8 +185,7 @@ regulations::IndexResult subdivision_index(const Ship& ship, std::optional<regul
   const regulations::InitialConditions ic{&ship.loadcase(ship.subdivision->ds).condition,
                                           &ship.loadcase(ship.subdivision->dp).condition,
                                           &ship.loadcase(ship.subdivision->dl).condition};
-  return regulations::attained_subdivision_index(ship.hull, ship.compartments, ship.openings, ic, d,
-                                                 ship.environment, options);
+  return regulations::attained_subdivision_index(ship.arrangement(), ic, d, options);
 }
 
 double natural_roll_frequency(const Ship& ship, const LoadCase& lc) {

@@ -107,19 +107,26 @@ hull::FloatingBody stage_body(const hull::Hull& hull, const std::vector<Compartm
                               const LoadingCondition& lc, const std::vector<StageFilling>& stage,
                               const hull::Environment& env, const FloodingOptions& options);
 
+// What every flooding calculation of one ship needs, in one value: its hull, its compartments (indices of
+// damage cases and tanks refer to them), its openings and the physical constants. It refers to the ship's
+// parts (which outlive the calculation) instead of copying them.
+struct Arrangement {
+  const hull::Hull& hull;
+  const std::vector<Compartment>& compartments;
+  const std::vector<Opening>& openings;
+  hull::Environment environment;
+};
+
 // Final flooded equilibrium of a damage case and its GZ curve, with θv, range and the openings.
-DamageResult flood(const hull::Hull& hull, const std::vector<Compartment>& compartments,
-                   const LoadingCondition& lc, const DamageCase& damage, const std::vector<Opening>& openings,
-                   const hull::Environment& env, const FloodingOptions& options = {});
+DamageResult flood(const Arrangement& ship, const LoadingCondition& lc, const DamageCase& damage,
+                   const FloodingOptions& options = {});
 
 // One stage of flooding with its stability: the floating position of `stage` (its held water as weight with a
 // free surface, its open spaces as lost buoyancy), then the openings, the GZ curve from θe (held water moves
 // with heel, its amount fixed), θv, GZmax and range, as flood() gives them for the final stage. `damage`
 // names the breached spaces (an opening into one of them does not end the range). method = added_weight.
-DamageResult flood_stage(const hull::Hull& hull, const std::vector<Compartment>& compartments,
-                         const LoadingCondition& lc, const DamageCase& damage,
-                         const std::vector<StageFilling>& stage, const std::vector<Opening>& openings,
-                         const hull::Environment& env, const FloodingOptions& options = {});
+DamageResult flood_stage(const Arrangement& ship, const LoadingCondition& lc, const DamageCase& damage,
+                         const std::vector<StageFilling>& stage, const FloodingOptions& options = {});
 
 // The stability part of flood() and flood_stage(): `r` with its equilibrium (converged) of `body` in, the
 // same result with the openings, the GZ curve, θv, GZmax, range and the status out.

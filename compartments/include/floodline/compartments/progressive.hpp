@@ -181,10 +181,9 @@ struct ProgressiveFlooding {
 // flooded (lost buoyancy) and the network's rooms dry (breached tanks lose their liquid, as in flood()); the
 // floating position then follows the water quasi-statically. Rooms of the network other than the breached
 // ones must hold no liquid in `lc` (InputError). `initial_water_m3` (one per room) starts from given water.
-ProgressiveFlooding flood_progressive(const hull::Hull& hull, const std::vector<Compartment>& compartments,
-                                      const LoadingCondition& lc, const DamageCase& damage,
-                                      const FloodingNetwork& network, const std::vector<Opening>& openings,
-                                      const hull::Environment& env, const ProgressiveFloodingOptions& options,
+ProgressiveFlooding flood_progressive(const Arrangement& ship, const LoadingCondition& lc,
+                                      const DamageCase& damage, const FloodingNetwork& network,
+                                      const ProgressiveFloodingOptions& options,
                                       const std::vector<double>& initial_water_m3 = {});
 
 // Flow (m³/s, positive from the `up`-named side to the other) through one opening with water levels h_from

@@ -133,10 +133,8 @@ double required_index(const SubdivisionData& data);
 
 // The whole analysis. Bit-identical for any thread count: flooding calculations are independent and the
 // sums run in case order.
-IndexResult attained_subdivision_index(const hull::Hull& hull,
-                                       const std::vector<compartments::Compartment>& compartments,
-                                       const std::vector<compartments::Opening>& openings,
+IndexResult attained_subdivision_index(const compartments::Arrangement& ship,
                                        const InitialConditions& conditions, const SubdivisionData& data,
-                                       const hull::Environment& env, const IndexOptions& options = {});
+                                       const IndexOptions& options = {});
 
 }  // namespace floodline::regulations

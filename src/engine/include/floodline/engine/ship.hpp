@@ -72,6 +72,8 @@ struct Ship {
   // Compartments with `air_vented: false`: their air is trapped when they flood in time (`flood --air`).
   std::vector<std::size_t> unvented_compartments;
 
+  // The parts every flooding calculation takes (compartments::Arrangement), referring to this ship.
+  compartments::Arrangement arrangement() const { return {hull, compartments, openings, environment}; }
   const LoadCase& loadcase(const std::string& name) const;  // throws InputError listing the known names
   const compartments::DamageCase& damage_case(const std::string& name) const;  // likewise
 };
