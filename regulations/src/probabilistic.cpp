@@ -210,6 +210,66 @@ bool holds_liquid(const std::vector<std::size_t>& set, const std::vector<fc::Com
   return false;
 }
 
+// One distinct flooding calculation of the index (Reg. 7-2): the set flooded from one initial condition,
+// in time first where flood openings lead from it (Reg. 7-2.2, MSC.362(92)), then to its final equilibrium
+// with the breached tanks' liquid lost and kept (Reg. 7-3.1), the worse s kept.
+void evaluate_task(Task& task, const fc::Arrangement& ship, const fc::LoadingCondition& lc,
+                   double displacement_t, const SubdivisionData& d, const IndexOptions& options,
+                   bool intermediate_applies) {
+  const std::vector<fc::Compartment>& cs = ship.compartments;
+  const std::vector<fc::Opening>& openings = ship.openings;
+  fc::FloodingOptions fo;
+  fo.draught = task.draught;
+  fo.gz_step_deg = options.gz_step_deg;
+  fo.gz_extent_deg = options.gz_extent_deg;
+  // s cannot change once GZ has stayed positive over the Range target and reached the GZmax target
+  // (Reg. 7-2.3 caps both); passenger ships also need GZmax for s_mom, so their curves run in full.
+  if (d.type == ShipType::cargo) {
+    fo.stop_range_deg = 16.0;
+    fo.stop_gz_m = 0.12;
+  }
+  // Flooding in time through the flood openings the set leads to (Reg. 7-2.2, MSC.362(92)): the rooms
+  // that end with water join the final set; the stages give s_intermediate where the rule applies.
+  std::vector<std::size_t> final_set = task.set;
+  double s_int = 1.0;
+  if (!d.flood_openings.empty()) {
+    const fc::DamageCase dc{"", task.set};
+    const fc::FloodingNetwork net = fc::damage_network(cs, dc, d.flood_openings);
+    if (!net.rooms.empty()) {
+      fc::ProgressiveFloodingOptions po;
+      po.duration_s = options.flooding_time_s;
+      po.dt_s = options.flooding_dt_s;
+      po.flooding = fo;
+      po.flooding.stop_range_deg = 7.0;  // s_intermediate caps range at 7° and GZmax at 0.05 m
+      po.flooding.stop_gz_m = 0.05;
+      const fc::ProgressiveFlooding run = fc::flood_progressive(ship, lc, dc, net, po);
+      if (intermediate_applies) s_int = assess_intermediate_stages(run, d.type).s_intermediate;
+      task.equalisation_time_s = run.equalisation_time_s;
+      if (!run.stages.empty() && run.status == fc::ProgressiveStatus::settled)
+        for (std::size_t i = 0; i < net.rooms.size(); ++i)
+          if (run.stages.back().water_m3[i] > 1e-6 * cs[net.rooms[i]].volume_m3)
+            final_set.push_back(net.rooms[i]);
+      std::sort(final_set.begin(), final_set.end());
+    }
+  }
+  task.s_intermediate = s_int;
+  task.final_set = final_set;
+  fc::DamageResult r = fc::flood(ship, lc, {"", final_set}, fo);
+  double s = s_factor(r, openings, final_set, cs, d, displacement_t);
+  // Reg. 7-3.1: liquids at 0 or 0.95, whichever is more severe: also the tanks taken intact.
+  if (holds_liquid(task.set, cs, lc)) {
+    fo.breached_tanks_keep_liquid = true;
+    fc::DamageResult kept = fc::flood(ship, lc, {"", final_set}, fo);
+    const double s_kept = s_factor(kept, openings, final_set, cs, d, displacement_t);
+    if (s_kept < s) {
+      s = s_kept;
+      r = std::move(kept);
+    }
+  }
+  task.s = std::min(s, s_int);  // Reg. 7-2.1: s = min(s_intermediate, s_final · s_mom)
+  task.result = std::move(r);
+}
+
 }  // namespace
 
 const char* to_string(IndexStatus s) {
@@ -226,7 +286,6 @@ IndexResult attained_subdivision_index(const fc::Arrangement& ship, const Initia
                                        const SubdivisionData& d, const IndexOptions& options) {
   const hull::Hull& hull = ship.hull;
   const std::vector<fc::Compartment>& cs = ship.compartments;
-  const std::vector<fc::Opening>& openings = ship.openings;
   const hull::Environment& env = ship.environment;
   d.validate();
   options.validate();
@@ -317,60 +376,8 @@ IndexResult attained_subdivision_index(const fc::Arrangement& ship, const Initia
   const bool intermediate_applies =
       d.type == ShipType::passenger || (d.edition == Edition::solas2020 && cross_flooding_devices);
   auto work = [&](std::size_t t) {
-    {
-      Task& task = tasks[t];
-      const int k = draught_index(task.draught);
-      fc::FloodingOptions fo;
-      fo.draught = task.draught;
-      fo.gz_step_deg = options.gz_step_deg;
-      fo.gz_extent_deg = options.gz_extent_deg;
-      // s cannot change once GZ has stayed positive over the Range target and reached the GZmax target
-      // (Reg. 7-2.3 caps both); passenger ships also need GZmax for s_mom, so their curves run in full.
-      if (d.type == ShipType::cargo) {
-        fo.stop_range_deg = 16.0;
-        fo.stop_gz_m = 0.12;
-      }
-      // Flooding in time through the flood openings the set leads to (Reg. 7-2.2, MSC.362(92)): the rooms
-      // that end with water join the final set; the stages give s_intermediate where the rule applies.
-      std::vector<std::size_t> final_set = task.set;
-      double s_int = 1.0;
-      if (!d.flood_openings.empty()) {
-        const fc::DamageCase dc{"", task.set};
-        const fc::FloodingNetwork net = fc::damage_network(cs, dc, d.flood_openings);
-        if (!net.rooms.empty()) {
-          fc::ProgressiveFloodingOptions po;
-          po.duration_s = options.flooding_time_s;
-          po.dt_s = options.flooding_dt_s;
-          po.flooding = fo;
-          po.flooding.stop_range_deg = 7.0;  // s_intermediate caps range at 7° and GZmax at 0.05 m
-          po.flooding.stop_gz_m = 0.05;
-          const fc::ProgressiveFlooding run = fc::flood_progressive(ship, *lcs[k], dc, net, po);
-          if (intermediate_applies) s_int = assess_intermediate_stages(run, d.type).s_intermediate;
-          task.equalisation_time_s = run.equalisation_time_s;
-          if (!run.stages.empty() && run.status == fc::ProgressiveStatus::settled)
-            for (std::size_t i = 0; i < net.rooms.size(); ++i)
-              if (run.stages.back().water_m3[i] > 1e-6 * cs[net.rooms[i]].volume_m3)
-                final_set.push_back(net.rooms[i]);
-          std::sort(final_set.begin(), final_set.end());
-        }
-      }
-      task.s_intermediate = s_int;
-      task.final_set = final_set;
-      fc::DamageResult r = fc::flood(ship, *lcs[k], {"", final_set}, fo);
-      double s = s_factor(r, openings, final_set, cs, d, displacement[k]);
-      // Reg. 7-3.1: liquids at 0 or 0.95, whichever is more severe: also the tanks taken intact.
-      if (holds_liquid(task.set, cs, *lcs[k])) {
-        fo.breached_tanks_keep_liquid = true;
-        fc::DamageResult kept = fc::flood(ship, *lcs[k], {"", final_set}, fo);
-        const double s_kept = s_factor(kept, openings, final_set, cs, d, displacement[k]);
-        if (s_kept < s) {
-          s = s_kept;
-          r = std::move(kept);
-        }
-      }
-      task.s = std::min(s, s_int);  // Reg. 7-2.1: s = min(s_intermediate, s_final · s_mom)
-      task.result = std::move(r);
-    }
+    const int k = draught_index(tasks[t].draught);
+    evaluate_task(tasks[t], ship, *lcs[k], displacement[k], d, options, intermediate_applies);
   };
   parallel_for(tasks.size(), options.threads, work, options.progress, "flooding calculations");
   result.evaluations = static_cast<int>(tasks.size());

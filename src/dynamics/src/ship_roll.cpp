@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "floodline/base/error.hpp"
 
@@ -20,20 +21,21 @@ double FrequencyTable::at(double w) const {
 void RollProperties::validate() const {
   if (!(kxx_m > 0))
     throw InputError("roll.kxx_m", "the roll radius of gyration must be positive", "give k_xx in m");
-  for (const FrequencyTable* t : {&added_inertia_t_m2, &damping_t_m2_per_s}) {
+  for (const auto& [t, key] :
+       {std::pair<const FrequencyTable*, const char*>{&added_inertia_t_m2, "roll.added_inertia"},
+        {&damping_t_m2_per_s, "roll.damping"}}) {
     if (t->omega_rad_s.size() != t->value.size())
-      throw InputError("roll tables", "frequencies and values differ in length",
-                       "give one value per frequency");
+      throw InputError(key, "frequencies and values differ in length", "give one value per frequency");
     for (std::size_t k = 0; k < t->omega_rad_s.size(); ++k) {
       if (!(t->omega_rad_s[k] > 0) || (k > 0 && !(t->omega_rad_s[k] > t->omega_rad_s[k - 1])))
-        throw InputError("roll tables", "frequencies must be positive and increasing", "sort them");
-      if (!(t->value[k] >= 0))
-        throw InputError("roll tables", "A44 and B44 must not be negative", "check the values");
+        throw InputError(key, "frequencies must be positive and increasing", "sort them");
+      if (!(t->value[k] >= 0)) throw InputError(key, "A44 and B44 must not be negative", "check the values");
     }
   }
   if (zeta && !(*zeta >= 0)) throw InputError("roll.zeta", "negative damping", "give ζ >= 0");
   if (zeta && !damping_t_m2_per_s.empty())
-    throw InputError("roll", "both zeta and a B44 table given", "give one damping description");
+    throw InputError("roll.zeta", "both zeta and a B44 table (roll.damping) given",
+                     "give one damping description");
 }
 
 ShipMathieu mathieu_from_ship(double displacement, double gm_mean, double gm_amplitude,
@@ -44,7 +46,8 @@ ShipMathieu mathieu_from_ship(double displacement, double gm_mean, double gm_amp
     throw InputError("GM", "the mean GM must be positive for a natural roll frequency",
                      "the condition has no upright stability");
   if (!(omega > 0))
-    throw InputError("encounter frequency", "the excitation (encounter) frequency must be positive", "give ω > 0");
+    throw InputError("encounter frequency", "the excitation (encounter) frequency must be positive",
+                     "give ω > 0");
   const double inertia = displacement * roll.kxx_m * roll.kxx_m + roll.added_inertia_t_m2.at(omega);
   ShipMathieu r;
   r.omega_m_rad_s = std::sqrt(g * displacement * gm_mean / inertia);

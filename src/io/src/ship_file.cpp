@@ -469,6 +469,116 @@ void read_flood_openings(MapReader& top, const std::string& path, Ship& ship) {
 
 }  // namespace
 
+// `subdivision:` (docs/ship-file.md): zones, initial conditions (load cases by name), edition, sides,
+// persons, wind and survival craft; the regulation validates what it needs.
+void read_subdivision(MapReader& top, const std::string& path, const std::set<std::string>& names,
+                      Ship& ship) {
+  const YAML::Node sub = top.child("subdivision", false);
+  if (!sub) return;
+  const ShipInfo& info = ship.info;
+  MapReader r(sub, path, "subdivision");
+  SubdivisionSpec spec;
+  regulations::SubdivisionData& data = spec.data;
+  data.type = info.type;
+  data.ls_m = info.subdivision_length_m;
+  data.breadth_m = info.breadth_m;
+  data.zones_x_m = r.numbers("zones_x_m");
+  MapReader ic(r.child("initial_conditions"), path, "subdivision.initial_conditions");
+  for (auto [key, target] :
+       {std::pair<const char*, std::string*>{"ds", &spec.ds}, {"dp", &spec.dp}, {"dl", &spec.dl}}) {
+    *target = ic.text(key);
+    if (!names.count(*target))
+      throw InputError(ic.where_key(key), "initial condition names unknown load case '" + *target + "'",
+                       "name a load case defined under `loadcases:`");
+  }
+  ic.finish();
+  if (auto e = r.optional_text("edition")) {
+    if (*e == "2009")
+      data.edition = regulations::Edition::solas2009;
+    else if (*e == "2020")
+      data.edition = regulations::Edition::solas2020;
+    else
+      throw InputError(r.where_key("edition"), "unknown edition '" + *e + "'", "use 2009 or 2020");
+  }
+  if (auto sd = r.optional_text("sides")) {
+    if (*sd == "mean")
+      data.sides = regulations::SideCombination::mean;
+    else if (*sd == "worse")
+      data.sides = regulations::SideCombination::worse;
+    else
+      throw InputError(r.where_key("sides"), "unknown choice '" + *sd + "'",
+                       "use mean or worse (SOLAS II-1/7.5)");
+  }
+  auto count = [&](MapReader& m, const std::string& key) -> std::optional<int> {
+    if (!m.has(key)) return std::nullopt;
+    const int v = m.integer(key, 0);
+    if (v < 0) throw InputError(m.where_key(key), "must not be negative", "give a number of persons");
+    return v;
+  };
+  if (YAML::Node persons = r.child("persons", false)) {
+    MapReader pm(persons, path, "subdivision.persons");
+    data.persons_n1 = count(pm, "n1");
+    data.persons_n2 = count(pm, "n2");
+    if (!data.persons_n1 || !data.persons_n2)
+      throw InputError(pm.where_key("n1"), "persons needs n1 and n2",
+                       "give {n1: lifeboat places, n2: others}");
+    pm.finish();
+  }
+  data.persons_on_board = count(r, "persons_on_board");
+  data.passengers = count(r, "passengers");
+  if (auto m = r.optional_number("survival_craft_moment_tm")) {
+    if (*m < 0)
+      throw InputError(r.where_key("survival_craft_moment_tm"), "must not be negative", "give t·m >= 0");
+    data.survival_craft_moment_tm = *m;
+  }
+  if (YAML::Node wind = r.child("wind", false)) {
+    MapReader w(wind, path, "subdivision.wind");
+    data.lateral_area_m2 = w.positive("lateral_area_m2");
+    data.lateral_area_lever_m = w.positive("lever_m");
+    w.finish();
+  }
+  r.finish();
+  // The regulation's own checks (zones increasing and spanning Ls, persons for a passenger ship), with the
+  // ship file's line of the subdivision section.
+  try {
+    data.validate();
+  } catch (const InputError& e) {
+    throw InputError(where(path, sub, e.where()), e.problem(), e.fix());
+  }
+  ship.subdivision = spec;
+}
+
+// `roll:`: the roll radius of gyration and the damping (ζ or B44(ω)) and added inertia A44(ω) tables.
+void read_roll(MapReader& top, const std::string& path, Ship& ship) {
+  const YAML::Node rn = top.child("roll", false);
+  if (!rn) return;
+  MapReader r(rn, path, "roll");
+  dynamics::RollProperties rp;
+  rp.kxx_m = r.positive("kxx_m");
+  rp.zeta = r.optional_number("zeta");
+  auto table = [&](const char* key, const char* values, dynamics::FrequencyTable* t) {
+    if (YAML::Node tn = r.child(key, false)) {
+      MapReader tr(tn, path, r.key_path(key));
+      t->omega_rad_s = tr.numbers("omega_rad_s");
+      t->value = tr.numbers(values);
+      tr.finish();
+      if (t->omega_rad_s.size() != t->value.size() || t->omega_rad_s.empty())
+        throw InputError(tr.where_key(values), "needs one value per frequency", "give lists of equal length");
+    }
+  };
+  table("added_inertia", "a44_t_m2", &rp.added_inertia_t_m2);
+  table("damping", "b44_t_m2_per_s", &rp.damping_t_m2_per_s);
+  r.finish();
+  try {
+    rp.validate();
+  } catch (const InputError& e) {
+    // Blame the key the check names (roll.zeta, roll.added_inertia, ...), at its line in the file.
+    const std::string key = e.where().rfind("roll.", 0) == 0 ? e.where().substr(5) : "kxx_m";
+    throw InputError(r.where_key(r.has(key) ? key : "kxx_m"), e.problem(), e.fix());
+  }
+  ship.roll = rp;
+}
+
 Ship load_ship(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path, "ship file does not exist", "check the path");
@@ -509,104 +619,8 @@ Ship load_ship(const std::string& path) {
   std::set<std::string> names;
   for (const auto& lc : ship.loadcases) names.insert(lc.name);
 
-  if (YAML::Node sub = top.child("subdivision", false)) {
-    MapReader r(sub, path, "subdivision");
-    SubdivisionSpec spec;
-    regulations::SubdivisionData& data = spec.data;
-    data.type = info.type;
-    data.ls_m = info.subdivision_length_m;
-    data.breadth_m = info.breadth_m;
-    data.zones_x_m = r.numbers("zones_x_m");
-    MapReader ic(r.child("initial_conditions"), path, "subdivision.initial_conditions");
-    for (auto [key, target] :
-         {std::pair<const char*, std::string*>{"ds", &spec.ds}, {"dp", &spec.dp}, {"dl", &spec.dl}}) {
-      *target = ic.text(key);
-      if (!names.count(*target))
-        throw InputError(ic.where_key(key), "initial condition names unknown load case '" + *target + "'",
-                         "name a load case defined under `loadcases:`");
-    }
-    ic.finish();
-    if (auto e = r.optional_text("edition")) {
-      if (*e == "2009")
-        data.edition = regulations::Edition::solas2009;
-      else if (*e == "2020")
-        data.edition = regulations::Edition::solas2020;
-      else
-        throw InputError(r.where_key("edition"), "unknown edition '" + *e + "'", "use 2009 or 2020");
-    }
-    if (auto sd = r.optional_text("sides")) {
-      if (*sd == "mean")
-        data.sides = regulations::SideCombination::mean;
-      else if (*sd == "worse")
-        data.sides = regulations::SideCombination::worse;
-      else
-        throw InputError(r.where_key("sides"), "unknown choice '" + *sd + "'",
-                         "use mean or worse (SOLAS II-1/7.5)");
-    }
-    auto count = [&](MapReader& m, const std::string& key) -> std::optional<int> {
-      if (!m.has(key)) return std::nullopt;
-      const int v = m.integer(key, 0);
-      if (v < 0) throw InputError(m.where_key(key), "must not be negative", "give a number of persons");
-      return v;
-    };
-    if (YAML::Node persons = r.child("persons", false)) {
-      MapReader pm(persons, path, "subdivision.persons");
-      data.persons_n1 = count(pm, "n1");
-      data.persons_n2 = count(pm, "n2");
-      if (!data.persons_n1 || !data.persons_n2)
-        throw InputError(pm.where_key("n1"), "persons needs n1 and n2",
-                         "give {n1: lifeboat places, n2: others}");
-      pm.finish();
-    }
-    data.persons_on_board = count(r, "persons_on_board");
-    data.passengers = count(r, "passengers");
-    if (auto m = r.optional_number("survival_craft_moment_tm")) {
-      if (*m < 0)
-        throw InputError(r.where_key("survival_craft_moment_tm"), "must not be negative", "give t·m >= 0");
-      data.survival_craft_moment_tm = *m;
-    }
-    if (YAML::Node wind = r.child("wind", false)) {
-      MapReader w(wind, path, "subdivision.wind");
-      data.lateral_area_m2 = w.positive("lateral_area_m2");
-      data.lateral_area_lever_m = w.positive("lever_m");
-      w.finish();
-    }
-    r.finish();
-    // The regulation's own checks (zones increasing and spanning Ls, persons for a passenger ship), with the
-    // ship file's line of the subdivision section.
-    try {
-      data.validate();
-    } catch (const InputError& e) {
-      throw InputError(where(path, sub, e.where()), e.problem(), e.fix());
-    }
-    ship.subdivision = spec;
-  }
-  if (YAML::Node rn = top.child("roll", false)) {
-    MapReader r(rn, path, "roll");
-    dynamics::RollProperties rp;
-    rp.kxx_m = r.positive("kxx_m");
-    rp.zeta = r.optional_number("zeta");
-    auto table = [&](const char* key, const char* values, dynamics::FrequencyTable* t) {
-      if (YAML::Node tn = r.child(key, false)) {
-        MapReader tr(tn, path, r.key_path(key));
-        t->omega_rad_s = tr.numbers("omega_rad_s");
-        t->value = tr.numbers(values);
-        tr.finish();
-        if (t->omega_rad_s.size() != t->value.size() || t->omega_rad_s.empty())
-          throw InputError(tr.where_key(values), "needs one value per frequency",
-                           "give lists of equal length");
-      }
-    };
-    table("added_inertia", "a44_t_m2", &rp.added_inertia_t_m2);
-    table("damping", "b44_t_m2_per_s", &rp.damping_t_m2_per_s);
-    r.finish();
-    try {
-      rp.validate();
-    } catch (const InputError& e) {
-      throw InputError(r.where_key("kxx_m"), e.problem(), e.fix());
-    }
-    ship.roll = rp;
-  }
+  read_subdivision(top, path, names, ship);
+  read_roll(top, path, ship);
   top.finish();
   return ship;
 }
