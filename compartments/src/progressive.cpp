@@ -527,6 +527,73 @@ FloodingState make_state(double t, const Eigen::VectorXd& w, const std::vector<L
   return s;
 }
 
+// A room flooded through openings must start empty (a breached tank loses its liquid first).
+void check_rooms_hold_no_liquid(const std::vector<Compartment>& cs, const LoadingCondition& lc,
+                                const DamageCase& damage, const FloodingNetwork& net) {
+  for (std::size_t i : net.rooms) {
+    const bool breached =
+        std::find(damage.compartments.begin(), damage.compartments.end(), i) != damage.compartments.end();
+    for (const TankFill& f : lc.tanks)
+      if (f.tank == i && f.volume_m3 > 0 && !breached)
+        throw InputError(
+            "flooding network", "room '" + cs[i].name + "' holds liquid in load case '" + lc.name + "'",
+            "a room flooded through openings must be empty; leave it out of the openings or empty it");
+  }
+}
+
+// The time of the first state after the last one in which a cross-flooding duct still carried water (t = 0
+// if none ever did) — of a settled run, whose last state carries no flow.
+double equalisation_time_s(const std::vector<FloodingState>& all, const FloodingNetwork& net,
+                           double settled_flow) {
+  std::size_t after = 0;
+  for (std::size_t k = 0; k < all.size(); ++k)
+    for (std::size_t o = 0; o < net.openings.size(); ++o)
+      if (net.openings[o].kind == FloodOpeningKind::cross_flooding &&
+          std::abs(all[k].flow_m3_per_s[o]) > settled_flow)
+        after = k + 1;
+  return all[after].time_s;
+}
+
+// The states shown as stages, by index into `all`, with their labels: t = 0 when the breached rooms flood at
+// once (before progressive or cross-flooding), the first states holding the given fractions of the final
+// water, the largest heel, then the final state; none for a run that did not converge.
+std::vector<std::pair<std::size_t, std::string>> stage_picks(const std::vector<FloodingState>& all,
+                                                             const FloodingNetwork& net,
+                                                             const ProgressiveFloodingOptions& opt,
+                                                             ProgressiveStatus status) {
+  std::vector<double> held(all.size());  // the network's water per state
+  for (std::size_t k = 0; k < all.size(); ++k)
+    held[k] = std::accumulate(all[k].water_m3.begin(), all[k].water_m3.end(), 0.0);
+  const double final_water = held.back();
+  std::vector<std::pair<std::size_t, std::string>> picks;
+  if (!net.open_to_sea.empty() && !net.rooms.empty() && all.size() > 1)
+    picks.push_back({0, "before flooding through openings"});
+  if (final_water > 0.0)
+    for (double f : opt.stage_fractions)
+      for (std::size_t k = 0; k + 1 < all.size(); ++k) {
+        if (held[k] >= f * final_water) {
+          std::ostringstream label;
+          label << f * 100 << " % of the final water";
+          picks.push_back({k, label.str()});
+          break;
+        }
+      }
+  std::size_t worst = 0;
+  for (std::size_t k = 0; k + 1 < all.size(); ++k)
+    if (std::abs(all[k].attitude.heel_rad) > std::abs(all[worst].attitude.heel_rad)) worst = k;
+  if (all.size() > 1 &&
+      std::abs(all[worst].attitude.heel_rad) > std::abs(all.back().attitude.heel_rad) + 1e-9)
+    picks.push_back({worst, "largest heel"});
+  std::stable_sort(picks.begin(), picks.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  picks.erase(std::unique(picks.begin(), picks.end(),
+                          [](const auto& a, const auto& b) { return a.first == b.first; }),
+              picks.end());
+  picks.push_back({all.size() - 1, status == ProgressiveStatus::settled ? "final" : "end of the run"});
+  if (status == ProgressiveStatus::not_converged) picks.clear();
+  return picks;
+}
+
 }  // namespace
 
 FloodingHistory flood_fixed_ship(const std::vector<Compartment>& compartments, const FloodingNetwork& net,
@@ -671,15 +738,7 @@ ProgressiveFlooding flood_progressive(const Arrangement& ship, const LoadingCond
   const std::size_t n = net.rooms.size();
   if (!initial.empty() && initial.size() != n)
     throw InputError("initial water", "expected one value per room", "give " + std::to_string(n) + " values");
-  for (std::size_t i : net.rooms) {
-    const bool breached =
-        std::find(damage.compartments.begin(), damage.compartments.end(), i) != damage.compartments.end();
-    for (const TankFill& f : lc.tanks)
-      if (f.tank == i && f.volume_m3 > 0 && !breached)
-        throw InputError(
-            "flooding network", "room '" + cs[i].name + "' holds liquid in load case '" + lc.name + "'",
-            "a room flooded through openings must be empty; leave it out of the openings or empty it");
-  }
+  check_rooms_hold_no_liquid(cs, lc, damage, net);
   ProgressiveFlooding out;
   out.network = net;
   for (const FloodOpening& o : net.openings)
@@ -800,48 +859,10 @@ ProgressiveFlooding flood_progressive(const Arrangement& ship, const LoadingCond
     out.message = settled ? "the flows died out" : "still flowing at the end of the run";
   }
   if (out.has_cross_flooding && settled) {
-    // The first state after the last one in which a duct still carried water (t = 0 if none ever did).
-    std::size_t after = 0;
-    for (std::size_t k = 0; k < all.size(); ++k)
-      for (std::size_t o = 0; o < net.openings.size(); ++o)
-        if (net.openings[o].kind == FloodOpeningKind::cross_flooding &&
-            std::abs(all[k].flow_m3_per_s[o]) > opt.settled_flow_m3_per_s)
-          after = k + 1;
-    out.equalisation_time_s = all[after].time_s;  // settled: the last state carries no flow
+    out.equalisation_time_s = equalisation_time_s(all, net, opt.settled_flow_m3_per_s);
   }
 
-  // Stages: t = 0 when the breached rooms flood at once (the stage before progressive or cross-flooding),
-  // the first states holding the given fractions of the final water, the largest heel, then the final.
-  std::vector<double> held(all.size());  // the network's water per state
-  for (std::size_t k = 0; k < all.size(); ++k)
-    held[k] = std::accumulate(all[k].water_m3.begin(), all[k].water_m3.end(), 0.0);
-  const double final_water = held.back();
-  std::vector<std::pair<std::size_t, std::string>> picks;
-  if (!net.open_to_sea.empty() && n > 0 && all.size() > 1)
-    picks.push_back({0, "before flooding through openings"});
-  if (final_water > 0.0)
-    for (double f : opt.stage_fractions)
-      for (std::size_t k = 0; k + 1 < all.size(); ++k) {
-        if (held[k] >= f * final_water) {
-          std::ostringstream label;
-          label << f * 100 << " % of the final water";
-          picks.push_back({k, label.str()});
-          break;
-        }
-      }
-  std::size_t worst = 0;
-  for (std::size_t k = 0; k + 1 < all.size(); ++k)
-    if (std::abs(all[k].attitude.heel_rad) > std::abs(all[worst].attitude.heel_rad)) worst = k;
-  if (all.size() > 1 &&
-      std::abs(all[worst].attitude.heel_rad) > std::abs(all.back().attitude.heel_rad) + 1e-9)
-    picks.push_back({worst, "largest heel"});
-  std::stable_sort(picks.begin(), picks.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
-  picks.erase(std::unique(picks.begin(), picks.end(),
-                          [](const auto& a, const auto& b) { return a.first == b.first; }),
-              picks.end());
-  picks.push_back({all.size() - 1, out.status == ProgressiveStatus::settled ? "final" : "end of the run"});
-  if (out.status == ProgressiveStatus::not_converged) picks.clear();
+  const auto picks = stage_picks(all, net, opt, out.status);
   for (const auto& [k, label] : picks) {
     ProgressiveStage s;
     s.label = label;
