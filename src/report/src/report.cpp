@@ -214,8 +214,8 @@ void damage(Builder& b) {
                         r.status != compartments::DamageStatus::no_equilibrium &&
                         r.status != compartments::DamageStatus::capsizes;
     const auto& e = r.equilibrium;
-    json j = {
-        {"name", dc.name}, {"compartments", r.compartments}, {"status", compartments::to_string(r.status)}};
+    // The record the command line writes for this result (io's serialiser), in report.json's key order.
+    const json j = json::parse(io::to_json(r).dump());
     if (!answer) {
       const std::string msg = "damage " + dc.name + " (" + names + "): " + compartments::to_string(r.status) +
                               (r.message.empty() ? "" : " — " + r.message);
@@ -227,7 +227,6 @@ void damage(Builder& b) {
           {html_escape(dc.name), html_escape(names),
            "<span class=\"fail\">" + std::string(compartments::to_string(r.status)) + "</span>", "–", "–",
            "–", "–", "–", "–", "–"});
-      j["message"] = r.message;
       jd.push_back(j);
       continue;
     }
@@ -268,14 +267,6 @@ void damage(Builder& b) {
          num(e.gm_m, 3), num(r.gz_max_m, 3), num(r.range_rad * kDegPerRad, 1),
          num(r.theta_v_rad * r.heel_direction * kDegPerRad, 1) +
              (r.theta_v_by_opening ? " (" + html_escape(r.theta_v_opening) + ")" : "")});
-    j.update({{"draft_m", e.waterplane.draft_m},
-              {"heel_deg", e.attitude.heel_rad * kDegPerRad},
-              {"trim_m", e.waterplane.trim_m},
-              {"gm_m", e.gm_m},
-              {"gm_added_weight_m", r.gm_added_weight_m},
-              {"gz_max_m", r.gz_max_m},
-              {"range_deg", r.range_rad * kDegPerRad},
-              {"theta_v_deg", r.theta_v_rad * kDegPerRad}});
     jd.push_back(j);
   }
   b.table({"case", "breached", "status", "draft (m)", "heel (deg)", "trim (m)", "GM (m)", "GZmax (m)",
