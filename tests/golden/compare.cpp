@@ -36,7 +36,8 @@ bool starts_number(const std::string& s, std::size_t i) {
   if (std::isdigit(static_cast<unsigned char>(s[i]))) return true;
   if ((s[i] == '-' || s[i] == '+' || s[i] == '.') && i + 1 < s.size()) {
     const char n = s[i + 1];
-    if (std::isdigit(static_cast<unsigned char>(n))) return i == 0 || !std::isalnum(static_cast<unsigned char>(s[i - 1]));
+    if (std::isdigit(static_cast<unsigned char>(n)))
+      return i == 0 || !std::isalnum(static_cast<unsigned char>(s[i - 1]));
     if (s[i] != '.' && n == '.' && i + 2 < s.size() && std::isdigit(static_cast<unsigned char>(s[i + 2])))
       return true;
   }
@@ -53,8 +54,7 @@ std::vector<Token> tokenize(const std::string& s) {
   };
   while (i < s.size()) {
     // A number is not split from letters before it ("LC1" stays text, "D5" too): identifiers are text.
-    const bool after_word =
-        i > 0 && (std::isalpha(static_cast<unsigned char>(s[i - 1])) || s[i - 1] == '_');
+    const bool after_word = i > 0 && (std::isalpha(static_cast<unsigned char>(s[i - 1])) || s[i - 1] == '_');
     if (!after_word && starts_number(s, i)) {
       char* end = nullptr;
       const double v = std::strtod(s.c_str() + i, &end);
@@ -144,13 +144,15 @@ int main(int argc, char** argv) {
   for (std::size_t k = 0; k < std::min(a.size(), b.size()) && failures < 20; ++k) {
     const bool same = a[k].number && b[k].number ? close(a[k], b[k]) : a[k].text == b[k].text;
     if (!same) {
-      std::cout << "line " << line_of(b, k) << ": got '" << a[k].text << "', baseline '" << b[k].text << "'\n";
+      std::cout << "line " << line_of(b, k) << ": got '" << a[k].text << "', baseline '" << b[k].text
+                << "'\n";
       ++failures;
     }
   }
   if (failures) {
-    std::cout << prefix << ": differs from the baseline (re-record with tests/golden/record.sh only for a "
-                           "change you can explain)\n";
+    std::cout << prefix
+              << ": differs from the baseline (re-record with tests/golden/record.sh only for a "
+                 "change you can explain)\n";
     return 1;
   }
   return 0;

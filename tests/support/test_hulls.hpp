@@ -1,12 +1,12 @@
 #pragma once
 // Hull fixtures shared by the tests.
+#include <unistd.h>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
 #include <string>
-#include <unistd.h>
 
 #include "floodline/hull/hull.hpp"
 #include "floodline/hull/mesh.hpp"
