@@ -84,7 +84,9 @@ void check_numbers_everywhere(CLI::App& app) {
       },
       "NUMBER", "finite");
   for (CLI::Option* opt : app.get_options())
-    if (opt->get_expected_min() > 0) opt->check(finite);
+    // Numeric options only (CLI11 names their type FLOAT or INT): a load case called "nan" stays a name.
+    if (opt->get_expected_min() > 0 && (opt->get_type_name() == "FLOAT" || opt->get_type_name() == "INT"))
+      opt->check(finite);
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) check_numbers_everywhere(*sub);
 }
 
