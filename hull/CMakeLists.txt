@@ -1,11 +1,13 @@
 # floodline::hull — geometry of the watertight envelope, exact hydrostatics, equilibrium, GZ.
-# CGAL is confined to src/mesh_cgal.cpp (reading and validating meshes); the hydrostatic kernels use Eigen only.
+# CGAL is confined to src/mesh_cgal.cpp (reading, writing and validating meshes) and src/mesh_repair_cgal.cpp
+# (repairing them); the hydrostatic kernels use Eigen only.
 add_library(floodline_hull
   src/lofting.cpp
   src/hull.cpp
   src/hydrostatics.cpp
   src/equilibrium.cpp
   src/mesh_cgal.cpp
+  src/mesh_repair_cgal.cpp
   src/parametric.cpp)
 add_library(floodline::hull ALIAS floodline_hull)
 set_target_properties(floodline_hull PROPERTIES EXPORT_NAME hull OUTPUT_NAME floodline_hull)
@@ -13,6 +15,6 @@ target_include_directories(floodline_hull PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(floodline_hull PUBLIC floodline::base Eigen3::Eigen PRIVATE CGAL::CGAL $<BUILD_INTERFACE:floodline_warnings>)
 # CGAL's headers would otherwise trip our warning flags.
-set_source_files_properties(src/mesh_cgal.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic")
+set_source_files_properties(src/mesh_cgal.cpp src/mesh_repair_cgal.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic")
 install(TARGETS floodline_hull EXPORT floodlineTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -11,6 +11,7 @@ add_executable(test_hull
   hull/properties_test.cpp
   hull/equilibrium_test.cpp
   hull/mesh_test.cpp
+  hull/mesh_repair_test.cpp
   hull/parametric_test.cpp)
 target_link_libraries(test_hull PRIVATE floodline::hull floodline_test_support GTest::gtest_main floodline_warnings)
 gtest_discover_tests(test_hull PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
@@ -45,7 +46,7 @@ target_compile_definitions(test_io PRIVATE FLOODLINE_EXAMPLES="${PROJECT_SOURCE_
                            FLOODLINE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(test_io PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
-add_executable(test_cli cli/cli_test.cpp)
+add_executable(test_cli cli/cli_test.cpp cli/real_ships_test.cpp)
 target_link_libraries(test_cli PRIVATE floodline::hull floodline_test_support GTest::gtest_main nlohmann_json::nlohmann_json
                       floodline_warnings)
 target_compile_definitions(test_cli PRIVATE

@@ -1,6 +1,7 @@
 // Closed hull meshes from stations: offsets tables, the Wigley hull, the box.
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "floodline/base/error.hpp"
@@ -213,6 +214,13 @@ double enclosed_volume_m3(const TriangleMesh& mesh) {
     six_v += a.dot(b.cross(c));
   }
   return six_v / 6.0;
+}
+
+void to_ship_axes(TriangleMesh& mesh, const MeshFrame& frame) {
+  const Eigen::Vector3d sign(frame.x_forward ? 1.0 : -1.0, frame.y_port ? 1.0 : -1.0, frame.z_up ? 1.0 : -1.0);
+  for (auto& v : mesh.vertices) v = (frame.metres_per_unit * v - frame.origin_m).cwiseProduct(sign);
+  if (sign.prod() < 0.0)  // a mirror turns outward normals inward: reverse the winding back
+    for (auto& t : mesh.triangles) std::swap(t[1], t[2]);
 }
 
 }  // namespace floodline::hull

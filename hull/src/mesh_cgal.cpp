@@ -1,6 +1,7 @@
 // The only translation unit of the hull layer that includes CGAL (its headers cost about a minute of
 // compile time each): reading mesh files and validating hull meshes with Polygon Mesh Processing.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/STL.h>
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
@@ -13,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include "floodline/base/error.hpp"
 #include "floodline/hull/mesh.hpp"
@@ -88,6 +90,59 @@ TriangleMesh read_mesh_file(const std::string& path) {
   return mesh;
 }
 
+void write_mesh_file(const TriangleMesh& mesh, const std::string& path) {
+  const std::string ext = lower_extension(path);
+  if (ext != ".stl" && ext != ".obj" && ext != ".off" && ext != ".ply")
+    throw InputError(path, "unknown mesh format '" + ext + "'", "write .stl, .obj, .off or .ply");
+  std::vector<Point> points;
+  points.reserve(mesh.vertices.size());
+  for (const auto& v : mesh.vertices) points.emplace_back(v[0], v[1], v[2]);
+  std::vector<std::array<std::size_t, 3>> polygons;
+  polygons.reserve(mesh.triangles.size());
+  for (const auto& t : mesh.triangles)
+    polygons.push_back(
+        {static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]), static_cast<std::size_t>(t[2])});
+  bool ok = false;
+  if (ext == ".stl") {
+    std::ofstream out(path, std::ios::binary);
+    ok = out && CGAL::IO::write_STL(out, points, polygons, CGAL::parameters::use_binary_mode(true));
+  } else {
+    ok = CGAL::IO::write_polygon_soup(path, points, polygons, CGAL::parameters::stream_precision(17));
+  }
+  if (!ok) throw InputError(path, "could not write the mesh", "check that the folder exists and is writable");
+}
+
+namespace {
+
+// The first few defects of one kind, with where they are; the message counts all of them.
+struct Defects {
+  std::size_t count = 0;
+  std::string first;
+  void add(const std::string& item) {
+    if (count < 5) first += (count ? "; " : "") + item;
+    ++count;
+  }
+  std::string text(const std::string& kind) const {
+    return std::to_string(count) + " " + kind + ": " + first + (count > 5 ? "; …" : "");
+  }
+};
+
+std::string tri(std::size_t f) {
+  return "triangle " + std::to_string(f + 1);
+}
+
+Eigen::Vector3d tri_centroid(const TriangleMesh& m, std::size_t f) {
+  const auto& t = m.triangles[f];
+  return (m.vertices[static_cast<std::size_t>(t[0])] + m.vertices[static_cast<std::size_t>(t[1])] +
+          m.vertices[static_cast<std::size_t>(t[2])]) /
+         3.0;
+}
+
+constexpr const char* kNumbering =
+    " (triangle numbers are 1-based, in the order of the file; coordinates in ship axes, m)";
+
+}  // namespace
+
 MeshCheck check_and_orient_mesh(TriangleMesh& mesh) {
   MeshCheck check;
   if (mesh.triangles.empty()) {
@@ -106,61 +161,99 @@ MeshCheck check_and_orient_mesh(TriangleMesh& mesh) {
   // Degenerate triangles: repeated or collinear corners (exact predicate).
   std::vector<std::vector<std::size_t>> polygons;
   polygons.reserve(mesh.triangles.size());
-  std::size_t degenerate = 0, first_degenerate = 0;
+  Defects degenerate;
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
     const auto& t = mesh.triangles[f];
     for (int k = 0; k < 3; ++k)
       if (t[k] < 0 || static_cast<std::size_t>(t[k]) >= points.size()) {
-        check.errors.push_back("triangle " + std::to_string(f + 1) +
-                               " refers to a vertex that does not exist");
+        check.errors.push_back(tri(f) + " refers to a vertex that does not exist" + kNumbering);
         return check;
       }
     const auto a = static_cast<std::size_t>(t[0]), b = static_cast<std::size_t>(t[1]),
                c = static_cast<std::size_t>(t[2]);
-    if (a == b || b == c || a == c || CGAL::collinear(points[a], points[b], points[c])) {
-      if (degenerate++ == 0) first_degenerate = f;
-    }
+    if (a == b || b == c || a == c || CGAL::collinear(points[a], points[b], points[c]))
+      degenerate.add(tri(f) + " at " + fmt_point(tri_centroid(mesh, f)));
     polygons.push_back({a, b, c});
   }
-  if (degenerate > 0) {
-    const auto& t = mesh.triangles[first_degenerate];
-    check.errors.push_back(std::to_string(degenerate) +
-                           " degenerate triangle(s) (zero area), the first is triangle " +
-                           std::to_string(first_degenerate + 1) + " at " +
-                           fmt_point(mesh.vertices[static_cast<std::size_t>(t[0])]));
+  if (degenerate.count > 0) {
+    check.errors.push_back(degenerate.text("degenerate triangle(s) (zero area)") + kNumbering);
+    return check;
+  }
+  // Edges: each must join exactly two triangles that traverse it in opposite directions. One sort of the
+  // (undirected) edges finds every open, over-shared and inconsistently oriented edge with its place.
+  struct Edge {
+    std::int32_t lo, hi;
+    std::uint32_t face;
+    bool forward;  // traversed lo → hi
+  };
+  std::vector<Edge> edges;
+  edges.reserve(3 * mesh.triangles.size());
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+    const auto& t = mesh.triangles[f];
+    for (int k = 0; k < 3; ++k) {
+      const std::int32_t a = t[k], b = t[(k + 1) % 3];
+      edges.push_back({std::min(a, b), std::max(a, b), static_cast<std::uint32_t>(f), a < b});
+    }
+  }
+  std::sort(edges.begin(), edges.end(), [](const Edge& p, const Edge& q) {
+    return std::tie(p.lo, p.hi, p.face) < std::tie(q.lo, q.hi, q.face);
+  });
+  Defects open, shared, flipped;
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i;
+    while (j < edges.size() && edges[j].lo == edges[i].lo && edges[j].hi == edges[i].hi) ++j;
+    const Eigen::Vector3d mid = 0.5 * (mesh.vertices[static_cast<std::size_t>(edges[i].lo)] +
+                                       mesh.vertices[static_cast<std::size_t>(edges[i].hi)]);
+    if (j - i == 1) {
+      open.add("edge of " + tri(edges[i].face) + " at " + fmt_point(mid));
+    } else if (j - i > 2) {
+      std::string faces;
+      for (std::size_t k = i; k < j && k < i + 4; ++k)
+        faces += (k > i ? ", " : "") + std::to_string(edges[k].face + 1);
+      shared.add("edge at " + fmt_point(mid) + " shared by " + std::to_string(j - i) + " triangles (" +
+                 faces + (j - i > 4 ? ", …" : "") + ")");
+    } else if (edges[i].forward == edges[i + 1].forward) {
+      flipped.add("triangles " + std::to_string(edges[i].face + 1) + " and " +
+                  std::to_string(edges[i + 1].face + 1) + " at " + fmt_point(mid));
+    }
+    i = j;
+  }
+  if (shared.count > 0) {
+    check.errors.push_back(
+        "the mesh is not manifold: " + shared.text("edge(s) shared by more than two triangles") + kNumbering);
+    return check;
+  }
+  if (flipped.count > 0) {
+    check.errors.push_back(
+        "the mesh is not consistently oriented: " +
+        flipped.text("pair(s) of neighbours traverse their shared edge in the same direction") + kNumbering);
+    return check;
+  }
+  if (open.count > 0) {
+    check.errors.push_back("the mesh is open: " + open.text("border edge(s)") + kNumbering);
     return check;
   }
   if (!PMP::is_polygon_soup_a_polygon_mesh(polygons)) {
     check.errors.push_back(
-        "the triangles do not form a consistently oriented manifold surface (an edge is shared by more than "
-        "two "
-        "triangles, or two neighbours traverse their shared edge in the same direction)");
+        "the mesh is not manifold: a vertex joins two parts of the surface that share no edge (a pinched "
+        "vertex)");
     return check;
   }
   SurfaceMesh sm;
   PMP::polygon_soup_to_polygon_mesh(points, polygons, sm);
-  if (!CGAL::is_closed(sm)) {
-    std::size_t border = 0;
-    Eigen::Vector3d where = Eigen::Vector3d::Zero();
-    for (auto h : sm.halfedges())
-      if (sm.is_border(h)) {
-        if (border++ == 0) {
-          const Point& p = sm.point(sm.source(h));
-          where = {p.x(), p.y(), p.z()};
-        }
-      }
-    check.errors.push_back("the mesh is open: " + std::to_string(border) + " border edge(s), the first at " +
-                           fmt_point(where));
-    return check;
-  }
-  if (PMP::does_self_intersect(sm)) {
-    std::vector<std::pair<SurfaceMesh::Face_index, SurfaceMesh::Face_index>> pairs;
-    PMP::self_intersections(sm, std::back_inserter(pairs));
-    std::string msg = "the mesh intersects itself: " + std::to_string(pairs.size()) + " pair(s) of triangles";
-    if (!pairs.empty())
-      msg += ", the first triangles " + std::to_string(static_cast<std::size_t>(pairs[0].first) + 1) +
-             " and " + std::to_string(static_cast<std::size_t>(pairs[0].second) + 1);
-    check.errors.push_back(msg);
+  std::vector<std::pair<SurfaceMesh::Face_index, SurfaceMesh::Face_index>> pairs;
+  PMP::self_intersections(sm, std::back_inserter(pairs));
+  if (!pairs.empty()) {
+    // polygon_soup_to_polygon_mesh keeps the soup's face order, so face i is triangle i of the file.
+    Defects crossing;
+    for (const auto& p : pairs) {
+      const auto a = static_cast<std::size_t>(p.first), b = static_cast<std::size_t>(p.second);
+      crossing.add("triangles " + std::to_string(std::min(a, b) + 1) + " and " +
+                   std::to_string(std::max(a, b) + 1) + " at " +
+                   fmt_point(tri_centroid(mesh, std::min(a, b))));
+    }
+    check.errors.push_back("the mesh intersects itself: " + crossing.text("pair(s) of triangles") +
+                           kNumbering);
     return check;
   }
   if (!PMP::is_outward_oriented(sm)) {
@@ -173,9 +266,10 @@ MeshCheck check_and_orient_mesh(TriangleMesh& mesh) {
 void validate_hull_mesh(TriangleMesh& mesh, const std::string& source, std::vector<std::string>* warnings) {
   MeshCheck c = check_and_orient_mesh(mesh);
   if (!c.ok())
-    throw MeshError(
-        source, c.errors.front(),
-        "a hull must be a closed, consistently oriented triangle mesh without self-intersections");
+    throw MeshError(source, c.errors.front(),
+                    "a mesh must be closed, manifold, consistently oriented and free of self-intersections; "
+                    "give `repair: true` beside `mesh:` in the ship file to repair it with CGAL (what was "
+                    "changed is reported), or repair it in the design tool");
   if (warnings)
     for (auto& w : c.warnings) warnings->push_back(source + ": " + w);
 }

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli_run.hpp"
 #include "test_hulls.hpp"
 
 namespace ft = floodline::testing;
@@ -17,29 +18,8 @@ using json = nlohmann::json;
 
 namespace {
 
-struct CliRun {
-  int status;
-  std::string out, err;
-};
-
-CliRun run(const std::string& args) {
-  const auto dir = ft::temp_dir("cli");
-  // One stderr file per call and process: ctest runs tests in parallel processes.
-  static int calls = 0;
-  const std::string err_path =
-      (dir / ("stderr-" + std::to_string(getpid()) + "-" + std::to_string(++calls) + ".txt")).string();
-  const std::string cmd = std::string(FLOODLINE_EXE) + " " + args + " 2>" + err_path;
-  CliRun r{};
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int st = pclose(p);
-  r.status = WEXITSTATUS(st);
-  std::ifstream e(err_path);
-  r.err.assign(std::istreambuf_iterator<char>(e), {});
-  return r;
-}
+using ft::CliRun;
+using ft::run;
 
 const std::string kBox = std::string(FLOODLINE_EXAMPLES) + "/box-barge/ship.yaml";
 

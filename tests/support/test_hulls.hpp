@@ -3,7 +3,9 @@
 #include <unistd.h>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -87,6 +89,59 @@ inline hull::TriangleMesh refined(const hull::TriangleMesh& m) {
     r.triangles.push_back({ab, bc, ca});
   }
   return r;
+}
+
+// A box [lo, hi] whose faces are grids of n[0] x n[1] x n[2] cells (two triangles each), outward: the same
+// solid as make_box_mesh with another triangulation, so two of them can share a face triangulated
+// differently.
+inline hull::TriangleMesh grid_box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                                   std::array<int, 3> n) {
+  hull::TriangleMesh m;
+  std::map<std::array<int, 3>, int> index;
+  auto vertex = [&](std::array<int, 3> g) {
+    auto it = index.find(g);
+    if (it != index.end()) return it->second;
+    Eigen::Vector3d p;
+    for (int k = 0; k < 3; ++k)
+      p[k] = lo[k] + (hi[k] - lo[k]) * g[static_cast<std::size_t>(k)] / n[static_cast<std::size_t>(k)];
+    const int i = static_cast<int>(m.vertices.size());
+    m.vertices.push_back(p);
+    index[g] = i;
+    return i;
+  };
+  // For the face normal to +axis (or −axis), u and v are the other two axes in right-handed order.
+  for (int axis = 0; axis < 3; ++axis)
+    for (int side = 0; side < 2; ++side) {
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      for (int i = 0; i < n[static_cast<std::size_t>(u)]; ++i)
+        for (int j = 0; j < n[static_cast<std::size_t>(v)]; ++j) {
+          auto g = [&](int di, int dj) {
+            std::array<int, 3> c{};
+            c[static_cast<std::size_t>(axis)] = side ? n[static_cast<std::size_t>(axis)] : 0;
+            c[static_cast<std::size_t>(u)] = i + di;
+            c[static_cast<std::size_t>(v)] = j + dj;
+            return vertex(c);
+          };
+          const int a = g(0, 0), b = g(1, 0), c = g(1, 1), d = g(0, 1);
+          if (side) {
+            m.triangles.push_back({a, b, c});
+            m.triangles.push_back({a, c, d});
+          } else {
+            m.triangles.push_back({a, c, b});
+            m.triangles.push_back({a, d, c});
+          }
+        }
+    }
+  return m;
+}
+
+// Two meshes as one file holds them (no vertex shared).
+inline hull::TriangleMesh joined(const hull::TriangleMesh& a, const hull::TriangleMesh& b) {
+  hull::TriangleMesh m = a;
+  const auto off = static_cast<std::int32_t>(a.vertices.size());
+  m.vertices.insert(m.vertices.end(), b.vertices.begin(), b.vertices.end());
+  for (auto t : b.triangles) m.triangles.push_back({t[0] + off, t[1] + off, t[2] + off});
+  return m;
 }
 
 // A folder of this test process's own: CTest runs the tests of one binary as separate processes in

@@ -27,6 +27,7 @@ int run(const CasesOptions& o) {
     for (const auto& g : cases) arr.push_back(io::case_json(ship, g));
     doc["cases"] = arr;
     doc["sum_p"] = sum;
+    io::add_ship_notes(doc, ship);
     std::cout << doc.dump(2) << "\n";
     return kExitOk;
   }

@@ -43,6 +43,7 @@ int run(const DamageOptions& o) {
     json arr = json::array();
     for (const auto& r : results) arr.push_back(io::to_json(r));
     doc["cases"] = arr;
+    io::add_ship_notes(doc, ship);
     std::cout << doc.dump(2) << "\n";
   } else if (o.out.csv) {
     std::cout << io::damage_csv(results);

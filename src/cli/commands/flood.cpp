@@ -40,7 +40,9 @@ int run(FloodOptions o) {
   const regulations::IntermediateAssessment& a = study.assessment;
   const auto& net = run.network;
   if (o.out.json) {
-    std::cout << io::flood_json(ship, lc.name, dc, run, a, o.flooding.dt_s).dump(2) << "\n";
+    json doc = io::flood_json(ship, lc.name, dc, run, a, o.flooding.dt_s);
+    io::add_ship_notes(doc, ship);
+    std::cout << doc.dump(2) << "\n";
   } else if (o.out.csv) {
     std::cout << io::flood_csv(ship, run);
   } else {

@@ -41,6 +41,7 @@ int run(const GmTableOptions& o) {
       rows.push_back({{"case", r.damage_case}, {"compartments", r.compartment}, {"gm_m", gm}});
     }
     j["rows"] = rows;
+    io::add_ship_notes(j, ship);
     std::cout << j.dump(2) << "\n";
     return kExitOk;
   }

@@ -45,6 +45,7 @@ int run_damaged(const engine::Ship& ship, const engine::LoadCase& lc, const GzOp
     doc["gz_max_m"] = r.gz_max_m;
     doc["heel_at_gz_max_deg"] = r.heel_at_gz_max_rad * kDegPerRad;
     doc["range_deg"] = r.range_rad * kDegPerRad;
+    io::add_ship_notes(doc, ship);
     std::cout << doc.dump(2) << "\n";
   } else if (o.out.csv) {
     std::cout << io::gz_points_csv(r.gz, r.heel_direction);
@@ -81,6 +82,7 @@ int run(const GzOptions& o) {
     doc["range_deg"] = r.gz.range_rad * kDegPerRad;
     doc["vanishing_angle_deg"] =
         r.gz.vanishing_found ? json(r.gz.vanishing_angle_rad * kDegPerRad) : json(nullptr);
+    io::add_ship_notes(doc, ship);
     std::cout << doc.dump(2) << "\n";
   } else if (o.out.csv) {
     std::cout << io::gz_points_csv(r.gz.points, 1.0);

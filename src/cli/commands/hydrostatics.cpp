@@ -41,6 +41,7 @@ int run(const HydrostaticsOptions& o) {
     doc["ship"] = ship.info.name;
     doc["hull"] = ship.hull_description;
     doc["hydrostatics"] = rows;
+    io::add_ship_notes(doc, ship);
     std::cout << doc.dump(2) << "\n";
     return kExitOk;
   }

@@ -45,7 +45,9 @@ int run(const IndexOptions& o) {
   }
   if (o.out.json) {
     const bool y2020 = engine::subdivision_data(ship, ed).edition == regulations::Edition::solas2020;
-    std::cout << io::index_json(ship, r, y2020 ? "2020" : "2009").dump(2) << "\n";
+    json doc = io::index_json(ship, r, y2020 ? "2020" : "2009");
+    io::add_ship_notes(doc, ship);
+    std::cout << doc.dump(2) << "\n";
   } else if (o.out.csv) {
     std::cout << io::index_csv(ship, r);
   } else {

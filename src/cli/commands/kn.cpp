@@ -55,6 +55,7 @@ int run(const KnOptions& o) {
   if (o.out.json) {
     doc["ship"] = ship.info.name;
     doc["cross_curves"] = arr;
+    io::add_ship_notes(doc, ship);
     std::cout << doc.dump(2) << "\n";
   }
   return kExitOk;

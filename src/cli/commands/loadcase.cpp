@@ -53,6 +53,7 @@ int run(const LoadcaseOptions& o) {
     json eq = io::to_json(s.equilibrium);
     eq["gm_solid_m"] = s.equilibrium.gm_solid_m;
     doc["equilibrium"] = eq;
+    io::add_ship_notes(doc, ship);
     std::cout << doc.dump(2) << "\n";
   } else {
     const auto& e = s.equilibrium;

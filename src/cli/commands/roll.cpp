@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <iostream>
+#include <optional>
 #include <memory>
 
 #include "../common.hpp"
@@ -107,14 +108,15 @@ int run_gamma(const GammaOptions& o) {
     throw InputError("roll gamma", "give either a ship file or --gm-table",
                      "e.g. --gm-table table5_gm_damage.csv");
   dyn::GmTable table;
+  std::optional<engine::Ship> ship;
   if (!o.table.empty()) {
     table = io::read_gm_table(o.table);
   } else {
     // GMs from the damage engine: every load case intact and with every listed damage case.
-    const engine::Ship ship = load_ship(o.ship);
-    if (ship.damage_cases.empty())
+    ship = load_ship(o.ship);
+    if (ship->damage_cases.empty())
       throw InputError(o.ship, "the ship file lists no damage cases", "add damage_cases");
-    table = engine::damage_gm_table(ship, engine::parse_damaged_gm(o.which, "--gm " + o.which));
+    table = engine::damage_gm_table(*ship, engine::parse_damaged_gm(o.which, "--gm " + o.which));
   }
   if (!(o.alpha > 0) || !std::isfinite(o.alpha))
     throw InputError("--alpha", "must be positive", "e.g. --alpha 3.783");
@@ -136,6 +138,7 @@ int run_gamma(const GammaOptions& o) {
       arr.push_back(j);
     }
     doc["loadcases"] = arr;
+    if (ship) io::add_ship_notes(doc, *ship);
     std::cout << doc.dump(2) << "\n";
     return kExitOk;
   }
@@ -167,6 +170,7 @@ int run_mathieu(const MathieuOptions& o) {
            {"mu", sm.params.mu},       {"max_modulus", f.max_modulus},
            {"stable", f.stable()},     {"verdict", dyn::to_string(f.verdict)}};
   if (o.out.json) {
+    io::add_ship_notes(doc, ship);
     std::cout << doc.dump(2) << "\n";
   } else {
     fmt::print("{} — {}{}: GM {:.4f} m, GM_a {:.4f} m, ω_m {:.4f} rad/s at ω {:.4f} rad/s\n", ship.info.name,

@@ -60,7 +60,8 @@ FloodStudy flood_study(const Ship& ship, const LoadCase& lc, const compartments:
                        const compartments::Breach& breach) {
   FloodStudy f;
   f.run = progressive_flooding(ship, lc, dc, options, breach);
-  f.assessment = regulations::assess_intermediate_stages(f.run, ship.info.type);
+  f.assessment = regulations::assess_intermediate_stages(
+      f.run, required_type(ship.info, "the intermediate stages of flooding (SOLAS II-1/7-2.2)"));
   for (std::size_t k = 0; k < f.run.stages.size(); ++k) {
     const auto& r = f.run.stages[k].result;
     const bool final_stage = k + 1 == f.run.stages.size();
@@ -68,7 +69,7 @@ FloodStudy flood_study(const Ship& ship, const LoadCase& lc, const compartments:
         !final_stage && r.status == compartments::DamageStatus::survives
             ? regulations::s_intermediate(r.gz_max_m, r.range_rad * kDegPerRad,
                                           std::abs(r.equilibrium.attitude.heel_rad) * kDegPerRad,
-                                          ship.info.type)
+                                          *ship.info.type)
             : std::numeric_limits<double>::quiet_NaN());
   }
   return f;

@@ -11,6 +11,20 @@ namespace floodline::engine {
 
 // The name is the user's: the message names the load case (or damage case) and the ship file; a caller
 // that knows where the name came from (a flag, a plan's key) says so around it.
+ShipType required_type(const ShipInfo& info, const std::string& needed_by) {
+  if (!info.type)
+    throw InputError(info.where, "ship.type is not given, and " + needed_by + " needs it",
+                     "add `type: cargo` or `type: passenger` under ship:");
+  return *info.type;
+}
+
+double required_ls_m(const ShipInfo& info, const std::string& needed_by) {
+  if (!info.subdivision_length_m)
+    throw InputError(info.where, "ship.subdivision_length_m is not given, and " + needed_by + " needs it",
+                     "add subdivision_length_m (Ls, SOLAS II-1/2) under ship:");
+  return *info.subdivision_length_m;
+}
+
 const LoadCase& Ship::loadcase(const std::string& name) const {
   for (const auto& lc : loadcases)
     if (lc.name == name) return lc;

@@ -9,6 +9,32 @@
 
 namespace floodline::io {
 
+void add_ship_notes(Json& doc, const engine::Ship& ship, const std::vector<std::string>& more_warnings) {
+  Json warnings = Json::array();
+  for (const auto& w : ship.warnings) warnings.push_back(w);
+  for (const auto& w : more_warnings) warnings.push_back(w);
+  doc["warnings"] = warnings;
+  Json repairs = Json::array();
+  for (const auto& rec : ship.mesh_repairs) {
+    const auto& r = rec.repair;
+    repairs.push_back({{"file", rec.file},
+                       {"triangles_before", rec.triangles_before},
+                       {"triangles_after", rec.triangles_after},
+                       {"vertices_welded", r.vertices_welded},
+                       {"degenerate_triangles_removed", r.degenerate_triangles_removed},
+                       {"duplicate_triangles_removed", r.duplicate_triangles_removed},
+                       {"vertices_split", r.vertices_split},
+                       {"edges_stitched", r.edges_stitched},
+                       {"components_united", r.components_united},
+                       {"self_intersections_before", r.self_intersections_before},
+                       {"self_intersections_after", r.self_intersections_after},
+                       {"volume_before_m3", r.volume_before_m3},
+                       {"volume_after_m3", r.volume_after_m3},
+                       {"changes", r.changes}});
+  }
+  doc["mesh_repair"] = repairs;
+}
+
 Json to_json(const hull::Hydrostatics& h, std::optional<double> mct_with_kg) {
   Json j;
   j["status"] = hull::to_string(h.status);

@@ -32,7 +32,80 @@ struct HullSource {
   hull::TriangleMesh mesh;
   hull::HullParticulars particulars;
   std::string description, source;
+  hull::MeshFrame frame;                   // of the mesh file (compartment meshes share it)
+  std::optional<MeshRepairRecord> repair;  // when `repair: true`
 };
+
+// `units`, `axes` and `origin_m` beside a `mesh:` (docs/ship-file.md).
+hull::MeshFrame read_mesh_frame(MapReader& r) {
+  hull::MeshFrame f;
+  if (auto u = r.optional_text("units")) {
+    if (*u == "m")
+      f.metres_per_unit = 1.0;
+    else if (*u == "mm")
+      f.metres_per_unit = 0.001;
+    else if (*u == "ft")
+      f.metres_per_unit = 0.3048;
+    else
+      throw InputError(r.where_key("units"), "unknown unit '" + *u + "'", "use m, mm or ft");
+  }
+  if (r.has("axes")) {
+    MapReader a(r.child("axes"), r.file(), r.key_path("axes"));
+    auto axis = [&](const char* key, const char* plus, const char* minus, bool& positive) {
+      if (auto t = a.optional_text(key)) {
+        if (*t == plus)
+          positive = true;
+        else if (*t == minus)
+          positive = false;
+        else
+          throw InputError(a.where_key(key), "unknown direction '" + *t + "'",
+                           std::string("use ") + plus + " or " + minus + " (the way the file's " + key +
+                               " axis points on the ship)");
+      }
+    };
+    axis("x", "forward", "aft", f.x_forward);
+    axis("y", "port", "starboard", f.y_port);
+    axis("z", "up", "down", f.z_up);
+    a.finish();
+  }
+  if (r.has("origin_m")) {
+    const auto o = r.numbers("origin_m", 3);
+    f.origin_m = {o[0], o[1], o[2]};
+  }
+  return f;
+}
+
+// One warning line per repaired mesh: what changed, where, and the volume before and after.
+std::string repair_summary(const MeshRepairRecord& rec) {
+  std::ostringstream s;
+  s << rec.file << ": repair: true: ";
+  if (!rec.repair.changed()) {
+    s << "nothing to repair";
+    return s.str();
+  }
+  for (std::size_t i = 0; i < rec.repair.changes.size(); ++i) s << (i ? "; " : "") << rec.repair.changes[i];
+  s.precision(10);
+  s << "; " << rec.triangles_before << " → " << rec.triangles_after << " triangles, enclosed volume "
+    << rec.repair.volume_before_m3 << " → " << rec.repair.volume_after_m3 << " m³";
+  return s.str();
+}
+
+// Repairs a mesh read from `path` and records what changed for warnings and JSON.
+MeshRepairRecord repair_mesh(hull::TriangleMesh& mesh, const std::string& path, const hull::MeshFrame&) {
+  // Gaps narrower than a millionth of the mesh's size are export round-off, not geometry.
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (const auto& v : mesh.vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  const double tol = mesh.vertices.empty() ? 0.0 : 1e-6 * (hi - lo).norm();
+  MeshRepairRecord rec;
+  rec.file = path;
+  rec.triangles_before = mesh.triangles.size();
+  rec.repair = hull::repair_mesh(mesh, tol);
+  rec.triangles_after = mesh.triangles.size();
+  return rec;
+}
 
 HullSource read_hull(MapReader& ship_reader, const std::string& file, const fs::path& dir) {
   MapReader r(ship_reader.child("hull"), file, "hull");
@@ -124,10 +197,17 @@ HullSource read_hull(MapReader& ship_reader, const std::string& file, const fs::
     const std::string rel = r.text("mesh");
     const std::string path = (dir / rel).string();
     h.mesh = hull::read_mesh_file(path);
+    h.frame = read_mesh_frame(r);
+    hull::to_ship_axes(h.mesh, h.frame);
+    if (r.optional_bool("repair").value_or(false)) h.repair = repair_mesh(h.mesh, path, h.frame);
     h.particulars = hull::particulars_from_extent(h.mesh);
     h.description = "mesh " + rel + " (" + std::to_string(h.mesh.triangles.size()) + " triangles)";
     h.source = path;
   }
+  for (const char* key : {"units", "axes", "origin_m", "repair"})
+    if (!r.has("mesh") && r.has(key))
+      throw InputError(r.where_key(key), std::string("`") + key + "` applies to a mesh file only",
+                       "remove it, or give the hull as `mesh: FILE`");
   if (lpp) {
     h.particulars.length_m = *lpp;
     h.particulars.x_reference_m = 0.5 * *lpp;
@@ -161,7 +241,7 @@ Eigen::Vector3d centre(MapReader& r) {
   return {r.number("lcg_m"), r.number("tcg_m"), r.number("vcg_m")};
 }
 
-void read_compartments(MapReader& top, const std::string& path, Ship& ship) {
+void read_compartments(MapReader& top, const std::string& path, const hull::MeshFrame& frame, Ship& ship) {
   YAML::Node cs = top.child("compartments", false);
   if (!cs) return;
   if (!cs.IsSequence())
@@ -191,7 +271,15 @@ void read_compartments(MapReader& top, const std::string& path, Ship& ship) {
       const std::string file = (fs::path(path).parent_path() / c.text("mesh")).string();
       d.mesh = hull::read_mesh_file(file);
       d.where = file + " (compartment " + d.name + ")";
+      hull::to_ship_axes(*d.mesh, frame);  // drawn in the hull mesh's frame (docs/ship-file.md)
+      if (c.optional_bool("repair").value_or(false)) {
+        MeshRepairRecord rec = repair_mesh(*d.mesh, d.where, frame);
+        ship.mesh_repairs.push_back(std::move(rec));
+      }
     }
+    if (!c.has("mesh") && c.has("repair"))
+      throw InputError(c.where_key("repair"), "`repair` applies to a mesh compartment only",
+                       "remove it, or give the compartment as `mesh: FILE`");
     d.permeability = c.optional_number("permeability");
     if (d.permeability && (*d.permeability < 0.0 || *d.permeability > 1.0))
       throw InputError(c.where_key("permeability"), "permeability must lie in [0, 1]",
@@ -479,8 +567,8 @@ void read_subdivision(MapReader& top, const std::string& path, const std::set<st
   MapReader r(sub, path, "subdivision");
   SubdivisionSpec spec;
   regulations::SubdivisionData& data = spec.data;
-  data.type = info.type;
-  data.ls_m = info.subdivision_length_m;
+  data.type = required_type(info, "subdivision:");
+  data.ls_m = required_ls_m(info, "subdivision:");
   data.breadth_m = info.breadth_m;
   data.zones_x_m = r.numbers("zones_x_m");
   MapReader ic(r.child("initial_conditions"), path, "subdivision.initial_conditions");
@@ -591,14 +679,16 @@ Ship load_ship(const std::string& path) {
   MapReader s(top.child("ship"), path, "ship");
   ShipInfo info;
   info.name = s.name("name");
-  const std::string type = s.text("type");
-  if (type == "cargo")
-    info.type = ShipType::cargo;
-  else if (type == "passenger")
-    info.type = ShipType::passenger;
-  else
-    throw InputError(s.where_key("type"), "unknown ship type '" + type + "'", "use cargo or passenger");
-  info.subdivision_length_m = s.positive("subdivision_length_m");
+  info.where = io::where(path, top.child("ship"), "ship");
+  if (const auto type = s.optional_text("type")) {
+    if (*type == "cargo")
+      info.type = ShipType::cargo;
+    else if (*type == "passenger")
+      info.type = ShipType::passenger;
+    else
+      throw InputError(s.where_key("type"), "unknown ship type '" + *type + "'", "use cargo or passenger");
+  }
+  info.subdivision_length_m = s.optional_positive("subdivision_length_m");
   info.breadth_m = s.positive("breadth_m");
   hull::Environment env;
   if (auto rho = s.optional_positive("water_density_t_per_m3")) env.water_density_t_per_m3 = *rho;
@@ -606,12 +696,26 @@ Ship load_ship(const std::string& path) {
 
   HullSource hs = read_hull(top, path, dir);
   std::vector<std::string> warnings;
-  hull::Hull hull = hull::make_hull(std::move(hs.mesh), hs.particulars, hs.source, &warnings);
+  if (hs.repair) warnings.push_back(repair_summary(*hs.repair));
+  hull::Hull hull = [&] {
+    try {
+      return hull::make_hull(std::move(hs.mesh), hs.particulars, hs.source, &warnings);
+    } catch (const MeshError& e) {
+      if (!hs.repair) throw;
+      throw MeshError(e.where(),
+                      "after `repair: true`, " + e.problem() + " (" + repair_summary(*hs.repair) + ")",
+                      "the defects left are beyond an automatic repair: repair the mesh in the design tool");
+    }
+  }();
 
-  Ship ship{path, info, env, std::move(hull), hs.description, {}, {}, {}, {}, std::nullopt, std::nullopt,
+  Ship ship{path, info, env, std::move(hull), hs.description, {}, {}, {}, {}, std::nullopt, std::nullopt, {},
             {},   {},   {}};
   ship.warnings = std::move(warnings);
-  read_compartments(top, path, ship);
+  const std::size_t hull_repairs = hs.repair ? 1 : 0;
+  if (hs.repair) ship.mesh_repairs.push_back(std::move(*hs.repair));
+  read_compartments(top, path, hs.frame, ship);
+  for (std::size_t i = hull_repairs; i < ship.mesh_repairs.size(); ++i)
+    ship.warnings.push_back(repair_summary(ship.mesh_repairs[i]));
   read_loadcases(top, path, ship);
   read_damage_cases(top, path, ship);
   read_openings(top, path, ship);

@@ -39,12 +39,12 @@ void particulars(Builder& b) {
   const double depth = s.hull.box_max()[2] - s.hull.box_min()[2];
   b.table({"quantity", "value"},
           {{"ship", html_escape(s.info.name)},
-           {"type", s.info.type == ShipType::cargo ? "cargo" : "passenger"},
+           {"type", !s.info.type ? "not given" : *s.info.type == ShipType::cargo ? "cargo" : "passenger"},
            {"hull", html_escape(s.hull_description)},
            {"L<sub>pp</sub> (m)", num(hp.length_m, 2)},
            {"B (m)", num(s.info.breadth_m, 2)},
            {"depth (m)", num(depth, 2)},
-           {"L<sub>s</sub> (m)", num(s.info.subdivision_length_m, 2)},
+           {"L<sub>s</sub> (m)", s.info.subdivision_length_m ? num(*s.info.subdivision_length_m, 2) : "not given"},
            {"compartments", std::to_string(s.compartments.size())},
            {"load cases", std::to_string(s.loadcases.size())},
            {"damage cases", std::to_string(s.damage_cases.size())},
@@ -533,6 +533,11 @@ ReportResult write_report(const Ship& ship, const ReportOptions& options) {
   out.html_path = (dir / "report.html").string();
   out.json_path = (dir / "report.json").string();
   std::ofstream(out.html_path) << page;
+  {
+    io::Json notes;
+    io::add_ship_notes(notes, ship);
+    for (const auto& [key, value] : notes.items()) b.doc[key] = json::parse(value.dump());
+  }
   std::ofstream(out.json_path) << b.doc.dump(2) << "\n";
   out.figures = b.figures;
   out.notes = b.notes;

@@ -14,18 +14,25 @@
 #include "floodline/hull/equilibrium.hpp"
 #include "floodline/hull/hull.hpp"
 #include "floodline/hull/hydrostatics.hpp"
+#include "floodline/hull/mesh.hpp"
 #include "floodline/regulations/probabilistic.hpp"
 
 namespace floodline::engine {
 
 using ShipType = regulations::ShipType;  // cargo | passenger (SOLAS II-1/2)
 
+// `ship:`. The SOLAS type and Ls are needed by the subdivision analyses only (index, cases, intermediate
+// flooding stages): a ship file for hydrostatics may leave them out (required_type / required_ls say so).
 struct ShipInfo {
   std::string name;
-  ShipType type = ShipType::cargo;
-  double subdivision_length_m = 0.0;  // Ls
-  double breadth_m = 0.0;             // B
+  std::optional<ShipType> type;
+  std::optional<double> subdivision_length_m;  // Ls
+  double breadth_m = 0.0;                      // B
+  std::string where;                           // for messages: the `ship:` map in its file
 };
+// The type and Ls, or an InputError naming the `ship:` map and `needed_by`.
+ShipType required_type(const ShipInfo& info, const std::string& needed_by);
+double required_ls_m(const ShipInfo& info, const std::string& needed_by);
 
 // The simple form of a load case: the whole condition's displacement and centre of gravity, the tanks'
 // contents included (levelled with the ship upright). The KG may be given instead as the intact GM (fluid)
@@ -54,6 +61,13 @@ struct SubdivisionSpec {
   std::string ds, dp, dl;  // load case names for the deepest, partial and light draughts
 };
 
+// What `repair: true` changed in one mesh file (hull or compartment), for stderr and JSON "mesh_repair".
+struct MeshRepairRecord {
+  std::string file;  // the mesh file; for a compartment, "FILE (compartment NAME)"
+  std::size_t triangles_before = 0, triangles_after = 0;
+  hull::MeshRepair repair;
+};
+
 struct Ship {
   std::string source_path;
   ShipInfo info;
@@ -67,6 +81,7 @@ struct Ship {
   std::optional<SubdivisionSpec> subdivision;
   std::optional<dynamics::RollProperties> roll;  // `roll:` — inertia and damping for the roll dynamics
   std::vector<std::string> warnings;
+  std::vector<MeshRepairRecord> mesh_repairs;  // one per mesh given with `repair: true`
   // `flood_openings:` openings water flows through in time (from/to: compartment indices, −1 the sea).
   std::vector<compartments::FloodOpening> flood_openings;
   // Compartments with `air_vented: false`: their air is trapped when they flood in time (`flood --air`).

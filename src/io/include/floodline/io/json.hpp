@@ -22,6 +22,12 @@ namespace floodline::io {
 using Json = nlohmann::ordered_json;
 
 // Hydrostatics at a waterplane; `mct_with_kg` replaces the MCT from BMl when a KG was given.
+// What loading the ship noticed, appended to every command's JSON document: "warnings" (the lines printed
+// on stderr as "warning: …") and "mesh_repair" (one record per mesh given with `repair: true`: counts of
+// each change, the enclosed volume before and after, and the changes in words with where they were).
+// Both are always present, possibly empty.
+void add_ship_notes(Json& doc, const engine::Ship& ship, const std::vector<std::string>& more_warnings = {});
+
 Json to_json(const hull::Hydrostatics& h, std::optional<double> mct_with_kg = std::nullopt);
 // A hydrostatic table as CSV: the keys of to_json as the header, one row per waterplane.
 std::string hydrostatics_csv(const std::vector<hull::Hydrostatics>& table,
