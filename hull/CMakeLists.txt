@@ -7,6 +7,7 @@ add_library(floodline_hull
   src/hydrostatics.cpp
   src/equilibrium.cpp
   src/mesh_cgal.cpp
+  src/stl.cpp
   src/mesh_repair_cgal.cpp
   src/parametric.cpp)
 add_library(floodline::hull ALIAS floodline_hull)

@@ -5,8 +5,11 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
+#include <utility>
 
 #include "floodline/base/error.hpp"
+#include "floodline/base/parallel.hpp"
 #include "moments.hpp"
 
 namespace floodline::hull {
@@ -197,8 +200,30 @@ Hull make_hull(TriangleMesh mesh, const HullParticulars& particulars, const std:
                std::vector<std::string>* warnings) {
   if (!(particulars.length_m > 0) || !(particulars.breadth_m > 0) || !(particulars.depth_m > 0))
     throw InputError(source, "length, breadth and depth must be positive", "check the hull's dimensions");
-  validate_hull_mesh(mesh, source, warnings);
-  return Hull(std::move(mesh), particulars);
+  // Validation and building the moment tree are independent and take about as long each (bench_hull
+  // BM_ValidateMesh28k, BM_BuildHull28k): they run side by side. The tree is only built from a mesh whose
+  // vertex numbers all exist and that encloses a volume, oriented the way validation will leave it (it
+  // flips exactly when the enclosed volume is negative); if validation fails, the tree is thrown away.
+  bool indices_ok = !mesh.triangles.empty();
+  for (const auto& t : mesh.triangles)
+    for (auto v : t) indices_ok = indices_ok && v >= 0 && static_cast<std::size_t>(v) < mesh.vertices.size();
+  for (const auto& v : mesh.vertices) indices_ok = indices_ok && v.allFinite();
+  const double volume = indices_ok ? enclosed_volume_m3(mesh) : 0.0;
+  if (!(std::abs(volume) > 0.0)) {
+    validate_hull_mesh(mesh, source, warnings);
+    return Hull(std::move(mesh), particulars);
+  }
+  TriangleMesh oriented = mesh;
+  if (volume < 0.0)
+    for (auto& t : oriented.triangles) std::swap(t[1], t[2]);
+  std::optional<Hull> hull;
+  parallel_for(2, 2, [&](std::size_t task) {
+    if (task == 0)
+      validate_hull_mesh(mesh, source, warnings);
+    else
+      hull.emplace(std::move(oriented), particulars);
+  });
+  return std::move(*hull);
 }
 
 }  // namespace floodline::hull

@@ -3,11 +3,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/STL.h>
 #include <CGAL/IO/polygon_soup_io.h>
-#include <CGAL/Polygon_mesh_processing/orientation.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
-#include <CGAL/Polygon_mesh_processing/self_intersections.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/box_intersection_d.h>
 
 #include <algorithm>
 #include <cmath>
@@ -18,14 +14,13 @@
 
 #include "floodline/base/error.hpp"
 #include "floodline/hull/mesh.hpp"
+#include "stl.hpp"
 
 namespace floodline::hull {
 namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
-using SurfaceMesh = CGAL::Surface_mesh<Point>;
-namespace PMP = CGAL::Polygon_mesh_processing;
 
 std::string fmt_point(const Eigen::Vector3d& p) {
   std::ostringstream s;
@@ -54,10 +49,8 @@ TriangleMesh read_mesh_file(const std::string& path) {
   std::vector<std::vector<std::size_t>> polygons;
   // CGAL picks the reader by extension; it wants it in lower case.
   bool ok = false;
-  if (ext == ".stl") {
-    std::ifstream in(path, std::ios::binary);
-    ok = CGAL::IO::read_STL(in, points, polygons);
-  } else if (ext == ".obj") {
+  if (ext == ".stl") return detail::read_stl(path);
+  if (ext == ".obj") {
     std::ifstream in(path);
     ok = CGAL::IO::read_OBJ(in, points, polygons);
   } else if (ext == ".off") {
@@ -141,6 +134,124 @@ Eigen::Vector3d tri_centroid(const TriangleMesh& m, std::size_t f) {
 constexpr const char* kNumbering =
     " (triangle numbers are 1-based, in the order of the file; coordinates in ship axes, m)";
 
+// A use of an edge by a triangle: the edge as (lo, hi) vertex numbers.
+struct Edge {
+  std::int32_t lo, hi;
+  std::uint32_t face;
+  bool forward;  // traversed lo → hi
+};
+
+// Vertices where two fans of triangles meet without sharing an edge (an hourglass): the corners of a
+// vertex are joined across every edge two triangles share; a vertex must end with one group. `edges` are
+// sorted and every edge is shared by exactly two triangles.
+std::string pinched_vertices(const TriangleMesh& mesh, const std::vector<Edge>& edges) {
+  const std::size_t n = 3 * mesh.triangles.size();
+  std::vector<std::uint32_t> parent(n);
+  for (std::size_t i = 0; i < n; ++i) parent[i] = static_cast<std::uint32_t>(i);
+  auto find = [&](std::uint32_t c) {
+    while (parent[c] != c) c = parent[c] = parent[parent[c]];
+    return c;
+  };
+  auto corner = [&](std::uint32_t face, std::int32_t v) {
+    const auto& t = mesh.triangles[face];
+    return static_cast<std::uint32_t>(3 * face + (t[0] == v ? 0 : t[1] == v ? 1 : 2));
+  };
+  for (std::size_t i = 0; i + 1 < edges.size(); i += 2)
+    for (std::int32_t v : {edges[i].lo, edges[i].hi}) {
+      const auto a = find(corner(edges[i].face, v)), b = find(corner(edges[i + 1].face, v));
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+  std::vector<std::int64_t> group(mesh.vertices.size(), -1);
+  Defects pinched;
+  std::vector<bool> reported(mesh.vertices.size(), false);
+  for (std::size_t c = 0; c < n; ++c) {
+    const auto v = static_cast<std::size_t>(mesh.triangles[c / 3][c % 3]);
+    const auto root = static_cast<std::int64_t>(find(static_cast<std::uint32_t>(c)));
+    if (group[v] < 0)
+      group[v] = root;
+    else if (group[v] != root && !reported[v]) {
+      reported[v] = true;
+      pinched.add("vertex " + std::to_string(v + 1) + " at " + fmt_point(mesh.vertices[v]));
+    }
+  }
+  return pinched.count ? pinched.text("vertex(es) where parts of the surface touch without sharing an edge")
+                       : std::string();
+}
+
+// Pairs of triangles (a < b, sorted) that intersect other than in a shared edge or vertex: candidate pairs
+// from CGAL's box intersection (O(n log n)), each tested with exact predicates as Polygon Mesh Processing
+// does (a shared edge intersects only when the two triangles are coplanar and fold onto each other; a
+// shared vertex only when an opposite edge pierces the other triangle). Works on the triangles as they
+// are, without building a halfedge mesh: this was most of the validation time.
+std::vector<std::pair<std::size_t, std::size_t>> self_intersections(const TriangleMesh& mesh,
+                                                                    const std::vector<Point>& pts) {
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
+  std::vector<Box> boxes;
+  boxes.reserve(mesh.triangles.size());
+  auto corner = [&](std::size_t f, int k) -> const Point& {
+    return pts[static_cast<std::size_t>(mesh.triangles[f][static_cast<std::size_t>(k)])];
+  };
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
+    boxes.emplace_back(corner(f, 0).bbox() + corner(f, 1).bbox() + corner(f, 2).bbox(), f);
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  auto test = [&](const Box& ba, const Box& bb) {
+    const std::size_t a = ba.info(), b = bb.info();
+    const auto& ta = mesh.triangles[a];
+    const auto& tb = mesh.triangles[b];
+    int shared = 0, ia = -1, ib = -1;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        if (ta[static_cast<std::size_t>(i)] == tb[static_cast<std::size_t>(j)]) {
+          ++shared;
+          ia = i;
+          ib = j;
+        }
+    bool hit = false;
+    if (shared >= 3) {
+      hit = true;  // the same triangle twice
+    } else if (shared == 2) {
+      // The corners not on the shared edge.
+      int ra = 0, rb = 0;
+      for (int i = 0; i < 3; ++i) {
+        bool on = false;
+        for (int j = 0; j < 3; ++j)
+          on = on || ta[static_cast<std::size_t>(i)] == tb[static_cast<std::size_t>(j)];
+        if (!on) ra = i;
+        on = false;
+        for (int j = 0; j < 3; ++j)
+          on = on || tb[static_cast<std::size_t>(i)] == ta[static_cast<std::size_t>(j)];
+        if (!on) rb = i;
+      }
+      const Point& p = corner(a, (ra + 1) % 3);
+      const Point& q = corner(a, (ra + 2) % 3);
+      const Point& r = corner(a, ra);
+      const Point& s = corner(b, rb);
+      hit = CGAL::coplanar(p, q, r, s) && CGAL::coplanar_orientation(p, q, r, s) == CGAL::POSITIVE;
+    } else if (shared == 1) {
+      const Kernel::Triangle_3 t1(corner(a, 0), corner(a, 1), corner(a, 2)),
+          t2(corner(b, 0), corner(b, 1), corner(b, 2));
+      const Kernel::Segment_3 s1(corner(a, (ia + 1) % 3), corner(a, (ia + 2) % 3));
+      const Kernel::Segment_3 s2(corner(b, (ib + 1) % 3), corner(b, (ib + 2) % 3));
+      // A segment with both ends strictly on one side of the other triangle's plane cannot meet it: two
+      // orientation predicates settle most neighbour pairs before the full test.
+      auto may_meet = [&](std::size_t f, const Kernel::Segment_3& seg) {
+        const auto o1 = CGAL::orientation(corner(f, 0), corner(f, 1), corner(f, 2), seg.source());
+        const auto o2 = CGAL::orientation(corner(f, 0), corner(f, 1), corner(f, 2), seg.target());
+        return !(o1 == o2 && o1 != CGAL::COPLANAR);
+      };
+      hit =
+          (may_meet(a, s2) && CGAL::do_intersect(t1, s2)) || (may_meet(b, s1) && CGAL::do_intersect(t2, s1));
+    } else {
+      hit = CGAL::do_intersect(Kernel::Triangle_3(corner(a, 0), corner(a, 1), corner(a, 2)),
+                               Kernel::Triangle_3(corner(b, 0), corner(b, 1), corner(b, 2)));
+    }
+    if (hit) out.emplace_back(std::min(a, b), std::max(a, b));
+  };
+  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), test);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 }  // namespace
 
 MeshCheck check_and_orient_mesh(TriangleMesh& mesh) {
@@ -159,8 +270,6 @@ MeshCheck check_and_orient_mesh(TriangleMesh& mesh) {
     points.emplace_back(v[0], v[1], v[2]);
   }
   // Degenerate triangles: repeated or collinear corners (exact predicate).
-  std::vector<std::vector<std::size_t>> polygons;
-  polygons.reserve(mesh.triangles.size());
   Defects degenerate;
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
     const auto& t = mesh.triangles[f];
@@ -173,7 +282,6 @@ MeshCheck check_and_orient_mesh(TriangleMesh& mesh) {
                c = static_cast<std::size_t>(t[2]);
     if (a == b || b == c || a == c || CGAL::collinear(points[a], points[b], points[c]))
       degenerate.add(tri(f) + " at " + fmt_point(tri_centroid(mesh, f)));
-    polygons.push_back({a, b, c});
   }
   if (degenerate.count > 0) {
     check.errors.push_back(degenerate.text("degenerate triangle(s) (zero area)") + kNumbering);
@@ -181,11 +289,6 @@ MeshCheck check_and_orient_mesh(TriangleMesh& mesh) {
   }
   // Edges: each must join exactly two triangles that traverse it in opposite directions. One sort of the
   // (undirected) edges finds every open, over-shared and inconsistently oriented edge with its place.
-  struct Edge {
-    std::int32_t lo, hi;
-    std::uint32_t face;
-    bool forward;  // traversed lo → hi
-  };
   std::vector<Edge> edges;
   edges.reserve(3 * mesh.triangles.size());
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
@@ -233,30 +336,23 @@ MeshCheck check_and_orient_mesh(TriangleMesh& mesh) {
     check.errors.push_back("the mesh is open: " + open.text("border edge(s)") + kNumbering);
     return check;
   }
-  if (!PMP::is_polygon_soup_a_polygon_mesh(polygons)) {
-    check.errors.push_back(
-        "the mesh is not manifold: a vertex joins two parts of the surface that share no edge (a pinched "
-        "vertex)");
+  if (const std::string pinched = pinched_vertices(mesh, edges); !pinched.empty()) {
+    check.errors.push_back("the mesh is not manifold: " + pinched + kNumbering);
     return check;
   }
-  SurfaceMesh sm;
-  PMP::polygon_soup_to_polygon_mesh(points, polygons, sm);
-  std::vector<std::pair<SurfaceMesh::Face_index, SurfaceMesh::Face_index>> pairs;
-  PMP::self_intersections(sm, std::back_inserter(pairs));
+  const auto pairs = self_intersections(mesh, points);
   if (!pairs.empty()) {
-    // polygon_soup_to_polygon_mesh keeps the soup's face order, so face i is triangle i of the file.
     Defects crossing;
-    for (const auto& p : pairs) {
-      const auto a = static_cast<std::size_t>(p.first), b = static_cast<std::size_t>(p.second);
-      crossing.add("triangles " + std::to_string(std::min(a, b) + 1) + " and " +
-                   std::to_string(std::max(a, b) + 1) + " at " +
-                   fmt_point(tri_centroid(mesh, std::min(a, b))));
-    }
+    for (const auto& [a, b] : pairs)
+      crossing.add("triangles " + std::to_string(a + 1) + " and " + std::to_string(b + 1) + " at " +
+                   fmt_point(tri_centroid(mesh, a)));
     check.errors.push_back("the mesh intersects itself: " + crossing.text("pair(s) of triangles") +
                            kNumbering);
     return check;
   }
-  if (!PMP::is_outward_oriented(sm)) {
+  // Closed, manifold, consistently oriented and free of self-intersections: the enclosed volume is
+  // positive exactly when the normals point outwards.
+  if (enclosed_volume_m3(mesh) < 0.0) {
     for (auto& t : mesh.triangles) std::swap(t[1], t[2]);
     check.warnings.push_back("the mesh's normals pointed inwards; it was re-oriented outwards");
   }

@@ -2,8 +2,12 @@
 // free-trim GZ curve 0–80° in 1° steps ≤ 20 ms). Figures and machine: docs/performance.md.
 #include <benchmark/benchmark.h>
 
+#include <map>
+#include <string>
+
 #include "floodline/hull/equilibrium.hpp"
 #include "floodline/hull/hydrostatics.hpp"
+#include "floodline/hull/mesh.hpp"
 #include "test_hulls.hpp"
 
 namespace fh = floodline::hull;
@@ -48,5 +52,53 @@ static void BM_GzCurve0to80_20k(benchmark::State& state) {
   state.counters["points"] = static_cast<double>(heels.size());
 }
 BENCHMARK(BM_GzCurve0to80_20k)->Unit(benchmark::kMillisecond);
+
+// Loading a hull as a real ship does (issue: real meshes — 28 500 triangles took ~0.2 s of a 0.24 s `gz`
+// run): reading the file, validating it, building the moment tree. A Wigley hull of 121 stations x 61
+// waterlines has 28 800 triangles.
+namespace {
+const std::string& mesh_file(const std::string& ext) {
+  static std::map<std::string, std::string> files;
+  auto it = files.find(ext);
+  if (it != files.end()) return it->second;
+  fh::WigleyParameters p;
+  p.stations = 121;
+  p.waterlines = 61;
+  const std::string path = (floodline::testing::temp_dir("bench") / ("wigley28k" + ext)).string();
+  fh::write_mesh_file(fh::make_wigley_mesh(p), path);
+  return files[ext] = path;
+}
+}  // namespace
+
+static void BM_ReadMesh28k(benchmark::State& state, const std::string& ext) {
+  const std::string& path = mesh_file(ext);
+  for (auto _ : state) benchmark::DoNotOptimize(fh::read_mesh_file(path));
+}
+BENCHMARK_CAPTURE(BM_ReadMesh28k, stl, std::string(".stl"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReadMesh28k, off, std::string(".off"))->Unit(benchmark::kMillisecond);
+
+static void BM_ValidateMesh28k(benchmark::State& state) {
+  const fh::TriangleMesh mesh = fh::read_mesh_file(mesh_file(".off"));
+  for (auto _ : state) {
+    fh::TriangleMesh m = mesh;
+    benchmark::DoNotOptimize(fh::check_and_orient_mesh(m));
+  }
+}
+BENCHMARK(BM_ValidateMesh28k)->Unit(benchmark::kMillisecond);
+
+static void BM_BuildHull28k(benchmark::State& state) {
+  const fh::TriangleMesh mesh = fh::read_mesh_file(mesh_file(".off"));
+  for (auto _ : state) benchmark::DoNotOptimize(fh::Hull(mesh, fh::particulars_from_extent(mesh)));
+}
+BENCHMARK(BM_BuildHull28k)->Unit(benchmark::kMillisecond);
+
+static void BM_LoadHull28k(benchmark::State& state) {  // the three together, as the ship loader does
+  const std::string& path = mesh_file(".stl");
+  for (auto _ : state) {
+    fh::TriangleMesh m = fh::read_mesh_file(path);
+    benchmark::DoNotOptimize(fh::make_hull(std::move(m), {100, 10, 10, 50}, path));
+  }
+}
+BENCHMARK(BM_LoadHull28k)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -174,3 +174,31 @@ TEST(Lofting, BadStationsAreInputErrors) {
   EXPECT_THROW(fh::loft_stations(nan, "t.csv"), floodline::InputError);
   EXPECT_THROW(fh::make_box_mesh(0, 1, 1), floodline::InputError);
 }
+
+TEST(MeshFiles, BinaryStlWhoseHeaderSaysSolidIsReadAsBinary) {
+  const auto dir = ft::temp_dir("stl-solid");
+  const fh::TriangleMesh box = fh::make_box_mesh(10, 4, 3);
+  const std::string path = (dir / "box.stl").string();
+  fh::write_mesh_file(box, path);
+  {  // some exporters write "solid NAME" into the 80-byte header of a binary file
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.write("solid box", 9);
+  }
+  const fh::TriangleMesh m = fh::read_mesh_file(path);
+  EXPECT_EQ(m.triangles.size(), 12u);
+  EXPECT_EQ(m.vertices.size(), 8u);  // shared corners merged
+  EXPECT_NEAR(fh::enclosed_volume_m3(m), 120.0, 1e-9);
+}
+
+TEST(MeshFiles, AsciiStlFacetOfFourVerticesNamesTheLine) {
+  const auto dir = ft::temp_dir("stl-bad");
+  const std::string path = (dir / "bad.stl").string();
+  std::ofstream(path) << "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 1 0\n"
+                         "vertex 0 1 0\nendloop\nendfacet\nendsolid s\n";
+  try {
+    fh::read_mesh_file(path);
+    FAIL() << "accepted a facet of four vertices";
+  } catch (const floodline::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.stl:7"), std::string::npos) << e.what();
+  }
+}
