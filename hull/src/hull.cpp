@@ -193,6 +193,7 @@ HullParticulars particulars_from_extent(const TriangleMesh& mesh) {
   p.breadth_m = hi[1] - lo[1];
   p.depth_m = hi[2] - lo[2];
   p.x_reference_m = lo[0] + 0.5 * p.length_m;
+  p.length_is_lpp = false;
   return p;
 }
 

@@ -1,7 +1,10 @@
 #include "floodline/hull/hydrostatics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
+#include <utility>
 
 #include "floodline/base/error.hpp"
 #include "moments.hpp"
@@ -240,6 +243,52 @@ double midship_area(const Hull& hull, const Eigen::Vector3d& n, double offset_m)
   return area;
 }
 
+// Extent of the waterline along two directions of the waterplane: the points where the plane crosses the
+// edges of the triangles it cuts (only nodes the plane crosses are visited). Corners with h >= 0 are dry,
+// as in the immersed integrals. Returns {extent along e1, extent along e2}.
+std::pair<double, double> waterline_extent(const Hull& hull, const Eigen::Vector3d& normal, double offset_m,
+                                           const Eigen::Vector3d& e1, const Eigen::Vector3d& e2) {
+  const Eigen::Vector3d& o = hull.origin();
+  const double n[3] = {normal[0], normal[1], normal[2]};
+  const double c = offset_m - normal.dot(o);
+  const double an[3] = {std::abs(n[0]), std::abs(n[1]), std::abs(n[2])};
+  double lo1 = std::numeric_limits<double>::infinity(), hi1 = -lo1, lo2 = lo1, hi2 = -lo1;
+  std::int32_t stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const detail::MomentNode& node = hull.nodes()[static_cast<std::size_t>(stack[--top])];
+    const double hc = n[0] * node.centre[0] + n[1] * node.centre[1] + n[2] * node.centre[2] - c;
+    const double r = an[0] * node.half[0] + an[1] * node.half[1] + an[2] * node.half[2];
+    if (hc - r >= 0.0 || hc + r < 0.0) continue;  // not crossed
+    if (node.count < 0) {
+      stack[top++] = node.right;
+      stack[top++] = node.first;
+      continue;
+    }
+    for (std::int32_t i = node.first; i < node.first + node.count; ++i) {
+      const detail::TriangleCorners& t = hull.corners()[static_cast<std::size_t>(i)];
+      double h[3];
+      for (int v = 0; v < 3; ++v) h[v] = n[0] * t.v[v][0] + n[1] * t.v[v][1] + n[2] * t.v[v][2] - c;
+      for (int v = 0; v < 3; ++v) {
+        const int w = (v + 1) % 3;
+        if ((h[v] < 0.0) == (h[w] < 0.0)) continue;
+        const double s = h[v] / (h[v] - h[w]);
+        const Eigen::Vector3d p(t.v[v][0] + s * (t.v[w][0] - t.v[v][0]),
+                                t.v[v][1] + s * (t.v[w][1] - t.v[v][1]),
+                                t.v[v][2] + s * (t.v[w][2] - t.v[v][2]));
+        const double a = e1.dot(p), b = e2.dot(p);
+        lo1 = std::min(lo1, a);
+        hi1 = std::max(hi1, a);
+        lo2 = std::min(lo2, b);
+        hi2 = std::max(hi2, b);
+      }
+    }
+  }
+  if (!(hi1 >= lo1)) return {0.0, 0.0};
+  return {hi1 - lo1, hi2 - lo2};
+}
+
 }  // namespace
 
 Hydrostatics hydrostatics(const Hull& hull, const Waterplane& wp, const Environment& env) {
@@ -266,10 +315,24 @@ Hydrostatics hydrostatics(const Hull& hull, const Waterplane& wp, const Environm
   h.kb_m = b[2];
   h.wetted_area_m2 = in.wetted_area_m2;
   h.midship_area_m2 = midship_area(hull, n, att.offset_m);
-  const double t = wp.draft_m;
-  if (t > 0) h.cb = h.volume_m3 / (hp.length_m * hp.breadth_m * t);
-  if (t > 0) h.cm = h.midship_area_m2 / (hp.breadth_m * t);
-  if (h.midship_area_m2 > 0) h.cp = h.volume_m3 / (h.midship_area_m2 * hp.length_m);
+  const double st = std::sin(att.trim_angle_rad), ct = std::cos(att.trim_angle_rad);
+  const double sh = std::sin(att.heel_rad), ch = std::cos(att.heel_rad);
+  const Eigen::Vector3d e_long(ct, -st * sh, -st * ch);  // in the waterplane, along the ship
+  const Eigen::Vector3d e_tran(0.0, ch, -sh);            // in the waterplane, across the ship
+  if (h.status == HydrostaticsStatus::floating) {
+    // Lwl along the waterplane's trace on the centreplane, Bwl square to it in the waterplane: a wall-sided
+    // hull's sides are parallel to that trace at any heel and trim, so Bwl is the distance between them.
+    const Eigen::Vector3d along = Eigen::Vector3d(n[2], 0.0, -n[0]).normalized();
+    const Eigen::Vector3d across = n.cross(along);
+    std::tie(h.lwl_m, h.bwl_m) = waterline_extent(hull, n, att.offset_m, along, across);
+  }
+  h.basis_is_lpp = hp.length_is_lpp;
+  h.basis_length_m = hp.length_is_lpp ? hp.length_m : h.lwl_m;
+  h.basis_breadth_m = h.bwl_m;
+  const double t = wp.draft_m, L = h.basis_length_m, B = h.basis_breadth_m;
+  if (t > 0 && L > 0 && B > 0) h.cb = h.volume_m3 / (L * B * t);
+  if (t > 0 && B > 0) h.cm = h.midship_area_m2 / (B * t);
+  if (h.midship_area_m2 > 0 && L > 0) h.cp = h.volume_m3 / (h.midship_area_m2 * L);
   h.kmt_m = h.kb_m;
   h.kml_m = h.kb_m;
   if (h.status == HydrostaticsStatus::floating) {
@@ -279,10 +342,6 @@ Hydrostatics hydrostatics(const Hull& hull, const Waterplane& wp, const Environm
     h.lcf_m = f[0];
     h.tcf_m = f[1];
     const Eigen::Matrix3d central = in.waterplane_second_m4 - a * (f * f.transpose());
-    const double st = std::sin(att.trim_angle_rad), ct = std::cos(att.trim_angle_rad);
-    const double sh = std::sin(att.heel_rad), ch = std::cos(att.heel_rad);
-    const Eigen::Vector3d e_long(ct, -st * sh, -st * ch);  // in the waterplane, along the ship
-    const Eigen::Vector3d e_tran(0.0, ch, -sh);            // in the waterplane, across the ship
     h.it_m4 = e_tran.dot(central * e_tran);
     h.il_m4 = e_long.dot(central * e_long);
     h.bmt_m = h.it_m4 / h.volume_m3;
@@ -291,7 +350,7 @@ Hydrostatics hydrostatics(const Hull& hull, const Waterplane& wp, const Environm
     h.kml_m = h.kb_m + h.bml_m;
     h.tpc_t_per_cm = a * env.water_density_t_per_m3 / 100.0;
     h.mct_tm_per_cm = h.displacement_t * h.bml_m / (100.0 * hp.length_m);
-    h.cwp = a / scale_area;
+    if (L > 0 && B > 0) h.cwp = a / (L * B);
   }
   return h;
 }

@@ -118,3 +118,103 @@ TEST(RealMeshes, FrameKeysAreCheckedAndBelongToMeshes) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("mesh file only"), std::string::npos) << r.err;
 }
+
+namespace {
+
+// A ship file around a mesh with the given ship.breadth_m; returns stderr of `hydrostatics --draft 4`.
+ft::CliRun hydrostatics_of(const std::string& name, const fh::TriangleMesh& mesh, double breadth_m,
+                           const std::string& hull_extra = "") {
+  const auto dir = ft::temp_dir("plaus-" + name);
+  fh::write_mesh_file(mesh, (dir / "hull.off").string());
+  std::ofstream((dir / "ship.yaml").string())
+      << "ship: {name: " << name << ", breadth_m: " << breadth_m << "}\nhull:\n  mesh: hull.off\n"
+      << hull_extra;
+  return run("hydrostatics " + (dir / "ship.yaml").string() + " --draft 4 --json");
+}
+
+fh::TriangleMesh mirrored(fh::TriangleMesh m, const Eigen::Vector3d& scale, const Eigen::Vector3d& shift) {
+  for (auto& v : m.vertices) v = v.cwiseProduct(scale) + shift;
+  if (scale.prod() < 0)
+    for (auto& t : m.triangles) std::swap(t[1], t[2]);
+  return m;
+}
+
+}  // namespace
+
+TEST(HullPlausibility, AShipInShipAxesGivesNoWarning) {
+  const auto transom = fh::loft_stations(ft::transom_stations());
+  const double transom_breadth = 2.0 * fh::Hull(transom, fh::particulars_from_extent(transom)).box_max().y();
+  for (const auto& [mesh, b] :
+       {std::pair{fh::make_wigley_mesh(ft::wigley_params()), 10.0}, std::pair{transom, transom_breadth}}) {
+    const auto r = hydrostatics_of("good", mesh, b);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
+    EXPECT_TRUE(json::parse(r.out)["warnings"].empty());
+  }
+}
+
+TEST(HullPlausibility, UpsideDownBowAftKeelOffAndAsymmetryAreWarned) {
+  const fh::TriangleMesh wigley = fh::make_wigley_mesh(ft::wigley_params());
+  struct Case {
+    std::string name, expect;
+    fh::TriangleMesh mesh;
+    double breadth;
+  };
+  const std::vector<Case> cases = {
+      {"upside-down", "upside-down", mirrored(wigley, {1, -1, -1}, {0, 0, 10}), 10},
+      {"bow-aft", "bow looks as if it were at the AP",
+       mirrored(fh::loft_stations(ft::transom_stations()), {-1, -1, 1}, {120, 0, 0}), 16.0},
+      {"keel", "not on the baseline", ft::translated(wigley, {0, 0, -2}), 10},
+      {"asymmetric", "not symmetric", ft::translated(wigley, {0, 1.5, 0}), 10},
+      {"breadth", "ship.breadth_m = 11", wigley, 11},
+  };
+  for (const auto& c : cases) {
+    const auto r = hydrostatics_of(c.name, c.mesh, c.breadth);
+    ASSERT_EQ(r.status, 0) << c.name << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.name << ": " << r.err;
+    const json j = json::parse(r.out);
+    ASSERT_FALSE(j["warnings"].empty()) << c.name;
+    EXPECT_NE(j["warnings"].dump().find(c.expect), std::string::npos) << c.name;
+  }
+  // The fix the warning names: the upside-down file with axes {z: down} and its origin is a good hull.
+  const auto fixed = hydrostatics_of("upside-down-fixed", mirrored(wigley, {1, 1, -1}, {0, 0, 10}), 10,
+                                     "  axes: {z: down}\n  origin_m: [0, 0, 10]\n");
+  ASSERT_EQ(fixed.status, 0) << fixed.err;
+  EXPECT_EQ(fixed.err.find("warning"), std::string::npos) << fixed.err;
+}
+
+TEST(FormCoefficients, AreOnLwlAndBwlForAFlaredPrism) {
+  // A V-section prism 50 m long, 12 m wide at the deck 8 m above the keel: at any draft T the waterline
+  // breadth is 12 T/8 and Cb = Cm = 1/2, Cp = Cwp = 1 exactly on (Lwl, Bwl, T); on the mesh's bounding box
+  // Cb would be T/16.
+  std::vector<fh::Station> st(2);
+  for (int i = 0; i < 2; ++i) st[static_cast<std::size_t>(i)] = {50.0 * i, {0.0, 8.0}, {0.0, 6.0}};
+  const auto r = hydrostatics_of("prism", fh::loft_stations(st), 6.0);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json h = json::parse(r.out)["hydrostatics"][0];
+  EXPECT_NEAR(h["bwl_m"].get<double>(), 6.0, 1e-12);
+  EXPECT_NEAR(h["lwl_m"].get<double>(), 50.0, 1e-12);
+  EXPECT_NEAR(h["cb"].get<double>(), 0.5, 1e-12);
+  EXPECT_NEAR(h["cm"].get<double>(), 0.5, 1e-12);
+  EXPECT_NEAR(h["cp"].get<double>(), 1.0, 1e-12);
+  EXPECT_NEAR(h["cwp"].get<double>(), 1.0, 1e-12);
+  EXPECT_EQ(h["coefficients_basis"]["length"], "Lwl");  // no lpp_m given
+  EXPECT_EQ(h["coefficients_basis"]["breadth"], "Bwl");
+}
+
+TEST(FormCoefficients, BasisIsLppWhereTheShipFileGivesIt) {
+  const auto ship = mesh_ship("lpp", fh::make_wigley_mesh(ft::wigley_params()), "", "hull.off");
+  const auto r = run("hydrostatics " + ship + " --draft 3.125 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json h = json::parse(r.out)["hydrostatics"][0];
+  EXPECT_EQ(h["coefficients_basis"]["length"], "Lpp");
+  // Wigley at T = 3.125 m, a waterline of the mesh (design draft 6.25 m): Bwl = B (1 − (3.125/6.25)²)
+  // exactly on the polyhedron, and Cb = ∇/(L Bwl T).
+  const double bwl = 10.0 * (1.0 - std::pow(3.125 / 6.25, 2));
+  EXPECT_NEAR(h["bwl_m"].get<double>(), bwl, 1e-9);
+  EXPECT_NEAR(h["cb"].get<double>(), h["volume_m3"].get<double>() / (100.0 * bwl * 3.125), 1e-12);
+  const auto text = run("hydrostatics " + ship + " --draft 3");
+  EXPECT_NE(text.out.find("form coefficients on Lpp = 100 m and the waterline breadth Bwl"),
+            std::string::npos)
+      << text.out;
+}

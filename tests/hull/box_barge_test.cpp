@@ -176,3 +176,19 @@ TEST(BoxBarge, TooHeavySinksWithAStatus) {
   EXPECT_EQ(p.gz_m, 0.0);
   EXPECT_FALSE(p.waterplane_defined);
 }
+
+TEST(BoxBarge, WaterlineLengthBreadthAndCoefficientsAreTheBoxsAtAnyHeel) {
+  // Below deck-edge immersion a box's waterplane is a rectangle L x B/cos φ: Lwl = L, Bwl = B/cos φ; upright
+  // Cb = Cm = Cp = Cwp = 1 on (Lpp, Bwl, T).
+  const fh::Hull h = ft::box_barge();
+  for (double heel_deg : {0.0, 10.0, 25.0}) {
+    const double phi = heel_deg * 3.14159265358979323846 / 180.0;
+    const auto s = fh::hydrostatics(h, {5.0, phi, 0.0}, {});
+    EXPECT_NEAR(s.lwl_m, 100.0, 1e-9) << heel_deg;
+    EXPECT_NEAR(s.bwl_m, 20.0 / std::cos(phi), 1e-9) << heel_deg;
+    EXPECT_TRUE(s.basis_is_lpp);
+    EXPECT_DOUBLE_EQ(s.basis_length_m, 100.0);
+  }
+  const auto up = fh::hydrostatics(h, {5.0, 0.0, 0.0}, {});
+  for (double c : {up.cb, up.cm, up.cp, up.cwp}) EXPECT_NEAR(c, 1.0, 1e-12);
+}

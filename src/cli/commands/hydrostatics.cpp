@@ -50,24 +50,27 @@ int run(const HydrostaticsOptions& o) {
     return kExitOk;
   }
   fmt::print(
-      "{} — {}\nheel {:.2f}°, trim {:.3f} m, ρ = {} t/m³{}\n\n", ship.info.name, ship.hull_description,
+      "{} — {}\nheel {:.2f}°, trim {:.3f} m, ρ = {} t/m³{}\n", ship.info.name, ship.hull_description,
       o.heel_deg, o.trim_m, ship.environment.water_density_t_per_m3,
       o.vcg ? fmt::format(", MCT with KG = {} m", *o.vcg) : std::string(", MCT from BMl (no KG given)"));
+  const bool on_lpp = ship.hull.particulars().length_is_lpp;
+  fmt::print("form coefficients on {} and the waterline breadth Bwl at each draft, T at x = {} m\n\n",
+             on_lpp ? fmt::format("Lpp = {} m", lpp) : std::string("Lwl (no Lpp given: hull.lpp_m)"),
+             ship.hull.particulars().x_reference_m);
   fmt::print(
-      "{:>8} {:>11} {:>11} {:>8} {:>8} {:>10} {:>8} {:>8} {:>9} {:>8} {:>8} {:>10} {:>6} {:>6} {:>6} {:>6} "
-      "{:>10} "
-      "{}\n",
+      "{:>8} {:>11} {:>11} {:>8} {:>8} {:>10} {:>8} {:>8} {:>9} {:>8} {:>8} {:>10} {:>8} {:>7} {:>6} {:>6} "
+      "{:>6} {:>6} {:>10} {}\n",
       "T m", "Δ t", "∇ m³", "LCB m", "KB m", "Awp m²", "LCF m", "BMt m", "BMl m", "KMt m", "TPC t/cm",
-      "MCT t·m/cm", "Cb", "Cp", "Cm", "Cwp", "S m²", "status");
+      "MCT t·m/cm", "Lwl m", "Bwl m", "Cb", "Cp", "Cm", "Cwp", "S m²", "status");
   for (std::size_t k = 0; k < table.size(); ++k) {
     const auto& h = table[k];
     const double m = mct[k].value_or(h.mct_tm_per_cm);
     fmt::print(
         "{:8.3f} {:11.2f} {:11.2f} {:8.3f} {:8.3f} {:10.2f} {:8.3f} {:8.3f} {:9.3f} {:8.3f} {:8.3f} {:10.3f} "
-        "{:6.4f} {:6.4f} {:6.4f} {:6.4f} {:10.2f} {}\n",
+        "{:8.3f} {:7.3f} {:6.4f} {:6.4f} {:6.4f} {:6.4f} {:10.2f} {}\n",
         h.waterplane.draft_m, h.displacement_t, h.volume_m3, h.lcb_m, h.kb_m, h.waterplane_area_m2, h.lcf_m,
-        h.bmt_m, h.bml_m, h.kmt_m, h.tpc_t_per_cm, m, h.cb, h.cp, h.cm, h.cwp, h.wetted_area_m2,
-        hull::to_string(h.status));
+        h.bmt_m, h.bml_m, h.kmt_m, h.tpc_t_per_cm, m, h.lwl_m, h.bwl_m, h.cb, h.cp, h.cm, h.cwp,
+        h.wetted_area_m2, hull::to_string(h.status));
   }
   return kExitOk;
 }

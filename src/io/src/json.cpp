@@ -57,10 +57,17 @@ Json to_json(const hull::Hydrostatics& h, std::optional<double> mct_with_kg) {
   j["kml_m"] = h.kml_m;
   j["tpc_t_per_cm"] = h.tpc_t_per_cm;
   j["mct_tm_per_cm"] = mct_with_kg ? *mct_with_kg : h.mct_tm_per_cm;
+  j["lwl_m"] = h.lwl_m;
+  j["bwl_m"] = h.bwl_m;
   j["cb"] = h.cb;
   j["cp"] = h.cp;
   j["cm"] = h.cm;
   j["cwp"] = h.cwp;
+  j["coefficients_basis"] = {{"length", h.basis_is_lpp ? "Lpp" : "Lwl"},
+                             {"length_m", h.basis_length_m},
+                             {"breadth", "Bwl"},
+                             {"breadth_m", h.basis_breadth_m},
+                             {"draft", "draft_m (at x_reference_m)"}};
   j["wetted_area_m2"] = h.wetted_area_m2;
   j["midship_area_m2"] = h.midship_area_m2;
   return j;
@@ -170,7 +177,16 @@ std::string hydrostatics_csv(const std::vector<hull::Hydrostatics>& table,
   std::string csv;
   bool header = true;
   for (std::size_t k = 0; k < table.size(); ++k) {
-    const Json j = to_json(table[k], mct_with_kg[k]);
+    // One column per value; the basis object flattens to coefficients_basis_length, ..._length_m, ...
+    const Json row = to_json(table[k], mct_with_kg[k]);
+    Json j = Json::object();
+    for (auto it = row.begin(); it != row.end(); ++it) {
+      if (!it->is_object()) {
+        j[it.key()] = *it;
+        continue;
+      }
+      for (auto sub = it->begin(); sub != it->end(); ++sub) j[it.key() + "_" + sub.key()] = *sub;
+    }
     if (header) {
       std::string line;
       for (auto it = j.begin(); it != j.end(); ++it) line += (line.empty() ? "" : ",") + it.key();

@@ -12,6 +12,7 @@
 #include "floodline/base/error.hpp"
 #include "floodline/hull/mesh.hpp"
 #include "floodline/hull/parametric.hpp"
+#include "floodline/engine/plausibility.hpp"
 #include "floodline/io/ship_file.hpp"
 #include "floodline/regulations/intermediate.hpp"
 #include "yaml_reader.hpp"
@@ -211,6 +212,7 @@ HullSource read_hull(MapReader& ship_reader, const std::string& file, const fs::
   if (lpp) {
     h.particulars.length_m = *lpp;
     h.particulars.x_reference_m = 0.5 * *lpp;
+    h.particulars.length_is_lpp = true;
   }
   if (x_ref) h.particulars.x_reference_m = *x_ref;
   r.finish();
@@ -726,6 +728,7 @@ Ship load_ship(const std::string& path) {
   read_subdivision(top, path, names, ship);
   read_roll(top, path, ship);
   top.finish();
+  for (auto& w : hull_plausibility_warnings(ship)) ship.warnings.push_back(std::move(w));
   return ship;
 }
 

@@ -16,6 +16,9 @@ struct HullParticulars {
   double breadth_m = 0.0;      // moulded breadth B
   double depth_m = 0.0;        // moulded depth D (deck at side amidships)
   double x_reference_m = 0.0;  // where "draft" is measured (Lpp/2 by convention)
+  // true: length_m is the Lpp (given, or defined by the geometry); false: it is only the mesh's x extent,
+  // and the form coefficients take Lwl instead.
+  bool length_is_lpp = true;
 };
 
 namespace detail {
@@ -92,7 +95,7 @@ class Hull {
 Hull make_hull(TriangleMesh mesh, const HullParticulars& particulars, const std::string& source,
                std::vector<std::string>* warnings = nullptr);
 
-// Particulars from the mesh extents: Lpp = x extent (AP at the mesh's aft end must be x = 0 for drafts to
+// Particulars from the mesh extents (length_is_lpp false): Lpp = x extent (AP at the mesh's aft end must be x = 0 for drafts to
 // mean what interfaces.md says), B = y extent, D = z extent, reference at Lpp/2.
 HullParticulars particulars_from_extent(const TriangleMesh& mesh);
 

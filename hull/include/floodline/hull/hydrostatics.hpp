@@ -66,7 +66,16 @@ struct Hydrostatics {
   double bmt_m = 0, bml_m = 0, kmt_m = 0, kml_m = 0;
   double tpc_t_per_cm = 0;
   double mct_tm_per_cm = 0;  // Δ·BMl/(100 Lpp): the table value (KG unknown); see mct_tm_per_cm() with KG
-  double cb = 0, cp = 0, cm = 0, cwp = 0;  // with Lpp, B and the draft amidships
+  // The waterline's extent, both measured in the waterplane: Lwl along the plane's trace on the centreplane
+  // y = 0, Bwl square to that trace (at heel, the breadth of the heeled waterplane: B/cos φ for a box).
+  // 0 when there is no waterplane.
+  double lwl_m = 0, bwl_m = 0;
+  // Form coefficients on the basis naval architects use: length Lpp where the ship file gives it (or the
+  // geometry defines it: box, Wigley, parametric), else Lwl; breadth Bwl at this draft; the draft at
+  // x_reference (amidships). Cb = ∇/(L·Bwl·T), Cm = Am/(Bwl·T), Cp = ∇/(Am·L), Cwp = Awp/(L·Bwl).
+  double cb = 0, cp = 0, cm = 0, cwp = 0;
+  double basis_length_m = 0, basis_breadth_m = 0;
+  bool basis_is_lpp = true;  // false: the basis length is Lwl
   double wetted_area_m2 = 0;
   double midship_area_m2 = 0;  // immersed section at x_reference
 };
