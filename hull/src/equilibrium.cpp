@@ -548,6 +548,8 @@ GzPoint gz_at_heel(const FloatingBody& body, double heel_rad, const Environment&
   p.waterplane_defined = wp.has_value();
   p.waterplane = wp.value_or(Waterplane{0.0, heel_rad, 0.0});
   p.waterplane_centroid_m = sol.eval.waterplane_centroid;
+  p.keel_draft_m = deepest_point_depth_m(
+      *body.hull, attitude_normal(p.attitude.heel_rad, p.attitude.trim_angle_rad), p.attitude.offset_m);
   return p;
 }
 
@@ -572,31 +574,50 @@ GzCurve gz_curve(const FloatingBody& body, const std::vector<double>& heels_rad,
     curve.points.push_back(p);
     prev = &curve.points.back();
   }
-  // Summary on the side of increasing heel from the equilibrium, over the points sorted by heel.
-  std::vector<const GzPoint*> side;
-  for (const auto& p : curve.points)
-    if (p.heel_rad >= from_heel_rad - 1e-12 && p.status == EquilibriumStatus::converged) side.push_back(&p);
-  std::sort(side.begin(), side.end(),
-            [](const GzPoint* a, const GzPoint* b) { return a->heel_rad < b->heel_rad; });
-  if (side.empty()) return curve;
-  curve.gz_max_m = side.front()->gz_m;
-  curve.heel_at_gz_max_rad = side.front()->heel_rad;
-  double end = side.back()->heel_rad;
-  for (std::size_t k = 0; k < side.size(); ++k) {
-    if (k > 0 && side[k]->gz_m < 0.0 && side[k - 1]->gz_m >= 0.0 &&
-        side[k - 1]->heel_rad > from_heel_rad - 1e-12 && !curve.vanishing_found) {
-      end = zero_crossing(side[k - 1]->heel_rad, side[k - 1]->gz_m, side[k]->heel_rad, side[k]->gz_m);
-      curve.vanishing_found = true;
+  const GzSummary sum = summarize_gz(curve.points, from_heel_rad, 1);
+  if (!sum.computed) return curve;
+  curve.gz_max_m = sum.gz_max_m;
+  curve.heel_at_gz_max_rad = sum.heel_at_gz_max_rad;
+  curve.vanishing_angle_rad = sum.vanishing_angle_rad;
+  curve.vanishing_found = sum.vanishing_found;
+  curve.range_rad = sum.range_rad;
+  return curve;
+}
+
+GzSummary summarize_gz(const std::vector<GzPoint>& points, double from_heel_rad, int side) {
+  // To port the curve is mirrored (heel → −heel, GZ → −GZ) and summarised as to starboard.
+  const double k = side < 0 ? -1.0 : 1.0;
+  const double from = k * from_heel_rad;
+  struct Pt {
+    double heel, gz;
+  };
+  std::vector<Pt> pts;
+  for (const auto& p : points)
+    if (k * p.heel_rad >= from - 1e-12 && p.status == EquilibriumStatus::converged)
+      pts.push_back({k * p.heel_rad, k * p.gz_m});
+  std::sort(pts.begin(), pts.end(), [](const Pt& a, const Pt& b) { return a.heel < b.heel; });
+  GzSummary s;
+  s.side = side < 0 ? -1 : 1;
+  if (pts.empty()) return s;
+  s.computed = true;
+  s.gz_max_m = pts.front().gz;
+  double at_max = pts.front().heel, end = pts.back().heel;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (i > 0 && pts[i].gz < 0.0 && pts[i - 1].gz >= 0.0 && pts[i - 1].heel > from - 1e-12 &&
+        !s.vanishing_found) {
+      end = zero_crossing(pts[i - 1].heel, pts[i - 1].gz, pts[i].heel, pts[i].gz);
+      s.vanishing_found = true;
     }
-    if (curve.vanishing_found) break;
-    if (side[k]->gz_m > curve.gz_max_m) {
-      curve.gz_max_m = side[k]->gz_m;
-      curve.heel_at_gz_max_rad = side[k]->heel_rad;
+    if (s.vanishing_found) break;
+    if (pts[i].gz > s.gz_max_m) {
+      s.gz_max_m = pts[i].gz;
+      at_max = pts[i].heel;
     }
   }
-  curve.vanishing_angle_rad = end;
-  curve.range_rad = std::max(0.0, end - from_heel_rad);
-  return curve;
+  s.heel_at_gz_max_rad = k * at_max;
+  s.vanishing_angle_rad = k * end;
+  s.range_rad = std::max(0.0, end - from);
+  return s;
 }
 
 std::optional<Attitude> next_gz_guess(const GzPoint& prev, double heel) {
@@ -608,6 +629,13 @@ std::optional<Attitude> next_gz_guess(const GzPoint& prev, double heel) {
   guess.trim_angle_rad = prev.attitude.trim_angle_rad;
   guess.offset_m = attitude_normal(heel, guess.trim_angle_rad).dot(prev.waterplane_centroid_m);
   return guess;
+}
+
+Hydrostatics level_hydrostatics(const Hull& hull, double displacement_t, const Environment& env) {
+  const Eigen::Vector3d up(0.0, 0.0, 1.0);
+  const double guess = 0.5 * (hull.box_min()[2] + hull.box_max()[2]);
+  const double z = offset_for_volume(hull, up, displacement_t / env.water_density_t_per_m3, guess);
+  return hydrostatics(hull, {z, 0.0, 0.0}, env);
 }
 
 std::vector<GzPoint> kn_curve(const Hull& hull, double displacement_t, double lcg_m,

@@ -355,6 +355,34 @@ Hydrostatics hydrostatics(const Hull& hull, const Waterplane& wp, const Environm
   return h;
 }
 
+double deepest_point_depth_m(const Hull& hull, const Eigen::Vector3d& normal, double offset_m) {
+  const Eigen::Vector3d& o = hull.origin();
+  const double n[3] = {normal[0], normal[1], normal[2]};
+  const double c = offset_m - normal.dot(o);
+  const double an[3] = {std::abs(n[0]), std::abs(n[1]), std::abs(n[2])};
+  double best = -std::numeric_limits<double>::infinity();  // max of c − n·p over the corners
+  std::int32_t stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const detail::MomentNode& node = hull.nodes()[static_cast<std::size_t>(stack[--top])];
+    const double hc = n[0] * node.centre[0] + n[1] * node.centre[1] + n[2] * node.centre[2];
+    const double r = an[0] * node.half[0] + an[1] * node.half[1] + an[2] * node.half[2];
+    if (c - (hc - r) <= best) continue;  // nothing in this box is deeper
+    if (node.count < 0) {
+      stack[top++] = node.right;
+      stack[top++] = node.first;
+      continue;
+    }
+    for (std::int32_t i = node.first; i < node.first + node.count; ++i) {
+      const detail::TriangleCorners& t = hull.corners()[static_cast<std::size_t>(i)];
+      for (int v = 0; v < 3; ++v)
+        best = std::max(best, c - (n[0] * t.v[v][0] + n[1] * t.v[v][1] + n[2] * t.v[v][2]));
+    }
+  }
+  return best;
+}
+
 double mct_tm_per_cm(const Hydrostatics& h, double vcg_m, double length_m) {
   return h.displacement_t * (h.kml_m - vcg_m) / (100.0 * length_m);
 }

@@ -218,3 +218,80 @@ TEST(FormCoefficients, BasisIsLppWhereTheShipFileGivesIt) {
             std::string::npos)
       << text.out;
 }
+
+TEST(Conventions, KnFloatsGAboveTheLevelLcb) {
+  // The cargo ship's ends differ, so its trimmed and level LCBs differ: the default LCG must be the LCB of
+  // the level ship at that displacement, which `hydrostatics` gives at the level draft.
+  const std::string ship = kExamples + "/cargo-ship/ship.yaml";
+  const json h = json::parse(run("hydrostatics " + ship + " --draft 8 --json").out)["hydrostatics"][0];
+  const double disp = h["displacement_t"].get<double>(), lcb = h["lcb_m"].get<double>();
+  const auto r = run("kn " + ship + " --displacements " + std::to_string(disp) + " --heel 10 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json row = json::parse(r.out)["cross_curves"][0];
+  EXPECT_NEAR(row["lcg_m"].get<double>(), lcb, 1e-5);  // the displacement was printed to 6 decimals
+  const auto given = run("kn " + ship + " --displacements " + std::to_string(disp) + " --heel 10 --lcg " +
+                         std::to_string(lcb) + " --json");
+  EXPECT_NEAR(json::parse(given.out)["cross_curves"][0]["kn"][0]["kn_m"].get<double>(),
+              row["kn"][0]["kn_m"].get<double>(), 1e-6);
+}
+
+TEST(Conventions, KnOfADisplacementThatSinksTheHullHasNoValue) {
+  const std::string box = kExamples + "/box-barge/ship.yaml";
+  const auto r = run("kn " + box + " --displacements 25000 --heel 0:30:30 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const auto& p : json::parse(r.out)["cross_curves"][0]["kn"]) {
+    EXPECT_TRUE(p["kn_m"].is_null());
+    EXPECT_EQ(p["status"], "sinks");
+  }
+  const auto csv = run("kn " + box + " --displacements 25000 --heel 30");
+  EXPECT_NE(csv.out.find("25000,30,,,,sinks"), std::string::npos) << csv.out;
+}
+
+TEST(Conventions, GzSummariesFollowTheSideOfTheHeelsAskedFor) {
+  const std::string box = kExamples + "/box-barge/ship.yaml";
+  // Heels to port only: a stable ship's summary is to port, with a positive righting lever and range.
+  auto r = run("gz " + box + " --loadcase LC --heel -80:5:0 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  json j = json::parse(r.out);
+  EXPECT_EQ(j["summary_side"], "port");
+  // The box is symmetric: to port as to starboard, heels mirrored.
+  const json stbd = json::parse(run("gz " + box + " --loadcase LC --heel 0:5:80 --json").out);
+  EXPECT_EQ(stbd["summary_side"], "starboard");
+  EXPECT_NEAR(j["gz_max_m"].get<double>(), stbd["gz_max_m"].get<double>(), 1e-9);
+  EXPECT_GT(j["gz_max_m"].get<double>(), 2.0);
+  EXPECT_NEAR(j["heel_at_gz_max_deg"].get<double>(), -stbd["heel_at_gz_max_deg"].get<double>(), 1e-9);
+  EXPECT_NEAR(j["range_deg"].get<double>(), stbd["range_deg"].get<double>(), 1e-6);
+  EXPECT_GT(j["range_deg"].get<double>(), 70.0);
+  // Both sides asked for: both summarised.
+  r = run("gz " + box + " --loadcase LC --heel -80:5:80 --json");
+  j = json::parse(r.out);
+  ASSERT_EQ(j["summaries"].size(), 2u);
+  EXPECT_EQ(j["summaries"][0]["side"], "starboard");
+  EXPECT_EQ(j["summaries"][1]["side"], "port");
+  EXPECT_NEAR(j["summaries"][0]["range_deg"].get<double>(), j["summaries"][1]["range_deg"].get<double>(),
+              1e-6);
+  const auto text = run("gz " + box + " --loadcase LC --heel -20:10:0");
+  EXPECT_NE(text.out.find("to port: GZmax ≥ 1.2341 m at -20.0°, range ≥ 20.00°"), std::string::npos)
+      << text.out;
+}
+
+TEST(Conventions, AtLargeHeelTheKeelDraftIsReportedBesideTheCentrelineDraft) {
+  const std::string box = kExamples + "/box-barge/ship.yaml";
+  const auto r = run("gz " + box + " --loadcase LC --heel 0:40:80 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json gz = json::parse(r.out)["gz"];
+  // Upright, the keel is the draft; heeled, the lowest point is the bilge corner, 10 m off the centreline,
+  // whose depth under a plane through the centreline at the draft is T cos φ + (B/2) sin φ.
+  EXPECT_NEAR(gz[0]["keel_draft_m"].get<double>(), gz[0]["draft_m"].get<double>(), 1e-9);
+  const double phi = 40.0 * 3.14159265358979323846 / 180.0, t = gz[1]["draft_m"].get<double>();
+  EXPECT_NEAR(gz[1]["keel_draft_m"].get<double>(), t * std::cos(phi) + 10.0 * std::sin(phi), 1e-9);
+  // On the cargo ship light at 80° the centreline amidships is out of the water (a negative draft there)
+  // while the keel's deepest point is still deep.
+  const auto c = run("gz " + kExamples + "/cargo-ship/ship.yaml --loadcase DL --heel 80 --json");
+  ASSERT_EQ(c.status, 0) << c.err;
+  const json p = json::parse(c.out)["gz"][0];
+  EXPECT_LT(p["draft_m"].get<double>(), 0.0);
+  EXPECT_GT(p["keel_draft_m"].get<double>(), 5.0);
+  const auto csv = run("gz " + kExamples + "/cargo-ship/ship.yaml --loadcase DL --heel 80 --csv");
+  EXPECT_EQ(csv.out.rfind("heel_deg,gz_m,draft_m,trim_m,status,keel_draft_m\n", 0), 0u) << csv.out;
+}

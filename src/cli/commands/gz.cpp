@@ -14,6 +14,10 @@
 namespace floodline::cli {
 namespace {
 
+const char* side_name(int side) {
+  return side < 0 ? "port" : "starboard";
+}
+
 struct GzOptions {
   std::string ship, loadcase, heels = "0:5:60", damage;
   FloodingFlags flooding;
@@ -77,11 +81,24 @@ int run(const GzOptions& o) {
     doc["equilibrium"] = io::to_json(r.equilibrium);
     doc["gz"] = io::gz_points_json(r.gz.points, 1.0);
     doc["gz_status"] = hull::to_string(r.gz.status);
-    doc["gz_max_m"] = r.gz.gz_max_m;
-    doc["heel_at_gz_max_deg"] = r.gz.heel_at_gz_max_rad * kDegPerRad;
-    doc["range_deg"] = r.gz.range_rad * kDegPerRad;
+    // The top-level summary is of the first side asked for (starboard when the heels reach it); every side
+    // asked for is under "summaries".
+    const hull::GzSummary first = r.sides.empty() ? hull::GzSummary{} : r.sides.front();
+    doc["summary_side"] = side_name(first.side);
+    doc["gz_max_m"] = first.gz_max_m;
+    doc["heel_at_gz_max_deg"] = first.heel_at_gz_max_rad * kDegPerRad;
+    doc["range_deg"] = first.range_rad * kDegPerRad;
     doc["vanishing_angle_deg"] =
-        r.gz.vanishing_found ? json(r.gz.vanishing_angle_rad * kDegPerRad) : json(nullptr);
+        first.vanishing_found ? json(first.vanishing_angle_rad * kDegPerRad) : json(nullptr);
+    json sums = json::array();
+    for (const auto& s : r.sides)
+      sums.push_back({{"side", side_name(s.side)},
+                      {"gz_max_m", s.gz_max_m},
+                      {"heel_at_gz_max_deg", s.heel_at_gz_max_rad * kDegPerRad},
+                      {"range_deg", s.range_rad * kDegPerRad},
+                      {"vanishing_angle_deg",
+                       s.vanishing_found ? json(s.vanishing_angle_rad * kDegPerRad) : json(nullptr)}});
+    doc["summaries"] = sums;
     io::add_ship_notes(doc, ship);
     std::cout << doc.dump(2) << "\n";
   } else if (o.out.csv) {
@@ -99,11 +116,17 @@ int run(const GzOptions& o) {
         e.gml_m);
     if (!e.message.empty()) fmt::print("  {}\n", e.message);
     print_gz_table(r.gz.points, 1.0);
-    fmt::print("\nGZmax {:.4f} m at {:.1f}°, range {:.2f}° {}\n", r.gz.gz_max_m,
-               r.gz.heel_at_gz_max_rad * kDegPerRad, r.gz.range_rad * kDegPerRad,
-               r.gz.vanishing_found
-                   ? fmt::format("(vanishing at {:.2f}°)", r.gz.vanishing_angle_rad * kDegPerRad)
-                   : std::string("(GZ positive to the last heel computed)"));
+    fmt::print("\n");
+    for (const auto& s : r.sides) {
+      // A range that reaches the last heel computed is cut there: "≥".
+      const char* cut = s.vanishing_found ? "" : "≥ ";
+      const bool max_at_end = !s.vanishing_found && s.heel_at_gz_max_rad == s.vanishing_angle_rad;
+      fmt::print("to {}: GZmax {}{:.4f} m at {:.1f}°, range {}{:.2f}° {}\n", side_name(s.side),
+                 max_at_end ? "≥ " : "", s.gz_max_m, shown(s.heel_at_gz_max_rad * kDegPerRad, 1), cut,
+                 s.range_rad * kDegPerRad,
+                 s.vanishing_found ? fmt::format("(vanishing at {:.2f}°)", s.vanishing_angle_rad * kDegPerRad)
+                                   : std::string("(righting to the last heel computed)"));
+    }
   }
   if (!answered) {
     std::cerr << "floodline: " << (r.equilibrium.message.empty() ? r.gz.message : r.equilibrium.message)

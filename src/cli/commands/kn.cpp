@@ -25,29 +25,30 @@ int run(const KnOptions& o) {
   std::vector<double> heels_rad;
   for (double h : hs) heels_rad.push_back(h * kRadPerDeg);
   json doc, arr = json::array();
-  if (!o.out.json) std::cout << "displacement_t,heel_deg,kn_m,draft_m,trim_m\n";
+  if (!o.out.json) std::cout << "displacement_t,heel_deg,kn_m,draft_m,trim_m,status\n";
   for (double d : ds) {
     if (!(d > 0)) throw InputError("--displacements", "must be positive", "give tonnes > 0");
-    // Free trim about the centre of buoyancy of the level ship at this displacement unless --lcg is given.
-    double x = o.lcg.value_or(0.0);
-    if (!o.lcg) {
-      const hull::Equilibrium level = hull::solve_equilibrium(
-          ship.hull, {d, Eigen::Vector3d(ship.hull.particulars().x_reference_m, 0, 0)}, ship.environment);
-      x = level.centre_of_buoyancy_m[0];
-    }
+    // Free trim with G above the LCB of the level ship at this displacement (no trim: the convention of
+    // cross curves), unless --lcg is given.
+    const double x = o.lcg ? *o.lcg : hull::level_hydrostatics(ship.hull, d, ship.environment).lcb_m;
     const auto pts = hull::kn_curve(ship.hull, d, x, heels_rad, ship.environment);
     json row;
     row["displacement_t"] = d;
     row["lcg_m"] = x;
     json kn = json::array();
     for (const auto& p : pts) {
-      kn.push_back(
-          {{"heel_deg", p.heel_rad * kDegPerRad}, {"kn_m", p.gz_m}, {"status", hull::to_string(p.status)}});
+      // No floating position (the displacement sinks the hull): no KN, the status says why.
+      const bool floats = p.status == hull::EquilibriumStatus::converged;
+      kn.push_back({{"heel_deg", p.heel_rad * kDegPerRad},
+                    {"kn_m", floats ? json(p.gz_m) : json(nullptr)},
+                    {"status", hull::to_string(p.status)}});
       if (!o.out.json)
-        std::cout << fmt::format("{:.6g},{:.6g},{:.10g},{},{}\n", d, p.heel_rad * kDegPerRad,
-                                 shown(p.gz_m, 10),
-                                 p.waterplane_defined ? fmt::format("{:.8g}", p.waterplane.draft_m) : "",
-                                 p.waterplane_defined ? fmt::format("{:.8g}", p.waterplane.trim_m) : "");
+        std::cout << fmt::format(
+            "{:.6g},{:.6g},{},{},{},{}\n", d, p.heel_rad * kDegPerRad,
+            floats ? fmt::format("{:.10g}", shown(p.gz_m, 10)) : "",
+            floats && p.waterplane_defined ? fmt::format("{:.8g}", p.waterplane.draft_m) : "",
+            floats && p.waterplane_defined ? fmt::format("{:.8g}", p.waterplane.trim_m) : "",
+            hull::to_string(p.status));
     }
     row["kn"] = kn;
     arr.push_back(row);

@@ -8,13 +8,22 @@
 namespace floodline::cli {
 
 void print_gz_table(const std::vector<hull::GzPoint>& points, double sign) {
-  fmt::print("\n{:>10} {:>10} {:>10} {:>10}  {}\n", "heel °", "GZ m", "draft m", "trim m", "status");
-  for (const auto& p : points)
-    fmt::print("{:10.2f} {:10.4f} {:>10} {:>10}  {}\n", shown(p.heel_rad * kDegPerRad, 2),
+  // "draft m" is the waterplane's height at the centreline amidships (negative once the centreline leaves
+  // the water at large heel); "keel m" the depth of the hull's lowest point under the waterplane.
+  fmt::print("\n{:>10} {:>10} {:>10} {:>10} {:>10}  {}\n", "heel °", "GZ m", "draft m", "keel m", "trim m",
+             "status");
+  for (const auto& p : points) {
+    const bool ok = p.status == hull::EquilibriumStatus::converged;
+    fmt::print("{:10.2f} {:10.4f} {:>10} {:>10} {:>10}  {}\n", shown(p.heel_rad * kDegPerRad, 2),
                shown(sign * p.gz_m, 4),
                p.waterplane_defined ? fmt::format("{:.4f}", shown(p.waterplane.draft_m, 4)) : "-",
+               ok ? fmt::format("{:.4f}", shown(p.keel_draft_m, 4)) : "-",
                p.waterplane_defined ? fmt::format("{:.4f}", shown(p.waterplane.trim_m, 4)) : "-",
                hull::to_string(p.status));
+  }
+  fmt::print(
+      "(draft: the waterplane at the centreline amidships; keel: the depth of the lowest point of the "
+      "hull under it)\n");
 }
 
 void print_damage(const compartments::DamageResult& r) {

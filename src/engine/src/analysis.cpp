@@ -1,5 +1,7 @@
 #include "floodline/engine/analysis.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <limits>
 
@@ -34,6 +36,10 @@ IntactStability intact_stability(const Ship& ship, const LoadCase& lc, const std
     return r;
   }
   r.gz = hull::gz_curve(body, heels, ship.environment, {}, from);
+  const bool starboard = std::any_of(heels.begin(), heels.end(), [&](double h) { return h > from + 1e-9; });
+  const bool port = std::any_of(heels.begin(), heels.end(), [&](double h) { return h < from - 1e-9; });
+  if (starboard || !port) r.sides.push_back(hull::summarize_gz(r.gz.points, from, 1));
+  if (port) r.sides.push_back(hull::summarize_gz(r.gz.points, from, -1));
   return r;
 }
 

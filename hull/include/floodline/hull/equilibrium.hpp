@@ -87,6 +87,10 @@ struct GzPoint {
   Attitude attitude;
   Waterplane waterplane;
   bool waterplane_defined = false;  // false at heel ±90° (no draft or trim there)
+  // The depth of the hull's lowest point under the waterplane, square to it: the draft that means
+  // something at large heel (waterplane.draft_m is the plane's height at the centreline amidships, which
+  // goes negative once the centreline leaves the water).
+  double keel_draft_m = 0.0;
   Eigen::Vector3d waterplane_centroid_m = Eigen::Vector3d::Zero();  // pivot for the next point's guess
 };
 
@@ -107,6 +111,19 @@ struct GzCurve {
   bool vanishing_found = false;      // false: GZ stays positive to the last computed heel
   double range_rad = 0.0;            // positive range from `from_heel_rad` (to the last heel if no vanishing)
 };
+
+// GZmax, range and vanishing angle of a GZ curve on one side of the equilibrium heel: side +1 to starboard
+// (increasing heel, GZ positive righting), side −1 to port (decreasing heel, righting GZ negative; the
+// summary's GZ values are then the righting lever, positive, and its heels negative). `computed` is false
+// when no converged point lies on that side.
+struct GzSummary {
+  int side = 1;
+  bool computed = false;
+  double gz_max_m = 0.0, heel_at_gz_max_rad = 0.0;
+  double vanishing_angle_rad = 0.0, range_rad = 0.0;
+  bool vanishing_found = false;
+};
+GzSummary summarize_gz(const std::vector<GzPoint>& points, double from_heel_rad, int side);
 
 // GZ at each heel (any order, both sides), warm-started from point to point. The summary (GZmax, range,
 // vanishing angle) is taken on the side of increasing heel starting at `from_heel_rad` (the equilibrium).
@@ -129,6 +146,10 @@ LiquidState level_liquid(const LiquidLoad& liquid, const Eigen::Vector3d& normal
 // The offset at which `hull` has `volume_m3` below a plane of the given normal (bracketed Newton).
 double offset_for_volume(const Hull& hull, const Eigen::Vector3d& normal, double volume_m3,
                          double guess_offset_m);
+
+// The hydrostatics of the level ship (no heel, no trim) at a displacement: the waterplane of that volume
+// square to z. Its lcb_m is "the level LCB" that KN curves conventionally float G at.
+Hydrostatics level_hydrostatics(const Hull& hull, double displacement_t, const Environment& env);
 
 // KN cross curve at one displacement: GZ with G on the baseline at the centreline, at `lcg_m` (free trim).
 std::vector<GzPoint> kn_curve(const Hull& hull, double displacement_t, double lcg_m,

@@ -82,6 +82,12 @@ struct Hydrostatics {
 
 Hydrostatics hydrostatics(const Hull& hull, const Waterplane& wp, const Environment& env);
 
+// How deep the hull's lowest point lies under the plane n·p = offset (n the upward unit normal): the draft
+// of the keel's deepest point, measured square to the waterplane. Meaningful at any heel, where the draft at
+// the centreline amidships is not (it goes negative once the centreline leaves the water). Branch and bound
+// on the moment tree: O(log n) for a hull.
+double deepest_point_depth_m(const Hull& hull, const Eigen::Vector3d& normal, double offset_m);
+
 // Moment to change trim 1 cm with a known KG: Δ·GMl/(100 Lpp), GMl = KB + BMl - KG.
 double mct_tm_per_cm(const Hydrostatics& h, double vcg_m, double length_m);
 

@@ -20,7 +20,11 @@ std::vector<hull::Hydrostatics> hydrostatic_table(const Ship& ship, const std::v
 struct IntactStability {
   std::string loadcase;
   hull::Equilibrium equilibrium;
-  hull::GzCurve gz;
+  hull::GzCurve gz;  // its own summary is to starboard (increasing heel)
+  // The summaries of the sides the heels asked for, starboard first: heels beyond the equilibrium heel give
+  // the starboard one, heels short of it the port one (a ship listed to port, heeled further to port, is
+  // summarised on that side, not on the favourable one).
+  std::vector<hull::GzSummary> sides;
 };
 IntactStability intact_stability(const Ship& ship, const LoadCase& lc, const std::vector<double>& heels_deg);
 
