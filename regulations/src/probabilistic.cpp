@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <sstream>
 
 #include "floodline/base/constants.hpp"
 #include "floodline/base/error.hpp"
@@ -162,6 +163,7 @@ struct Task {
   double s_intermediate = 1.0;
   std::optional<double> equalisation_time_s;
   std::vector<std::size_t> final_set;
+  std::string s_reason;  // what made s < 1 (empty at s = 1)
 };
 
 int draught_index(fc::Draught d) {
@@ -169,23 +171,39 @@ int draught_index(fc::Draught d) {
 }
 
 // SOLAS II-1/7-2: s of one flooding set from one initial condition.
+// `why` is told what made s less than 1 (empty when s = 1), in the regulation's terms.
 double s_factor(const fc::DamageResult& r, const std::vector<fc::Opening>& openings,
                 const std::vector<std::size_t>& set, const std::vector<fc::Compartment>& cs,
-                const SubdivisionData& d, double displacement_t) {
-  if (r.status != fc::DamageStatus::survives) return 0.0;
+                const SubdivisionData& d, double displacement_t, std::string& why) {
+  why.clear();
+  if (r.status != fc::DamageStatus::survives) {
+    why = fc::to_string(r.status);
+    return 0.0;
+  }
   // Reg. 7-2.5.2.1: the final waterline immerses the lower edge of an opening through which progressive
   // flooding may take place — unprotected, or closed only weathertight (doors, hatch covers, air pipes,
   // ventilators) — that does not lead into the spaces already flooded.
   for (std::size_t k = 0; k < openings.size(); ++k)
     if (openings[k].kind != fc::OpeningKind::watertight && r.openings[k].immersed &&
         !(openings[k].leads_to >= 0 &&
-          std::find(set.begin(), set.end(), static_cast<std::size_t>(openings[k].leads_to)) != set.end()))
+          std::find(set.begin(), set.end(), static_cast<std::size_t>(openings[k].leads_to)) != set.end())) {
+      why = "opening " + openings[k].name + " under the final waterline (7-2.5.2.1)";
       return 0.0;
+    }
   bool roro = false;
   for (std::size_t i : set) roro |= cs[i].type == fc::SpaceType::ro_ro;
   const double theta_e = std::abs(r.equilibrium.attitude.heel_rad) * kDegPerRad;
   const double range = r.range_rad * kDegPerRad;
   double s = s_final(r.gz_max_m, range, theta_e, d.type, d.edition, roro);
+  {
+    const bool big = d.edition == Edition::solas2020 && d.type == ShipType::passenger && roro;
+    const double tgz = big ? 0.20 : 0.12, tr = big ? 20.0 : 16.0;
+    std::vector<std::string> parts;
+    if (heel_factor_k(theta_e, d.type) < 1.0) parts.push_back("heel (K < 1)");
+    if (r.gz_max_m < tgz) parts.push_back(std::string("GZmax < ") + (big ? "0.20" : "0.12") + " m");
+    if (range < tr) parts.push_back(std::string("range < ") + (big ? "20" : "16") + "°");
+    for (const auto& p : parts) why += (why.empty() ? "" : ", ") + p;
+  }
   if (d.type == ShipType::passenger) {
     // Reg. 7-2.4.1.2: M_heel = max(M_passenger, M_wind, M_survivalcraft); the survival-craft moment
     // (Reg. 7-2.4.1.2.3: davit-launched craft on the side of the heel swung out, fully loaded) is the
@@ -194,8 +212,9 @@ double s_factor(const fc::DamageResult& r, const std::vector<fc::Opening>& openi
     if (d.passengers) m_heel = std::max(m_heel, moment_passengers_tm(*d.passengers, d.breadth_m));
     if (d.lateral_area_m2 > 0)
       m_heel = std::max(m_heel, moment_wind_tm(d.lateral_area_m2, d.lateral_area_lever_m));
-    s *= s_mom(r.gz_max_m, displacement_t,
-               m_heel);  // Reg. 7-2.1: s = s_final · s_mom (s_int: flooding stages)
+    const double mom = s_mom(r.gz_max_m, displacement_t, m_heel);
+    if (mom < 1.0) why += std::string(why.empty() ? "" : ", ") + "heeling moment (s_mom, 7-2.4)";
+    s *= mom;  // Reg. 7-2.1: s = s_final · s_mom (s_int: flooding stages)
   }
   return s;
 }
@@ -255,18 +274,23 @@ void evaluate_task(Task& task, const fc::Arrangement& ship, const fc::LoadingCon
   task.s_intermediate = s_int;
   task.final_set = final_set;
   fc::DamageResult r = fc::flood(ship, lc, {"", final_set}, fo);
-  double s = s_factor(r, openings, final_set, cs, d, displacement_t);
+  std::string why;
+  double s = s_factor(r, openings, final_set, cs, d, displacement_t, why);
   // Reg. 7-3.1: liquids at 0 or 0.95, whichever is more severe: also the tanks taken intact.
   if (holds_liquid(task.set, cs, lc)) {
     fo.breached_tanks_keep_liquid = true;
     fc::DamageResult kept = fc::flood(ship, lc, {"", final_set}, fo);
-    const double s_kept = s_factor(kept, openings, final_set, cs, d, displacement_t);
+    std::string why_kept;
+    const double s_kept = s_factor(kept, openings, final_set, cs, d, displacement_t, why_kept);
     if (s_kept < s) {
       s = s_kept;
       r = std::move(kept);
+      why = why_kept + (why_kept.empty() ? "" : ", ") + "tanks intact (7-3.1)";
     }
   }
+  if (s_int < s) why += std::string(why.empty() ? "" : ", ") + "intermediate stage (7-2.2)";
   task.s = std::min(s, s_int);  // Reg. 7-2.1: s = min(s_intermediate, s_final · s_mom)
+  task.s_reason = why;
   task.result = std::move(r);
 }
 
@@ -274,6 +298,36 @@ void evaluate_task(Task& task, const fc::Arrangement& ship, const fc::LoadingCon
 
 const char* to_string(IndexStatus s) {
   return s == IndexStatus::computed ? "computed" : "no_initial_condition";
+}
+
+std::vector<std::string> check_initial_draughts(const double draft_m[3], const std::string loadcase[3]) {
+  const char* label[3] = {"ds", "dp", "dl"};
+  auto show = [&](int k) {
+    std::ostringstream o;
+    o.precision(4);
+    o << std::fixed << label[k] << " = " << draft_m[k] << " m (load case '" << loadcase[k] << "')";
+    return o.str();
+  };
+  constexpr double kOrderTolerance_m = 1e-3;
+  if (draft_m[2] > draft_m[1] + kOrderTolerance_m || draft_m[1] > draft_m[0] + kOrderTolerance_m)
+    throw InputError("subdivision.initial_conditions",
+                     "the initial conditions are out of order: " + show(0) + ", " + show(1) + ", " + show(2) +
+                         "; SOLAS II-1/2.10-2.12 needs dl <= dp <= ds",
+                     "name the deepest condition ds, the light service condition dl and the partial one dp");
+  // Reg. 2.11: the partial subdivision draught is dl plus 60 % of ds − dl.
+  const double dp_rule = draft_m[2] + 0.6 * (draft_m[0] - draft_m[2]);
+  const double tolerance = std::max(0.05, 0.02 * (draft_m[0] - draft_m[2]));
+  std::vector<std::string> w;
+  if (std::abs(draft_m[1] - dp_rule) > tolerance) {
+    std::ostringstream o;
+    o.precision(4);
+    o << std::fixed << "subdivision.initial_conditions: " << show(1)
+      << " is not the partial subdivision draught "
+      << "of SOLAS II-1/2.11, dl + 0.6 (ds - dl) = " << dp_rule << " m (" << show(0) << ", " << show(2)
+      << "): off by " << draft_m[1] - dp_rule << " m, more than " << tolerance << " m";
+    w.push_back(o.str());
+  }
+  return w;
 }
 
 double draught_at_mid_ls_m(const hull::Equilibrium& e, const hull::HullParticulars& hp,
@@ -317,6 +371,18 @@ IndexResult attained_subdivision_index(const fc::Arrangement& ship, const Initia
     result.partial[k] = {which[k], lcs[k]->name, draft[k], 0.0,
                          partial_index_floor(d.type) * result.required_index};
   }
+  {
+    const std::string names[3] = {lcs[0]->name, lcs[1]->name, lcs[2]->name};
+    result.warnings = check_initial_draughts(draft, names);
+  }
+  // Without openings that can flood (Reg. 7-2.5.2.1) or end the range (7-2.3) nothing reduces s for them:
+  // on the 140 m trial ship six vents took A from 0.968 to 0.922.
+  if (std::none_of(ship.openings.begin(), ship.openings.end(),
+                   [](const fc::Opening& o) { return o.kind != fc::OpeningKind::watertight; }))
+    result.warnings.push_back(
+        "openings: no unprotected or weathertight openings are given, so no s is reduced by an opening "
+        "under the waterline (SOLAS II-1/7-2.5.2.1) or ending the range (7-2.3): the index is optimistic if "
+        "the ship has vents, air pipes, doors or hatches");
   std::vector<fc::Placement> placements;
   for (const auto& c : cs) placements.push_back(fc::place(c, hull, d.zones_x_m, draft[0]));
   const bool symmetric = arrangement_is_symmetric(cs, d.breadth_m);
@@ -334,7 +400,7 @@ IndexResult attained_subdivision_index(const fc::Arrangement& ship, const Initia
     auto key = std::make_pair(k, set);
     auto it = task_index.find(key);
     if (it != task_index.end()) return it->second;
-    tasks.push_back({which[k], std::move(set), 0.0, {}, 1.0, std::nullopt, {}});
+    tasks.push_back({which[k], std::move(set), 0.0, {}, 1.0, std::nullopt, {}, {}});
     task_index.emplace(std::move(key), tasks.size() - 1);
     return tasks.size() - 1;
   };
@@ -419,6 +485,7 @@ IndexResult attained_subdivision_index(const fc::Arrangement& ship, const Initia
           cr.equalisation_time_s = tasks[governing].equalisation_time_s;
           cr.final_set = tasks[governing].final_set;
         }
+        lr.s_reason = tasks[governing].s_reason;
         cr.levels.push_back(std::move(lr));
       }
       cr.v = cr.levels.front().v;

@@ -95,6 +95,28 @@ ProgressBar::ProgressBar(bool quiet)
       start_(std::chrono::steady_clock::now()),
       last_(start_) {}
 
+void add_progress_flags(CLI::App* cmd, ProgressFlags& f) {
+  auto* on = cmd->add_flag("--progress", f.on, "draw the progress bar even when stderr is not a terminal");
+  auto* off = cmd->add_flag("--no-progress", f.off, "no progress bar and no total time on stderr");
+  on->excludes(off);
+}
+
+ProgressBar::ProgressBar(bool quiet, const ProgressFlags& flags) : ProgressBar(quiet) {
+  if (flags.on) enabled_ = true;
+  if (flags.off) enabled_ = false;
+  silent_ = flags.off;
+}
+
+void ProgressBar::finish(const std::string& what) {
+  if (drawn_) {  // the bar's line gives way to the total
+    std::cerr << "\r" << std::string(90, ' ') << "\r";
+    drawn_ = false;
+  }
+  if (silent_) return;
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  std::cerr << fmt::format("floodline: {} in {:.1f} s\n", what, s);
+}
+
 ProgressBar::~ProgressBar() {
   if (drawn_) std::cerr << "\r" << std::string(90, ' ') << "\r" << std::flush;
 }
@@ -113,8 +135,9 @@ void ProgressBar::draw(const Progress& p) {
   const double f =
       p.total > 0 ? std::min(1.0, static_cast<double>(p.done) / static_cast<double>(p.total)) : 0.0;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
-  std::cerr << fmt::format("\r[{:<30}] {} {}/{} {:>6.0f} s left", std::string(static_cast<int>(30 * f), '#'),
-                           p.task, p.done, p.total, f > 0 ? elapsed * (1 - f) / f : 0.0)
+  std::cerr << fmt::format("\r[{:<30}] {} {}/{}  {:.0f} s elapsed, {:.0f} s left ",
+                           std::string(static_cast<std::size_t>(30 * f), '#'), p.task, p.done, p.total,
+                           elapsed, f > 0 ? elapsed * (1 - f) / f : 0.0)
             << std::flush;
 }
 

@@ -53,9 +53,20 @@ void check_threads(int threads, const std::string& flag = "--threads");
 
 // A progress bar with an estimate of the time left, drawn on stderr from the library's progress callback —
 // on a terminal only (never when stderr is a file or a pipe), and never with `quiet`.
+// --progress / --no-progress: force the bar on (even when stderr is not a terminal) or off.
+struct ProgressFlags {
+  bool on = false, off = false;
+};
+void add_progress_flags(CLI::App* cmd, ProgressFlags& f);
+
 class ProgressBar {
  public:
   explicit ProgressBar(bool quiet);
+  // `quiet` (JSON or CSV on stdout) turns the automatic bar off; the flags win over it and over the
+  // terminal test.
+  ProgressBar(bool quiet, const ProgressFlags& flags);
+  // The total time on stderr ("floodline: index: 717 flooding calculations in 3.1 s"), unless --no-progress.
+  void finish(const std::string& what);
   ~ProgressBar();  // clears the bar
   ProgressBar(const ProgressBar&) = delete;
   ProgressBar& operator=(const ProgressBar&) = delete;
@@ -65,7 +76,7 @@ class ProgressBar {
 
  private:
   void draw(const Progress& p);
-  bool enabled_ = false, drawn_ = false;
+  bool enabled_ = false, drawn_ = false, silent_ = false;
   std::chrono::steady_clock::time_point start_, last_;
   std::mutex mutex_;
 };

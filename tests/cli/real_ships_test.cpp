@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 
 #include "cli_run.hpp"
@@ -294,4 +295,131 @@ TEST(Conventions, AtLargeHeelTheKeelDraftIsReportedBesideTheCentrelineDraft) {
   EXPECT_GT(p["keel_draft_m"].get<double>(), 5.0);
   const auto csv = run("gz " + kExamples + "/cargo-ship/ship.yaml --loadcase DL --heel 80 --csv");
   EXPECT_EQ(csv.out.rfind("heel_deg,gz_m,draft_m,trim_m,status,keel_draft_m\n", 0), 0u) << csv.out;
+}
+
+namespace {
+std::string ship_text(const std::string& name, const std::string& text) {
+  const auto path = ft::temp_dir("strict") / (name + ".yaml");
+  std::ofstream(path) << text;
+  return path.string();
+}
+const std::string kBoxShip =
+    "ship: {name: b, type: cargo, subdivision_length_m: 100, breadth_m: 20}\n"
+    "hull:\n  box: {length_m: 100, breadth_m: 20, depth_m: 10}\n";
+}  // namespace
+
+TEST(StrictShipFiles, ATypoOfARequiredKeyIsBlamedAsATypo) {
+  const auto r = run("hydrostatics " +
+                     ship_text("typo-required",
+                               "ship: {name: b, breadth: 20}\nhull:\n  box: {length_m: 100, breadth_m: 20, "
+                               "depth_m: 10}\n") +
+                     " --draft 5");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("unknown key 'breadth'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("did you mean 'breadth_m'"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("is missing"), std::string::npos) << r.err;
+}
+
+TEST(StrictShipFiles, AnUnknownKeySuggestsTheNearestKnownOne) {
+  const auto r = run("hydrostatics " +
+                     ship_text("typo-optional",
+                               kBoxShip + "compartments:\n  - {name: C, box: {x_m: [0, 10], y_m: [-10, 10], "
+                                          "z_m: [0, 10]}, permeabilty: 0.9}\n") +
+                     " --draft 5");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("unknown key 'permeabilty'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("did you mean 'permeability'"), std::string::npos) << r.err;
+  // A sibling key is not taken for a typo: a missing x_m is reported as missing, y_m (not read yet) being
+  // present.
+  const auto m = run(
+      "hydrostatics " +
+      ship_text("sibling", kBoxShip + "compartments:\n  - {name: C, box: {y_m: [-10, 10], z_m: [0, 10]}}\n") +
+      " --draft 5");
+  EXPECT_EQ(m.status, 2);
+  EXPECT_NE(m.err.find("required key 'x_m' is missing"), std::string::npos) << m.err;
+}
+
+TEST(StrictShipFiles, AShipFileForHydrostaticsNeedsNoTypeOrLs) {
+  const auto r = run("hydrostatics " +
+                     ship_text("minimal",
+                               "ship: {name: b, breadth_m: 20}\nhull:\n  box: {length_m: 100, breadth_m: 20, "
+                               "depth_m: 10}\n") +
+                     " --draft 5");
+  EXPECT_EQ(r.status, 0) << r.err;
+  // The subdivision analyses say what they need.
+  const auto idx =
+      run("index " + ship_text("minimal-index",
+                               "ship: {name: b, breadth_m: 20}\nhull:\n  box: {length_m: 100, "
+                               "breadth_m: 20, depth_m: 10}\nloadcases:\n  - {name: L, displacement_t: "
+                               "10000, lcg_m: 50, tcg_m: 0, vcg_m: 5}\nsubdivision:\n  zones_x_m: [0, 50, "
+                               "100]\n  initial_conditions: {ds: L, dp: L, dl: L}\n"));
+  EXPECT_EQ(idx.status, 2);
+  EXPECT_NE(idx.err.find("ship.type is not given"), std::string::npos) << idx.err;
+}
+
+TEST(IndexReadsTrue, EveryColumnMeansWhatItsHeadingSays) {
+  const std::string ship = kExamples + "/cargo-ship/ship.yaml";
+  const auto r = run("index " + ship + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  double a[3] = {0, 0, 0};
+  const char* names[3] = {"ds", "dp", "dl"};
+  std::set<std::string> verdicts;
+  for (const auto& c : j["cases"]) {
+    // s is the case's s over its vertical levels, Σ (v_m − v_m-1) s_min,m ...
+    double s = 0, v_prev = 0;
+    for (const auto& l : c["levels"]) {
+      s += (l["v"].get<double>() - v_prev) * l["s_min"].get<double>();
+      v_prev = l["v"].get<double>();
+    }
+    EXPECT_NEAR(c["s"].get<double>(), s, 1e-15);
+    // ... and the contribution is w·p·s, w = ½ for a side of a mean-of-sides case, what A_c sums.
+    const double w = c["side"] == "both" ? 1.0 : 0.5;
+    EXPECT_NEAR(c["contribution"].get<double>(), w * c["p"].get<double>() * s, 1e-15);
+    for (int k = 0; k < 3; ++k) {
+      if (c["draught"] == names[k]) a[k] += c["contribution"].get<double>();
+    }
+    const std::string verdict = c["verdict"];
+    verdicts.insert(verdict.substr(0, verdict.find(':')));
+    if (c["s"].get<double>() >= 1.0) {
+      EXPECT_EQ(verdict, "survives");
+    }
+    if (c["status"] == "capsizes") {
+      EXPECT_EQ(verdict, "capsizes");
+    }
+  }
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(a[k], j["partial"][names[k]]["index"].get<double>(), 1e-12) << names[k];
+  EXPECT_TRUE(verdicts.count("survives") && verdicts.count("s < 1") && verdicts.count("capsizes"));
+  // The text table: the heading says what the column holds, a capsized case shows no θe, GZ or range.
+  const auto text = run("index " + ship);
+  EXPECT_NE(text.out.find("A term"), std::string::npos);
+  EXPECT_EQ(text.out.find("p·v·s"), std::string::npos);
+  EXPECT_NE(text.out.find("s < 1: heel (K < 1)"), std::string::npos);
+  EXPECT_NE(text.out.find("      -        -       -  "), std::string::npos);
+}
+
+TEST(IndexReadsTrue, NoOpeningsAndAnOffDefinitionDpAreWarned) {
+  // The box barge gives no openings and uses one load case for ds, dp and dl (dp = dl + 0.6 (ds − dl)).
+  const std::string box = kExamples + "/box-barge/ship.yaml";
+  const auto r = run("index " + box + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("no unprotected or weathertight openings"), std::string::npos) << r.err;
+  EXPECT_NE(json::parse(r.out)["warnings"].dump().find("optimistic"), std::string::npos);
+  // dp and dl swapped: out of SOLAS order, bad input naming the draughts.
+  const auto dir = ft::temp_dir("ic");
+  std::ofstream(dir / "ship.yaml")
+      << "ship: {name: b, type: cargo, subdivision_length_m: 100, breadth_m: 20}\n"
+         "hull:\n  box: {length_m: 100, breadth_m: 20, depth_m: 10}\n"
+         "compartments:\n  - {name: C1, box: {x_m: [40, 60], y_m: [-10, 10], z_m: [0, 10]}}\n"
+         "loadcases:\n"
+         "  - {name: DEEP, displacement_t: 12000, lcg_m: 50, tcg_m: 0, vcg_m: 5}\n"
+         "  - {name: MID, displacement_t: 10000, lcg_m: 50, tcg_m: 0, vcg_m: 5}\n"
+         "  - {name: LIGHT, displacement_t: 6000, lcg_m: 50, tcg_m: 0, vcg_m: 5}\n"
+         "subdivision:\n  zones_x_m: [0, 40, 60, 100]\n  initial_conditions: {ds: DEEP, dp: LIGHT, dl: "
+         "MID}\n";
+  const auto swapped = run("index " + (dir / "ship.yaml").string());
+  EXPECT_EQ(swapped.status, 2);
+  EXPECT_NE(swapped.err.find("out of order"), std::string::npos) << swapped.err;
+  EXPECT_NE(swapped.err.find("dp = 2.9268 m (load case 'LIGHT')"), std::string::npos) << swapped.err;
 }

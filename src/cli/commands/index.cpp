@@ -1,6 +1,8 @@
 // floodline index SHIP [--edition 2009|2020] [--threads N]: the attained subdivision index against R.
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <memory>
 
@@ -15,6 +17,7 @@ struct IndexOptions {
   std::string ship, edition;
   int threads = 0;
   OutputFlags out;
+  ProgressFlags progress;
 };
 
 int run(const IndexOptions& o) {
@@ -29,9 +32,10 @@ int run(const IndexOptions& o) {
   const engine::Ship ship = load_ship(o.ship);
   regulations::IndexOptions io_options;
   io_options.threads = o.threads;
-  ProgressBar bar(o.out.json || o.out.csv);
+  ProgressBar bar(o.out.json || o.out.csv, o.progress);
   io_options.progress = bar.callback();
   const regulations::IndexResult r = engine::subdivision_index(ship, ed, io_options);
+  bar.finish(fmt::format("index: {} flooding calculations", r.evaluations));
   if (r.status != regulations::IndexStatus::computed) {
     // interfaces.md: exit 3, a computation that has no answer.
     if (o.out.json)
@@ -43,10 +47,11 @@ int run(const IndexOptions& o) {
     std::cerr << "floodline: no index: " << r.message << "\n";
     return kExitNoAnswer;
   }
+  for (const auto& w : r.warnings) std::cerr << "warning: " << w << "\n";
   if (o.out.json) {
     const bool y2020 = engine::subdivision_data(ship, ed).edition == regulations::Edition::solas2020;
     json doc = io::index_json(ship, r, y2020 ? "2020" : "2009");
-    io::add_ship_notes(doc, ship);
+    io::add_ship_notes(doc, ship, r.warnings);
     std::cout << doc.dump(2) << "\n";
   } else if (o.out.csv) {
     std::cout << io::index_csv(ship, r);
@@ -62,20 +67,44 @@ int run(const IndexOptions& o) {
     if (!r.reason.empty()) fmt::print("  {}\n", r.reason);
     fmt::print("{} damage cases, {} flooding calculations\n\n", r.cases.size(), r.evaluations);
     fmt::print(
+        "Columns: p the probability of the damage (Reg. 7-1); s = Σ (v_m − v_m-1)·s_min,m over the case's\n"
+        "vertical levels (Reg. 7-2.6; one level: s = s_min); A term = w·p·s, what the case adds to A_c (w = "
+        "½\n"
+        "where port and starboard are averaged, else 1); θe, GZmax and range are those of the set that "
+        "governs\n"
+        "the first level. A case whose vertical levels change s (a level with s_min < 1), or whose "
+        "governing\n"
+        "set is not the listed compartments, has a line per level: H, v, s_min and the set that governs it.\n"
         "GZ curves stop once GZ has stayed positive over 16° and reached 0.12 m (s is then capped):\n"
         "GZmax and range marked ≥ are at least the value shown.\n\n");
-    fmt::print("{:<3} {:>7} {:>10} {:>3} {:>7} {:>10} {:>6} {:>7} {:>10} {:>7} {:>8} {:>7}  {}\n", "d",
-               "zones", "side", "k", "b m", "p", "v", "s", "p·v·s", "θe °", "GZmax m", "range °",
-               "compartments");
+    std::size_t names_width = 12;
+    for (const auto& c : r.results)
+      names_width = std::max(names_width, io::names_text(ship, r.cases[c.case_index].compartments).size());
+    names_width = std::min<std::size_t>(names_width, 40);  // longer lists push the status right
+    fmt::print("{:<3} {:>7} {:>10} {:>3} {:>7} {:>10} {:>8} {:>10} {:>7} {:>8} {:>7}  {:<{}}  {}\n", "d",
+               "zones", "side", "k", "b m", "p", "s", "A term", "θe °", "GZmax m", "range °", "compartments",
+               names_width, "status");
     for (const auto& c : r.results) {
       const regulations::GeneratedCase& g = r.cases[c.case_index];
+      const bool floats = c.status == compartments::DamageStatus::survives ||
+                          c.status == compartments::DamageStatus::no_positive_stability;
       const char* at_least = c.gz_stopped_at_targets ? "≥" : " ";
-      fmt::print(
-          "{:<3} {:>7} {:>10} {:>3} {:7.3f} {:10.7f} {:6.4f} {:7.5f} {:10.7f} {:7.2f} {}{:7.4f} {}{:6.2f}  "
-          "{}\n",
-          io::draught_name(c.draught), io::zone_text(g), regulations::to_string(g.side), g.barrier, g.b_m,
-          g.p, c.v, c.s, c.contribution, c.theta_e_deg, at_least, c.gz_max_m, at_least, c.range_deg,
-          io::names_text(ship, g.compartments));
+      fmt::print("{:<3} {:>7} {:>10} {:>3} {:7.3f} {:10.7f} {:8.5f} {:10.7f} {:>7} {:>8} {:>7}  {:<{}}  {}\n",
+                 io::draught_name(c.draught), io::zone_text(g), regulations::to_string(g.side), g.barrier,
+                 g.b_m, g.p, c.s, c.contribution, floats ? fmt::format("{:.2f}", c.theta_e_deg) : "-",
+                 floats ? fmt::format("{}{:.4f}", at_least, c.gz_max_m) : "-",
+                 floats ? fmt::format("{}{:.2f}", at_least, c.range_deg) : "-",
+                 io::names_text(ship, g.compartments), names_width, io::case_verdict(c));
+      // The levels are shown where they change something: a level with s_min < 1, or a case whose top
+      // level is governed by another set than its listed compartments.
+      const bool any_below =
+          std::any_of(c.levels.begin(), c.levels.end(), [](const auto& l) { return l.s_min < 1.0; });
+      const bool own_set = c.levels.back().governing == g.compartments;
+      if (own_set && (c.levels.size() == 1 || !any_below)) continue;
+      for (const auto& l : c.levels)
+        fmt::print("{:>14} H {:>8} m  v {:6.4f}  s_min {:7.5f}  governed by {}\n", "level",
+                   std::isfinite(l.h_m) ? fmt::format("{:.3f}", l.h_m) : "top", l.v, l.s_min,
+                   l.governing.empty() ? std::string("nothing flooded") : io::names_text(ship, l.governing));
     }
   }
   return kExitOk;
@@ -92,6 +121,7 @@ void add_index(CLI::App& app, Commands& commands) {
                   "worker threads (0 = every core); the result does not depend on it");
   add_json_flag(cmd, o->out);
   add_csv_flag(cmd, o->out, "per-case CSV on stdout");
+  add_progress_flags(cmd, o->progress);
   commands.push_back({cmd, &o->out, [o] { return run(*o); }});
 }
 

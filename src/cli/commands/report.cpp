@@ -17,6 +17,7 @@ struct ReportCommandOptions {
   bool no_index = false, force = false;
   double omega = 0.0, alpha = 0.0;
   OutputFlags out;
+  ProgressFlags progress;
 };
 
 int run(const ReportCommandOptions& o) {
@@ -29,7 +30,7 @@ int run(const ReportCommandOptions& o) {
   if (o.omega > 0) ro.omega_rad_s = o.omega;
   if (o.alpha > 0) ro.alpha = o.alpha;
   ro.damaged_gm = engine::parse_damaged_gm(o.which, "--gm " + o.which);
-  ProgressBar bar(o.out.json);
+  ProgressBar bar(o.out.json, o.progress);
   ro.progress = bar.callback();
   report::ReportResult r;
   try {
@@ -37,6 +38,7 @@ int run(const ReportCommandOptions& o) {
   } catch (const report::ReportFolderInUse& e) {
     throw InputError("-o " + o.dir, e.problem(), "give a new or empty folder, or add --force");
   }
+  bar.finish("report: " + std::to_string(r.figures.size()) + " figures");
   if (o.out.json) {
     json j;
     j["html"] = r.html_path;
@@ -72,6 +74,7 @@ void add_report(CLI::App& app, Commands& commands) {
   cmd->add_option("--gm", o->which, "damaged GM for γ: lost_buoyancy, intact_displacement, added_weight")
       ->capture_default_str();
   add_json_flag(cmd, o->out);
+  add_progress_flags(cmd, o->progress);
   commands.push_back({cmd, &o->out, [o] { return run(*o); }});
 }
 

@@ -228,6 +228,19 @@ std::string damage_csv(const std::vector<compartments::DamageResult>& results) {
   return csv;
 }
 
+std::string case_verdict(const regulations::CaseResult& c) {
+  if (c.s >= 1.0 - 1e-12) return "survives";
+  if (c.status != compartments::DamageStatus::survives && c.levels.size() == 1)
+    return compartments::to_string(c.status);
+  std::vector<std::string> why;
+  for (const auto& l : c.levels)
+    if (l.s_min < 1.0 && !l.s_reason.empty() && std::find(why.begin(), why.end(), l.s_reason) == why.end())
+      why.push_back(l.s_reason);
+  std::string text = c.s <= 0.0 ? "s = 0" : "s < 1";
+  for (std::size_t i = 0; i < why.size(); ++i) text += (i ? "; " : ": ") + why[i];
+  return text;
+}
+
 Json index_json(const engine::Ship& ship, const regulations::IndexResult& r, const std::string& edition) {
   Json doc;
   doc["ship"] = ship.info.name;
@@ -251,6 +264,7 @@ Json index_json(const engine::Ship& ship, const regulations::IndexResult& r, con
     j["s"] = c.s;
     j["contribution"] = c.contribution;
     j["status"] = compartments::to_string(c.status);
+    j["verdict"] = case_verdict(c);
     j["theta_e_deg"] = c.theta_e_deg;
     j["gz_max_m"] = c.gz_max_m;
     j["range_deg"] = c.range_deg;
@@ -264,7 +278,8 @@ Json index_json(const engine::Ship& ship, const regulations::IndexResult& r, con
     for (const auto& l : c.levels) {
       Json names = Json::array();
       for (std::size_t i : l.governing) names.push_back(ship.compartments[i].name);
-      levels.push_back({{"h_m", l.h_m}, {"v", l.v}, {"s_min", l.s_min}, {"governing", names}});
+      levels.push_back(
+          {{"h_m", l.h_m}, {"v", l.v}, {"s_min", l.s_min}, {"governing", names}, {"s_reason", l.s_reason}});
     }
     j["levels"] = levels;
     arr.push_back(j);
@@ -277,16 +292,17 @@ Json index_json(const engine::Ship& ship, const regulations::IndexResult& r, con
 std::string index_csv(const engine::Ship& ship, const regulations::IndexResult& r) {
   std::string csv =
       "draught,zones,side,barrier,b_m,compartments,p,r,v,s,contribution,status,theta_e_deg,gz_max_m,range_"
-      "deg\n";
+      "deg,levels,verdict\n";
   for (const auto& c : r.results) {
     const regulations::GeneratedCase& g = r.cases[c.case_index];
     std::string names = names_text(ship, g.compartments);
     std::replace(names.begin(), names.end(), ',', ';');
     csv += fmt::format(
-        "{},{},{},{},{:.10g},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{},{:.10g},{:.10g},{:.10g}\n",
+        "{},{},{},{},{:.10g},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{},{:.10g},{:.10g},{:.10g},{},\"{}"
+        "\"\n",
         draught_name(c.draught), zone_text(g), regulations::to_string(g.side), g.barrier, g.b_m, names, g.p,
         g.r, c.v, c.s, c.contribution, compartments::to_string(c.status), c.theta_e_deg, c.gz_max_m,
-        c.range_deg);
+        c.range_deg, c.levels.size(), case_verdict(c));
   }
   return csv;
 }

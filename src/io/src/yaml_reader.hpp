@@ -3,6 +3,7 @@
 // an error with its line, never a silently ignored setting.
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <optional>
@@ -50,6 +51,40 @@ inline std::string where(const std::string& file, const YAML::Node& node, const 
   return w;
 }
 
+// Edit distance (insertions, deletions, substitutions, adjacent transpositions) between two keys.
+inline std::size_t key_distance(const std::string& a, const std::string& b) {
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i)
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      d[i][j] =
+          std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[a.size()][b.size()];
+}
+
+// The candidate closest to `key` if it is close enough to be a typo of it (at most a third of the longer
+// key's letters changed, or `key` the candidate without its unit suffix: `breadth` for `breadth_m`).
+template <class Keys>
+std::optional<std::string> nearest_key(const std::string& key, const Keys& candidates) {
+  std::optional<std::string> best;
+  std::size_t best_d = 0;
+  for (const std::string& c : candidates) {
+    if (c == key) continue;
+    const std::size_t d = key_distance(key, c);
+    const bool unit_suffix =
+        c.size() > key.size() && c.compare(0, key.size(), key) == 0 && c[key.size()] == '_';
+    if ((d * 3 <= std::max(key.size(), c.size()) || unit_suffix) && (!best || d < best_d)) {
+      best = c;
+      best_d = d;
+    }
+  }
+  return best;
+}
+
 class MapReader {
  public:
   MapReader(const YAML::Node& node, std::string file, std::string path)
@@ -79,9 +114,20 @@ class MapReader {
   YAML::Node child(const std::string& key, bool required = true) {
     seen_.insert(key);
     YAML::Node n = node_[key];
-    if (!n && required)
+    if (!n && required) {
+      // A required key that is missing is most often one spelled wrongly: blame the misspelling.
+      std::vector<std::string> present;
+      for (auto it = node_.begin(); it != node_.end(); ++it)
+        if (it->first.IsScalar()) present.push_back(it->first.Scalar());
+      // Only a clear misspelling: same first letter (lcg_m is not a typo of tcg_m, its sibling that may not
+      // have been read yet) and close, or the key without its unit suffix.
+      for (const auto& k : present)
+        if (!seen_.count(k) && !k.empty() && k[0] == key[0] && nearest_key(k, std::vector<std::string>{key}))
+          throw InputError(where(file_, node_[k].IsNull() ? node_ : node_[k], key_path(k)),
+                           "unknown key '" + k + "'", "did you mean '" + key + "'? (a required key)");
       throw InputError(where(file_, node_, key_path(key)), "required key '" + key + "' is missing",
                        "add it (see docs/ship-file.md)");
+    }
     return n;
   }
 
@@ -156,8 +202,10 @@ class MapReader {
       if (!seen_.count(k)) {
         std::string known;
         for (const auto& s : seen_) known += (known.empty() ? "" : ", ") + s;
+        const auto near = nearest_key(k, seen_);
         throw InputError(where(file_, it->first, key_path(k)), "unknown key '" + k + "'",
-                         "remove it or correct its spelling (known here: " + known + ")");
+                         near ? "did you mean '" + *near + "'? (known here: " + known + ")"
+                              : "remove it or correct its spelling (known here: " + known + ")");
       }
     }
   }

@@ -78,15 +78,16 @@ struct LevelResult {
   double v = 1.0;    // v(H_m, d), 1 for the last
   double s_min = 0.0;
   std::vector<std::size_t> governing;  // the flooding set that gives s_min (the lesser extent, if it governs)
+  std::string s_reason;                // why s_min < 1: the status, an opening, K, GZmax, range, s_mom, ...
 };
 
 struct CaseResult {
   std::size_t case_index = 0;
   compartments::Draught draught = compartments::Draught::ds;
   std::vector<LevelResult> levels;
-  double v = 1.0;             // v of the first level (1 when the case has one level)
-  double s = 0.0;             // Σ (v_m - v_{m-1}) s_min,m
-  double contribution = 0.0;  // p·s (times ½ when port and starboard are averaged)
+  double v = 1.0;             // v of the first level (1 when the case has one level); per level in `levels`
+  double s = 0.0;             // Σ (v_m - v_{m-1}) s_min,m: the case's s with its vertical levels
+  double contribution = 0.0;  // what enters A_c: w·p·s, w = ½ when port and starboard are averaged, else 1
   // The final-stage figures of the set that governs the first level:
   double theta_e_deg = 0, gz_max_m = 0, range_deg = 0;
   // Intermediate stages of that set (Reg. 7-2.2): 1 when it has none or the rule does not apply.
@@ -120,7 +121,15 @@ struct IndexResult {
   std::vector<GeneratedCase> cases;
   std::vector<CaseResult> results;  // per draught and case, draught-major
   int evaluations = 0;              // distinct flooding calculations run
+  // What the caller should know but that does not stop the index: dp off the draught SOLAS II-1/2.11
+  // defines (dl + 0.6 (ds − dl)) by more than the tolerance of check_initial_draughts.
+  std::vector<std::string> warnings;
 };
+
+// SOLAS II-1/2.10–2.12: dl ≤ dp ≤ ds, and dp = dl + 0.6 (ds − dl) (Reg. 2.11). Throws InputError (naming
+// subdivision.initial_conditions and the three draughts with their load cases) when the order is broken
+// beyond 1 mm; returns a warning when dp is off its definition by more than max(0.05 m, 2 % of ds − dl).
+std::vector<std::string> check_initial_draughts(const double draft_m[3], const std::string loadcase[3]);
 
 struct InitialConditions {
   const compartments::LoadingCondition* ds = nullptr;
