@@ -9,7 +9,7 @@ add_executable(floodline
   commands/damage.cpp
   commands/print_damage.cpp
   commands/flood.cpp
-  commands/cases.cpp
+  commands/cases.cpp commands/compartments.cpp
   commands/index.cpp
   commands/gm_table.cpp
   commands/calibrate.cpp

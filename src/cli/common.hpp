@@ -94,6 +94,7 @@ void add_loadcase(CLI::App& app, Commands& commands);
 void add_damage(CLI::App& app, Commands& commands);
 void add_flood(CLI::App& app, Commands& commands);
 void add_cases(CLI::App& app, Commands& commands);
+void add_compartments(CLI::App& app, Commands& commands);
 void add_index(CLI::App& app, Commands& commands);
 void add_gm_table(CLI::App& app, Commands& commands);
 void add_calibrate(CLI::App& app, Commands& commands);

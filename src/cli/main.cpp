@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   cli::add_damage(app, commands);
   cli::add_flood(app, commands);
   cli::add_cases(app, commands);
+  cli::add_compartments(app, commands);
   cli::add_index(app, commands);
   cli::add_gm_table(app, commands);
   cli::add_calibrate(app, commands);

@@ -423,3 +423,45 @@ TEST(IndexReadsTrue, NoOpeningsAndAnOffDefinitionDpAreWarned) {
   EXPECT_NE(swapped.err.find("out of order"), std::string::npos) << swapped.err;
   EXPECT_NE(swapped.err.find("dp = 2.9268 m (load case 'LIGHT')"), std::string::npos) << swapped.err;
 }
+
+TEST(ShipTables, CompartmentsListsEveryCompartmentWithItsGeometryAndFills) {
+  const auto dir = ft::temp_dir("tables");
+  std::ofstream(dir / "ship.yaml")
+      << kBoxShip
+      << "compartments:\n"
+         "  - {name: C1, box: {x_m: [40, 60], y_m: [-10, 10], z_m: [2, 10]}, permeability: 0.95}\n"
+         "  - {name: T1, type: liquid, box: {x_m: [40, 60], y_m: [0, 10], z_m: [0, 2]}}\n"
+         "loadcases:\n"
+         "  - {name: HALF, displacement_t: 10000, lcg_m: 50, tcg_m: 0, vcg_m: 5, tanks: [{name: T1, fill: "
+         "0.5}]}\n"
+         "subdivision:\n  zones_x_m: [0, 20, 40, 60, 80, 100]\n  initial_conditions: {ds: HALF, dp: HALF, "
+         "dl: HALF}\n";
+  const std::string ship = (dir / "ship.yaml").string();
+  const auto r = run("compartments " + ship + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json cs = json::parse(r.out)["compartments"];
+  ASSERT_EQ(cs.size(), 2u);
+  EXPECT_NEAR(cs[0]["volume_m3"].get<double>(), 20.0 * 20.0 * 8.0, 1e-9);
+  EXPECT_NEAR(cs[0]["centroid_m"][2].get<double>(), 6.0, 1e-9);
+  EXPECT_EQ(cs[0]["zones"], json({3, 3}));
+  EXPECT_EQ(cs[0]["side"], "centre");
+  EXPECT_FALSE(cs[0]["tank"].get<bool>());
+  EXPECT_EQ(cs[1]["side"], "port");
+  EXPECT_EQ(cs[1]["type"], "liquid");
+  EXPECT_NEAR(cs[1]["permeability"]["dl"].get<double>(), 0.95, 1e-12);
+  EXPECT_NEAR(cs[1]["centroid_m"][1].get<double>(), 5.0, 1e-9);
+  ASSERT_EQ(cs[1]["fills"].size(), 1u);
+  EXPECT_NEAR(cs[1]["fills"][0]["fill"].get<double>(), 0.5, 1e-12);
+  EXPECT_EQ(run("compartments " + ship + " --csv").out.rfind("name,type,zones,side,mu_ds", 0), 0u);
+  // loadcase: the tank half full holds 200 m³ centred at (50, 5, 0.5); its level surface 20 x 10 m has
+  // FSM = ρ l b³/12.
+  const auto l = run("loadcase " + ship + " --loadcase HALF --json");
+  ASSERT_EQ(l.status, 0) << l.err;
+  const json t = json::parse(l.out)["loadcase"]["tanks"][0];
+  EXPECT_NEAR(t["volume_m3"].get<double>(), 200.0, 1e-9);
+  EXPECT_NEAR(t["lcg_m"].get<double>(), 50.0, 1e-9);
+  EXPECT_NEAR(t["tcg_m"].get<double>(), 5.0, 1e-9);
+  EXPECT_NEAR(t["vcg_m"].get<double>(), 0.5, 1e-9);
+  EXPECT_NEAR(t["free_surface_moment_tm"].get<double>(), 1.025 * 20.0 * 1000.0 / 12.0, 1e-6);
+  EXPECT_NE(run("loadcase " + ship + " --loadcase HALF").out.find("FSM t·m"), std::string::npos);
+}

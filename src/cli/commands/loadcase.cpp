@@ -7,6 +7,7 @@
 #include "../common.hpp"
 #include "floodline/base/constants.hpp"
 #include "floodline/engine/analysis.hpp"
+#include "floodline/engine/inventory.hpp"
 
 namespace floodline::cli {
 namespace {
@@ -40,14 +41,16 @@ int run(const LoadcaseOptions& o) {
                        {"vcg_m", it.centre_m[2]}});
     l["items"] = items;
     json tanks = json::array();
-    for (const auto& t : lc.condition.tanks) {
-      const auto& c = ship.compartments[t.tank];
-      tanks.push_back({{"name", c.name},
+    for (const auto& t : engine::tank_states(ship, lc))
+      tanks.push_back({{"name", t.name},
                        {"volume_m3", t.volume_m3},
-                       {"fill", t.volume_m3 / c.volume_m3},
+                       {"fill", t.fill},
                        {"density_t_per_m3", t.density_t_per_m3},
-                       {"mass_t", t.volume_m3 * t.density_t_per_m3}});
-    }
+                       {"mass_t", t.mass_t},
+                       {"lcg_m", t.centroid_m[0]},
+                       {"tcg_m", t.centroid_m[1]},
+                       {"vcg_m", t.centroid_m[2]},
+                       {"free_surface_moment_tm", t.free_surface_moment_tm}});
     l["tanks"] = tanks;
     doc["loadcase"] = l;
     json eq = io::to_json(s.equilibrium);
@@ -62,14 +65,23 @@ int run(const LoadcaseOptions& o) {
     for (const auto& it : lc.condition.items)
       fmt::print("{:<28} {:10.2f} {:9.3f} {:9.3f} {:9.3f}\n", it.name, it.mass_t, it.centre_m[0],
                  shown(it.centre_m[1], 3), it.centre_m[2]);
-    for (const auto& t : lc.condition.tanks) {
-      const auto& c = ship.compartments[t.tank];
-      fmt::print("{:<28} {:10.2f}   (fill {:.1f} %, ρ {} t/m³)\n", "tank " + c.name,
-                 t.volume_m3 * t.density_t_per_m3, 100.0 * t.volume_m3 / c.volume_m3, t.density_t_per_m3);
-    }
+    const auto tanks = engine::tank_states(ship, lc);
+    for (const auto& t : tanks)
+      fmt::print("{:<28} {:10.2f} {:9.3f} {:9.3f} {:9.3f}\n", "tank " + t.name, t.mass_t, t.centroid_m[0],
+                 shown(t.centroid_m[1], 3), t.centroid_m[2]);
     fmt::print("{:<28} {:10.2f} {:9.3f} {:9.3f} {:9.3f}\n", "total (liquids level)", s.displacement_t,
                s.centre_of_gravity_m[0], shown(s.centre_of_gravity_m[1], 3), s.centre_of_gravity_m[2]);
-    fmt::print("free-surface moment {:.1f} t·m\n", s.free_surface_moment_tm);
+    if (!tanks.empty()) {
+      fmt::print("\n{:<16} {:>10} {:>7} {:>8} {:>10} {:>9} {:>9} {:>9} {:>10}\n", "tank", "volume m³",
+                 "fill %", "ρ t/m³", "mass t", "LCG m", "TCG m", "VCG m", "FSM t·m");
+      for (const auto& t : tanks)
+        fmt::print("{:<16} {:10.2f} {:7.1f} {:8.3f} {:10.2f} {:9.3f} {:9.3f} {:9.3f} {:10.1f}\n", t.name,
+                   t.volume_m3, 100.0 * t.fill, t.density_t_per_m3, t.mass_t, t.centroid_m[0],
+                   shown(t.centroid_m[1], 3), t.centroid_m[2], t.free_surface_moment_tm);
+      fmt::print(
+          "(tank centres with the liquid level and the ship upright; FSM = ρ·i of the level surface)\n\n");
+    }
+    fmt::print("free-surface moment {:.1f} t·m (at the equilibrium)\n", s.free_surface_moment_tm);
     fmt::print("equilibrium: {}  draft {:.4f} m (aft {:.4f}, fwd {:.4f}), heel {:.3f}°, trim {:.4f} m\n",
                hull::to_string(e.status), e.waterplane.draft_m, e.draft_aft_m, e.draft_fwd_m,
                shown(e.attitude.heel_rad * kDegPerRad, 3), shown(e.waterplane.trim_m, 4));
