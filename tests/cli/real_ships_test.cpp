@@ -2,6 +2,7 @@
 // files, an index that reads true): one test per finding of the new users' trial.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -464,4 +465,28 @@ TEST(ShipTables, CompartmentsListsEveryCompartmentWithItsGeometryAndFills) {
   EXPECT_NEAR(t["vcg_m"].get<double>(), 0.5, 1e-9);
   EXPECT_NEAR(t["free_surface_moment_tm"].get<double>(), 1.025 * 20.0 * 1000.0 / 12.0, 1e-6);
   EXPECT_NE(run("loadcase " + ship + " --loadcase HALF").out.find("FSM t·m"), std::string::npos);
+}
+
+TEST(ReportANavalArchitectReads, TablesNeutralAbsencesPhysicalAxes) {
+  const auto dir = ft::temp_dir("report-na");
+  std::filesystem::remove_all(dir / "out");
+  const auto r = run("report " + kExamples + "/cargo-ship/ship.yaml -o " + (dir / "out").string() +
+                     " --no-index --no-progress");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(dir / "out" / "report.html");
+  const std::string html((std::istreambuf_iterator<char>(in)), {});
+  // The arrangement and every loading condition, with tank fills and free-surface moments.
+  EXPECT_NE(html.find("Compartments and loading conditions"), std::string::npos);
+  EXPECT_NE(html.find("<h3>Load case DP</h3>"), std::string::npos);
+  EXPECT_NE(html.find("FSM (t·m)"), std::string::npos);
+  // The cargo ship has no roll: section: said plainly, not as a finding.
+  EXPECT_NE(html.find("class=\"absent\">The ship file has no roll: section"), std::string::npos);
+  EXPECT_EQ(html.find("class=\"note\">The ship file has no roll"), std::string::npos);
+  // No negative zero anywhere in the tables.
+  EXPECT_EQ(html.find(">-0.0"), std::string::npos);
+  EXPECT_EQ(html.find(" -0.00<"), std::string::npos);
+  // The KM panel is clipped to the drafts that matter.
+  std::ifstream gp(dir / "out" / "figures" / "hydrostatics.gp");
+  const std::string script((std::istreambuf_iterator<char>(gp)), {});
+  EXPECT_NE(script.find("set xrange [0:"), std::string::npos) << script;
 }

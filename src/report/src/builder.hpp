@@ -23,8 +23,12 @@ using json = nlohmann::json;
 
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+// A number at `decimals`; one that rounds to zero prints as 0 (never "-0.00"), a non-finite one as "–".
 inline std::string num(double v, int decimals) {
-  return std::isfinite(v) ? fmt::format("{:.{}f}", v, decimals) : std::string("–");
+  if (!std::isfinite(v)) return "–";
+  std::string t = fmt::format("{:.{}f}", v, decimals);
+  if (t[0] == '-' && t.find_first_not_of("-0.") == std::string::npos) t.erase(0, 1);
+  return t;
 }
 inline json jnum(double v) {
   return std::isfinite(v) ? json(v) : json(nullptr);
@@ -72,6 +76,9 @@ struct Builder {
     html += figure_html(id, title, caption, w, h, body, data_file);
   }
 
+  // An optional part the ship file leaves out (no damage cases, no roll:): said plainly, not a finding.
+  void absent(const std::string& text) { html += "<p class=\"absent\">" + html_escape(text) + "</p>\n"; }
+
   void note(const std::string& text) {
     notes.push_back(text);
     html += "<p class=\"note\">" + html_escape(text) + "</p>\n";
@@ -100,6 +107,7 @@ inline const LoadCase& damage_loadcase(const Ship& s, const ReportOptions& o) {
     throw InputError(s.source_path, "the ship file has no load cases", "add loadcases");
   return s.loadcases.front();
 }
+void arrangement(Builder& b);  // arrangement_section.cpp: compartments and loading conditions
 void gamma_radial(Builder& b, double omega_e, const dynamics::GmTable& t);
 void roll(Builder& b, double omega_e, const dynamics::GmTable& t);
 

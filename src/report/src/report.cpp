@@ -39,12 +39,15 @@ void particulars(Builder& b) {
   const double depth = s.hull.box_max()[2] - s.hull.box_min()[2];
   b.table({"quantity", "value"},
           {{"ship", html_escape(s.info.name)},
-           {"type", !s.info.type ? "not given" : *s.info.type == ShipType::cargo ? "cargo" : "passenger"},
+           {"type", !s.info.type                      ? "not given"
+                    : *s.info.type == ShipType::cargo ? "cargo"
+                                                      : "passenger"},
            {"hull", html_escape(s.hull_description)},
            {"L<sub>pp</sub> (m)", num(hp.length_m, 2)},
            {"B (m)", num(s.info.breadth_m, 2)},
            {"depth (m)", num(depth, 2)},
-           {"L<sub>s</sub> (m)", s.info.subdivision_length_m ? num(*s.info.subdivision_length_m, 2) : "not given"},
+           {"L<sub>s</sub> (m)",
+            s.info.subdivision_length_m ? num(*s.info.subdivision_length_m, 2) : "not given"},
            {"compartments", std::to_string(s.compartments.size())},
            {"load cases", std::to_string(s.loadcases.size())},
            {"damage cases", std::to_string(s.damage_cases.size())},
@@ -67,26 +70,35 @@ void particulars(Builder& b) {
                   {"waterplane_area_m2", h.waterplane_area_m2}});
   }
   b.doc["hydrostatics"] = jh;
+  // BMt = It/∇ grows without bound as the draft goes to zero: the KB/KM panel shows the drafts that matter
+  // (from a fifth of the depth), or the small drafts would squash the working range into the axis.
+  double km_max = 0.0;
+  for (const auto& h : table)
+    if (h.waterplane.draft_m >= 0.2 * depth) km_max = std::max(km_max, h.kmt_m);
+  const std::string km_range = km_max > 0 ? fmt::format("set xrange [0:{:.3f}]\n", 1.1 * km_max) : "";
   const std::string data = write_csv(b.dir, "hydrostatics",
                                      "draft_m,displacement_t,volume_m3,kb_m,kmt_m,lcb_m,lcf_m,"
                                      "waterplane_area_m2,tpc_t_per_cm,mct_tm_per_cm,cb,cwp",
                                      rows);
   const std::string f = "'" + data + "'";
-  b.figure("hydrostatics", "Hydrostatic curves",
-           "Upright, even keel; drafts amidships. KM<sub>t</sub> = KB + BM<sub>t</sub>.", 900, 640,
-           "set multiplot layout 2,2\nset ylabel 'draft (m)'\n"
-           "set xlabel 'displacement (t)'\nplot " +
-               f +
-               " using 2:1 skip 1 with lines ls 1\n"
-               "set xlabel 'height above keel (m)'\nset key bottom right\nplot " +
-               f + " using 4:1 skip 1 with lines ls 1 title 'KB', " + f +
-               " using 5:1 skip 1 with lines ls 2 title 'KM_t'\n"
-               "set xlabel 'from AP (m)'\nplot " +
-               f + " using 6:1 skip 1 with lines ls 1 title 'LCB', " + f +
-               " using 7:1 skip 1 with lines ls 2 title 'LCF'\n"
-               "set xlabel 'waterplane area (m^2)'\nunset key\nplot " +
-               f + " using 8:1 skip 1 with lines ls 3\nunset multiplot\n",
-           data);
+  b.figure(
+      "hydrostatics", "Hydrostatic curves",
+      "Upright, even keel; drafts amidships. KM<sub>t</sub> = KB + BM<sub>t</sub> (its axis shows drafts "
+      "from a fifth of the depth: at smaller drafts BM<sub>t</sub> grows beyond the working range).",
+      900, 640,
+      "set multiplot layout 2,2\nset ylabel 'draft (m)'\n"
+      "set xlabel 'displacement (t)'\nplot " +
+          f +
+          " using 2:1 skip 1 with lines ls 1\n"
+          "set xlabel 'height above keel (m)'\nset key bottom right\n" +
+          km_range + "plot " + f + " using 4:1 skip 1 with lines ls 1 title 'KB', " + f +
+          " using 5:1 skip 1 with lines ls 2 title 'KM_t'\nset autoscale x\n"
+          "set xlabel 'from AP (m)'\nplot " +
+          f + " using 6:1 skip 1 with lines ls 1 title 'LCB', " + f +
+          " using 7:1 skip 1 with lines ls 2 title 'LCF'\n"
+          "set xlabel 'waterplane area (m^2)'\nunset key\nplot " +
+          f + " using 8:1 skip 1 with lines ls 3\nunset multiplot\n",
+      data);
   b.html += "</section>\n";
 }
 
@@ -187,7 +199,7 @@ void damage(Builder& b) {
   const Ship& s = b.ship;
   b.html += "<section id=\"damage\"><h2>Damage stability</h2>\n";
   if (s.damage_cases.empty()) {
-    b.note("The ship file lists no damage cases.");
+    b.absent("The ship file lists no damage cases (damage_cases:), so this section has none to show.");
     b.html += "</section>\n";
     return;
   }
@@ -238,25 +250,34 @@ void damage(Builder& b) {
     const double te = std::abs(e.attitude.heel_rad) * kDegPerRad,
                  tv = r.theta_v_rad * kDegPerRad * r.heel_direction;
     const double tmax = r.heel_at_gz_max_rad * kDegPerRad * r.heel_direction;
+    // Cut by the computed range (GZ still positive at its end): the range is at least the value shown, and
+    // so is GZmax when it sits at that end.
+    const bool cut = !r.vanishing_found && !r.theta_v_by_opening;
+    const std::string at_least_range = cut ? "≥ " : "";
+    const std::string at_least_gz = cut && std::abs(tmax - tv) < 1e-9 ? "≥ " : "";
+    // Headroom above GZmax keeps its label under the θ_e and θ_v labels at the top of the frame.
+    const double y_top = std::max(0.05, 1.45 * r.gz_max_m);
     const std::string body = fmt::format(
         "set title '{}'\nset xlabel 'heel (deg, in the direction of the equilibrium heel)'\nset ylabel 'GZ "
         "(m)'\n"
         "set xzeroaxis lt -1\n"
         "set arrow 1 from {:.5f}, graph 0 to {:.5f}, graph 1 nohead dt 2 lc rgb '#1f77b4'\n"
-        "set label 1 'θ_e {:.1f}°' at {:.5f}, graph 0.92 offset 0.5,0 front\n"
+        "set label 1 'θ_e {:.1f}°' at {:.5f}, graph 0.95 offset 0.5,0 front\n"
         "set arrow 2 from {:.5f}, graph 0 to {:.5f}, graph 1 nohead dt 2 lc rgb '#d62728'\n"
-        "set label 2 'θ_v {:.1f}°' at {:.5f}, graph 0.80 right offset -0.5,0 front\nset key bottom center\n"
+        "set label 2 '{}θ_v {:.1f}°' at {:.5f}, graph 0.87 right offset -0.5,0 front\nset key bottom center\n"
+        "set yrange [*:{:.6f}]\n"
         "set object 1 circle at {:.5f},{:.6f} size char 0.6 fc rgb '#d62728' fs solid front\n"
-        "set label 3 sprintf('GZ_{{max}} %.3f m', {:.6f}) at {:.5f},{:.6f} offset -3,1.2 front\n"
+        "set label 3 '{}GZ_{{max}} {:.3f} m' at {:.5f},{:.6f} center offset 0,1.2 front\n"
         "plot '{}' using 1:($1>={:.5f} && $1<={:.5f} && $2>0 ? $2 : 1/0) skip 1 with filledcurves y=0 "
-        "fc rgb '#c6dbef' title 'range {:.1f}°', '{}' using 1:2 skip 1 with lines ls 1 title 'GZ'\n",
-        gp_text(title), te, te, te, te, tv, tv, tv, tv, tmax, r.gz_max_m, r.gz_max_m, tmax, r.gz_max_m, data,
-        te, tv, r.range_rad * kDegPerRad, data);
+        "fc rgb '#c6dbef' title 'range {}{:.1f}°', '{}' using 1:2 skip 1 with lines ls 1 title 'GZ'\n",
+        gp_text(title), te, te, te, te, tv, tv, at_least_range, tv, tv, y_top, tmax, r.gz_max_m, at_least_gz,
+        r.gz_max_m, tmax, r.gz_max_m, data, te, tv, at_least_range, r.range_rad * kDegPerRad, data);
     figures_html +=
         b.figure_html(id, title,
-                      fmt::format("{}: heel {:.2f}°, GM {:.3f} m, GZ<sub>max</sub> {:.3f} m, range {:.1f}°.",
-                                  compartments::to_string(r.status), e.attitude.heel_rad * kDegPerRad, e.gm_m,
-                                  r.gz_max_m, r.range_rad * kDegPerRad),
+                      fmt::format("{}: heel {}°, GM {} m, GZ<sub>max</sub> {}{} m, range {}{}°.",
+                                  compartments::to_string(r.status), num(e.attitude.heel_rad * kDegPerRad, 2),
+                                  num(e.gm_m, 3), at_least_gz, num(r.gz_max_m, 3), at_least_range,
+                                  num(r.range_rad * kDegPerRad, 1)),
                       560, 340, body, data);
     rows_html.push_back(
         {html_escape(dc.name), html_escape(names),
@@ -264,7 +285,7 @@ void damage(Builder& b) {
              ? "survives"
              : "<span class=\"fail\">" + std::string(compartments::to_string(r.status)) + "</span>",
          num(e.waterplane.draft_m, 3), num(e.attitude.heel_rad * kDegPerRad, 2), num(e.waterplane.trim_m, 3),
-         num(e.gm_m, 3), num(r.gz_max_m, 3), num(r.range_rad * kDegPerRad, 1),
+         num(e.gm_m, 3), at_least_gz + num(r.gz_max_m, 3), at_least_range + num(r.range_rad * kDegPerRad, 1),
          num(r.theta_v_rad * r.heel_direction * kDegPerRad, 1) +
              (r.theta_v_by_opening ? " (" + html_escape(r.theta_v_opening) + ")" : "")});
     jd.push_back(j);
@@ -282,7 +303,7 @@ void index(Builder& b) {
   const Ship& s = b.ship;
   b.html += "<section id=\"index\"><h2>Probabilistic damage stability (SOLAS II-1 Part B-1)</h2>\n";
   if (!s.subdivision) {
-    b.note("The ship file has no subdivision: section: no index.");
+    b.absent("The ship file has no subdivision: section, so the SOLAS index is not computed.");
     b.html += "</section>\n";
     return;
   }
@@ -430,7 +451,7 @@ table{border-collapse:collapse;margin:1em 0;font-size:.92em}th,td{border:1px sol
 th{background:#eef3fa}td:first-child,th:first-child{text-align:left}figure{margin:1em 0}
 figure img{max-width:100%;height:auto;border:1px solid #eee}figcaption{font-size:.9em;color:#444;max-width:900px}
 .grid{display:grid;grid-template-columns:repeat(auto-fill,minmax(540px,1fr));gap:.5em}
-.pass{color:#1a7f37;font-weight:bold}.fail{color:#b00020;font-weight:bold}.note{color:#b00020}
+.pass{color:#1a7f37;font-weight:bold}.fail{color:#b00020;font-weight:bold}.note{color:#b00020}.absent{color:#555;font-style:italic}
 .verdict{font-size:1.2em}nav a{margin-right:1em})";
 
 // Checks, once the page has loaded, that every figure decoded to a non-empty image; the result is on <body>
@@ -496,6 +517,7 @@ ReportResult write_report(const Ship& ship, const ReportOptions& options) {
   b.doc["source"] = ship.source_path;
   b.doc["encounter_frequency_rad_s"] = jnum(omega_e);
   particulars(b);
+  arrangement(b);
   intact(b);
   damage(b);
   index(b);

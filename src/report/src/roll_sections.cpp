@@ -12,6 +12,26 @@
 #include "floodline/dynamics/ship_roll.hpp"
 
 namespace floodline::report::detail {
+namespace {
+// A periodic motion maps to a few points that coincide to 1e-8: gnuplot would zoom onto them and print
+// overlapping ticks at that scale. The axes span at least ±1° and ±1°/s (or the points' own spread) about
+// their centre: a physical scale.
+std::string poincare_ranges(const std::vector<dynamics::State2>& pts) {
+  if (pts.empty()) return {};
+  double x0 = pts.front().phi, x1 = x0, y0 = pts.front().rate, y1 = y0;
+  for (const auto& p : pts) {
+    x0 = std::min(x0, p.phi);
+    x1 = std::max(x1, p.phi);
+    y0 = std::min(y0, p.rate);
+    y1 = std::max(y1, p.rate);
+  }
+  auto range = [](const char* axis, double lo, double hi) {
+    const double c = 0.5 * (lo + hi) * kDegPerRad, h = std::max(1.0, 0.6 * (hi - lo) * kDegPerRad);
+    return fmt::format("set {}range [{:.6g}:{:.6g}]\n", axis, c - h, c + h);
+  };
+  return range("x", x0, x1) + range("y", y0, y1);
+}
+}  // namespace
 
 // ---- γ radial plot ----------------------------------------------------------------------------------------
 
@@ -19,7 +39,7 @@ void gamma_radial(Builder& b, double omega_e, const dynamics::GmTable& t) {
   const Ship& s = b.ship;
   b.html += "<section id=\"gamma\"><h2>Parametric excitation added by damage</h2>\n";
   if (s.damage_cases.empty()) {
-    b.note("No damage cases: no γ.");
+    b.absent("The ship file lists no damage cases, so there is no parametric excitation from damage (γ).");
     b.html += "</section>\n";
     return;
   }
@@ -98,7 +118,7 @@ void roll(Builder& b, double omega_e, const dynamics::GmTable& t) {
   const Ship& s = b.ship;
   b.html += "<section id=\"roll\"><h2>Roll dynamics</h2>\n";
   if (!s.roll) {
-    b.note("The ship file has no roll: section (k_xx, damping): no roll dynamics.");
+    b.absent("The ship file has no roll: section (k_xx, damping), so the roll dynamics are not computed.");
     b.html += "</section>\n";
     return;
   }
@@ -210,8 +230,8 @@ void roll(Builder& b, double omega_e, const dynamics::GmTable& t) {
                   : period > 0     ? fmt::format("period-{} motion", period)
                                    : std::string("no period up to 16 (quasi-periodic or chaotic)")),
       520, 480,
-      "set title 'Poincaré map'\nset xlabel 'φ (deg)'\nset ylabel 'dφ/dt (deg/s)'\nplot '" + pd +
-          "' using 1:2 skip 1 with points pt 7 ps 0.5 lc rgb '#d62728'\n",
+      "set title 'Poincaré map'\nset xlabel 'φ (deg)'\nset ylabel 'dφ/dt (deg/s)'\n" + poincare_ranges(pts) +
+          "plot '" + pd + "' using 1:2 skip 1 with points pt 7 ps 0.5 lc rgb '#d62728'\n",
       pd);
   // Ince–Strutt chart in ship terms with the operating points of every load and damage case.
   b.progress("Ince–Strutt chart");
