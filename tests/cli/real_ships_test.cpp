@@ -490,3 +490,18 @@ TEST(ReportANavalArchitectReads, TablesNeutralAbsencesPhysicalAxes) {
   const std::string script((std::istreambuf_iterator<char>(gp)), {});
   EXPECT_NE(script.find("set xrange [0:"), std::string::npos) << script;
 }
+
+TEST(IndexReadsTrue, ProgressCanBeForcedAndTheTotalTimeIsPrinted) {
+  const std::string box = kExamples + "/box-barge/ship.yaml";
+  // stderr is a file here, so the bar is drawn only when forced; the total time is printed either way...
+  const auto forced = run("index " + box + " --progress");
+  ASSERT_EQ(forced.status, 0) << forced.err;
+  EXPECT_NE(forced.err.find("flooding calculations"), std::string::npos) << forced.err;
+  EXPECT_NE(forced.err.find("elapsed"), std::string::npos) << forced.err;
+  EXPECT_NE(forced.err.find("floodline: index: "), std::string::npos) << forced.err;
+  // ... and --no-progress silences both.
+  const auto quiet = run("index " + box + " --no-progress");
+  EXPECT_EQ(quiet.err.find("floodline: index: "), std::string::npos) << quiet.err;
+  EXPECT_EQ(quiet.err.find("elapsed"), std::string::npos) << quiet.err;
+  EXPECT_EQ(run("index " + box + " --progress --no-progress").status, 2);
+}
