@@ -243,6 +243,27 @@ double midship_area(const Hull& hull, const Eigen::Vector3d& n, double offset_m)
   return area;
 }
 
+// Depth-first walk of the moment tree for the queries below (not the integration kernel, whose node test
+// also adds whole nodes): `enter(node)` says whether to look inside a node, `triangle(t)` is told each
+// triangle of the leaves entered.
+template <class Enter, class Triangle>
+void walk_tree(const Hull& hull, Enter&& enter, Triangle&& triangle) {
+  std::int32_t stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const detail::MomentNode& node = hull.nodes()[static_cast<std::size_t>(stack[--top])];
+    if (!enter(node)) continue;
+    if (node.count < 0) {
+      stack[top++] = node.right;
+      stack[top++] = node.first;
+      continue;
+    }
+    for (std::int32_t i = node.first; i < node.first + node.count; ++i)
+      triangle(hull.corners()[static_cast<std::size_t>(i)]);
+  }
+}
+
 // Extent of the waterline along two directions of the waterplane: the points where the plane crosses the
 // edges of the triangles it cuts (only nodes the plane crosses are visited). Corners with h >= 0 are dry,
 // as in the immersed integrals. Returns {extent along e1, extent along e2}.
@@ -253,38 +274,28 @@ std::pair<double, double> waterline_extent(const Hull& hull, const Eigen::Vector
   const double c = offset_m - normal.dot(o);
   const double an[3] = {std::abs(n[0]), std::abs(n[1]), std::abs(n[2])};
   double lo1 = std::numeric_limits<double>::infinity(), hi1 = -lo1, lo2 = lo1, hi2 = -lo1;
-  std::int32_t stack[128];
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0) {
-    const detail::MomentNode& node = hull.nodes()[static_cast<std::size_t>(stack[--top])];
+  auto crossed = [&](const detail::MomentNode& node) {
     const double hc = n[0] * node.centre[0] + n[1] * node.centre[1] + n[2] * node.centre[2] - c;
     const double r = an[0] * node.half[0] + an[1] * node.half[1] + an[2] * node.half[2];
-    if (hc - r >= 0.0 || hc + r < 0.0) continue;  // not crossed
-    if (node.count < 0) {
-      stack[top++] = node.right;
-      stack[top++] = node.first;
-      continue;
+    return !(hc - r >= 0.0 || hc + r < 0.0);
+  };
+  walk_tree(hull, crossed, [&](const detail::TriangleCorners& t) {
+    double h[3];
+    for (int v = 0; v < 3; ++v) h[v] = n[0] * t.v[v][0] + n[1] * t.v[v][1] + n[2] * t.v[v][2] - c;
+    for (int v = 0; v < 3; ++v) {
+      const int w = (v + 1) % 3;
+      if ((h[v] < 0.0) == (h[w] < 0.0)) continue;
+      const double s = h[v] / (h[v] - h[w]);
+      const Eigen::Vector3d p(t.v[v][0] + s * (t.v[w][0] - t.v[v][0]),
+                              t.v[v][1] + s * (t.v[w][1] - t.v[v][1]),
+                              t.v[v][2] + s * (t.v[w][2] - t.v[v][2]));
+      const double a = e1.dot(p), b = e2.dot(p);
+      lo1 = std::min(lo1, a);
+      hi1 = std::max(hi1, a);
+      lo2 = std::min(lo2, b);
+      hi2 = std::max(hi2, b);
     }
-    for (std::int32_t i = node.first; i < node.first + node.count; ++i) {
-      const detail::TriangleCorners& t = hull.corners()[static_cast<std::size_t>(i)];
-      double h[3];
-      for (int v = 0; v < 3; ++v) h[v] = n[0] * t.v[v][0] + n[1] * t.v[v][1] + n[2] * t.v[v][2] - c;
-      for (int v = 0; v < 3; ++v) {
-        const int w = (v + 1) % 3;
-        if ((h[v] < 0.0) == (h[w] < 0.0)) continue;
-        const double s = h[v] / (h[v] - h[w]);
-        const Eigen::Vector3d p(t.v[v][0] + s * (t.v[w][0] - t.v[v][0]),
-                                t.v[v][1] + s * (t.v[w][1] - t.v[v][1]),
-                                t.v[v][2] + s * (t.v[w][2] - t.v[v][2]));
-        const double a = e1.dot(p), b = e2.dot(p);
-        lo1 = std::min(lo1, a);
-        hi1 = std::max(hi1, a);
-        lo2 = std::min(lo2, b);
-        hi2 = std::max(hi2, b);
-      }
-    }
-  }
+  });
   if (!(hi1 >= lo1)) return {0.0, 0.0};
   return {hi1 - lo1, hi2 - lo2};
 }
@@ -361,25 +372,15 @@ double deepest_point_depth_m(const Hull& hull, const Eigen::Vector3d& normal, do
   const double c = offset_m - normal.dot(o);
   const double an[3] = {std::abs(n[0]), std::abs(n[1]), std::abs(n[2])};
   double best = -std::numeric_limits<double>::infinity();  // max of c − n·p over the corners
-  std::int32_t stack[128];
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0) {
-    const detail::MomentNode& node = hull.nodes()[static_cast<std::size_t>(stack[--top])];
+  auto may_be_deeper = [&](const detail::MomentNode& node) {
     const double hc = n[0] * node.centre[0] + n[1] * node.centre[1] + n[2] * node.centre[2];
     const double r = an[0] * node.half[0] + an[1] * node.half[1] + an[2] * node.half[2];
-    if (c - (hc - r) <= best) continue;  // nothing in this box is deeper
-    if (node.count < 0) {
-      stack[top++] = node.right;
-      stack[top++] = node.first;
-      continue;
-    }
-    for (std::int32_t i = node.first; i < node.first + node.count; ++i) {
-      const detail::TriangleCorners& t = hull.corners()[static_cast<std::size_t>(i)];
-      for (int v = 0; v < 3; ++v)
-        best = std::max(best, c - (n[0] * t.v[v][0] + n[1] * t.v[v][1] + n[2] * t.v[v][2]));
-    }
-  }
+    return c - (hc - r) > best;  // else nothing in this box is deeper
+  };
+  walk_tree(hull, may_be_deeper, [&](const detail::TriangleCorners& t) {
+    for (int v = 0; v < 3; ++v)
+      best = std::max(best, c - (n[0] * t.v[v][0] + n[1] * t.v[v][1] + n[2] * t.v[v][2]));
+  });
   return best;
 }
 
