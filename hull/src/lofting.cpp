@@ -217,7 +217,8 @@ double enclosed_volume_m3(const TriangleMesh& mesh) {
 }
 
 void to_ship_axes(TriangleMesh& mesh, const MeshFrame& frame) {
-  const Eigen::Vector3d sign(frame.x_forward ? 1.0 : -1.0, frame.y_port ? 1.0 : -1.0, frame.z_up ? 1.0 : -1.0);
+  const Eigen::Vector3d sign(frame.x_forward ? 1.0 : -1.0, frame.y_port ? 1.0 : -1.0,
+                             frame.z_up ? 1.0 : -1.0);
   for (auto& v : mesh.vertices) v = (frame.metres_per_unit * v - frame.origin_m).cwiseProduct(sign);
   if (sign.prod() < 0.0)  // a mirror turns outward normals inward: reverse the winding back
     for (auto& t : mesh.triangles) std::swap(t[1], t[2]);

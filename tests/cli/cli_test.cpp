@@ -516,9 +516,10 @@ TEST(CliReliability, DuplicatesAreBadInput) {
 TEST(CliReliability, RollSectionErrorsBlameTheirOwnKey) {
   // A negative roll.zeta was reported as roll.kxx_m.
   const auto dir = ft::temp_dir("cli");
-  std::ofstream(dir / "zeta.yaml") << "ship: {name: x, type: cargo, subdivision_length_m: 100, breadth_m: 20}\n"
-                                      "hull:\n  box: {length_m: 100, breadth_m: 20, depth_m: 10}\n"
-                                      "roll:\n  kxx_m: 7\n  zeta: -1\n";
+  std::ofstream(dir / "zeta.yaml")
+      << "ship: {name: x, type: cargo, subdivision_length_m: 100, breadth_m: 20}\n"
+         "hull:\n  box: {length_m: 100, breadth_m: 20, depth_m: 10}\n"
+         "roll:\n  kxx_m: 7\n  zeta: -1\n";
   const CliRun r = run("hydrostatics " + (dir / "zeta.yaml").string() + " --draft 1");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("zeta.yaml:6 (key roll.zeta)"), std::string::npos) << r.err;

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <complex>
 
-#include "floodline/dynamics/nonlinear.hpp"
 #include "floodline/base/error.hpp"
+#include "floodline/dynamics/nonlinear.hpp"
 #include "roll_models.hpp"
 
 namespace dyn = floodline::dynamics;

@@ -4,8 +4,8 @@
 
 #include <fstream>
 
-#include "floodline/engine/ship.hpp"
 #include "floodline/base/error.hpp"
+#include "floodline/engine/ship.hpp"
 #include "floodline/hull/hydrostatics.hpp"
 #include "floodline/io/ship_file.hpp"
 #include "test_hulls.hpp"
@@ -238,8 +238,8 @@ TEST(OffsetsCsv, WigleyTableEqualsThePrimitive) {
                                            "offsets: ../floodline-test-offsets/wigley.csv"),
                                    "  box: {x_m: [40, 60], y_m: [-10, 10], z_m: [0, 10]}",
                                    "  box: {x_m: [40, 60], y_m: [-5, 5], z_m: [0, 10]}");
-  const fe::Ship s =
-      floodline::io::load_ship(write("offsets.yaml", replace(yaml, "displacement_t: 10250", "displacement_t: 2847")));
+  const fe::Ship s = floodline::io::load_ship(
+      write("offsets.yaml", replace(yaml, "displacement_t: 10250", "displacement_t: 2847")));
   const fh::Hull primitive(fh::make_wigley_mesh(p), {100, 10, 10, 50});
   const fh::Hydrostatics a = fh::hydrostatics(s.hull, {6.25, 0.2, 0.3}, {});
   const fh::Hydrostatics b = fh::hydrostatics(primitive, {6.25, 0.2, 0.3}, {});

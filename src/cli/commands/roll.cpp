@@ -3,8 +3,8 @@
 #include <fmt/format.h>
 
 #include <iostream>
-#include <optional>
 #include <memory>
+#include <optional>
 
 #include "../common.hpp"
 #include "floodline/base/error.hpp"

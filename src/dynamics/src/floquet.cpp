@@ -9,7 +9,6 @@
 #include "floodline/base/error.hpp"
 #include "floodline/base/parallel.hpp"
 
-
 namespace floodline::dynamics {
 
 namespace {
@@ -74,7 +73,8 @@ void ChartGrid::validate() const {
   if (ship_terms && !(alpha_min > 0))
     throw InputError("chart frequency ratio", "the frequency ratio ω/ω_m must be positive",
                      "start the ratio axis above 0");
-  if (steps_per_period < 8) throw InputError("chart steps per period", "too few steps per period", "use at least 8");
+  if (steps_per_period < 8)
+    throw InputError("chart steps per period", "too few steps per period", "use at least 8");
   if (threads < 0 || threads > kMaxThreads)
     throw InputError("threads", "must be from 0 to " + std::to_string(kMaxThreads), "0 uses every core");
 }

@@ -11,7 +11,6 @@
 #include "floodline/base/error.hpp"
 #include "floodline/base/parallel.hpp"
 
-
 namespace floodline::dynamics {
 
 namespace {
@@ -69,7 +68,8 @@ void RollModel::validate() const {
   if (!(damping >= 0) || !std::isfinite(damping))
     throw InputError("roll model damping", "negative or non-finite damping", "give β >= 0 (or ζ >= 0)");
   if (!(frequency > 0) || !std::isfinite(frequency))
-    throw InputError("roll model frequency", "the excitation frequency must be positive", "give ω > 0 in rad/s");
+    throw InputError("roll model frequency", "the excitation frequency must be positive",
+                     "give ω > 0 in rad/s");
   for (double c : {c1, c3, c5, parametric, forcing, bias})
     if (!std::isfinite(c))
       throw InputError("roll model", "a coefficient is not finite", "check the model options");
@@ -310,8 +310,7 @@ std::vector<IntegrityPoint> integrity_curve(const RollModel& m0, const BasinGrid
   const std::size_t rows = static_cast<std::size_t>(g.rate_points), total = rows * (forcings.size() + 1);
   BasinGrid grid = g;
   std::size_t offset = 0;
-  if (g.progress)
-    grid.progress = [&](const Progress& p) { g.progress({p.task, offset + p.done, total}); };
+  if (g.progress) grid.progress = [&](const Progress& p) { g.progress({p.task, offset + p.done, total}); };
   const double reference = safe_basin(m, grid).safe_fraction;
   std::vector<IntegrityPoint> out;
   for (double f : forcings) {

@@ -4,8 +4,8 @@
 #include <limits>
 #include <string>
 
-#include "floodline/engine/ship.hpp"
 #include "floodline/base/error.hpp"
+#include "floodline/engine/ship.hpp"
 
 namespace floodline::engine {
 

@@ -14,7 +14,8 @@ using dynamics::GmTable;
 namespace {
 double number(const std::string& s, const std::string& where) {
   double v = 0;
-  if (!io::parse_finite(s, &v)) throw InputError(where, "'" + printable_excerpt(s) + "' is not a number", "write GM in metres");
+  if (!io::parse_finite(s, &v))
+    throw InputError(where, "'" + printable_excerpt(s) + "' is not a number", "write GM in metres");
   return v;
 }
 }  // namespace
@@ -23,7 +24,8 @@ GmTable read_gm_table(const std::string& path) {
   std::ifstream in = open_text_file(path, "GM table");
   std::string line;
   int line_no = 0;
-  if (!read_line(in, line, path)) throw InputError(path, "the GM table is empty", "see tables/table5_gm_damage.csv");
+  if (!read_line(in, line, path))
+    throw InputError(path, "the GM table is empty", "see tables/table5_gm_damage.csv");
   strip_bom(line);
   ++line_no;
   const auto header = io::split_csv(line);

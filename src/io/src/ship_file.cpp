@@ -10,9 +10,9 @@
 #include <sstream>
 
 #include "floodline/base/error.hpp"
+#include "floodline/engine/plausibility.hpp"
 #include "floodline/hull/mesh.hpp"
 #include "floodline/hull/parametric.hpp"
-#include "floodline/engine/plausibility.hpp"
 #include "floodline/io/ship_file.hpp"
 #include "floodline/regulations/intermediate.hpp"
 #include "yaml_reader.hpp"

@@ -95,8 +95,8 @@ class Hull {
 Hull make_hull(TriangleMesh mesh, const HullParticulars& particulars, const std::string& source,
                std::vector<std::string>* warnings = nullptr);
 
-// Particulars from the mesh extents (length_is_lpp false): Lpp = x extent (AP at the mesh's aft end must be x = 0 for drafts to
-// mean what interfaces.md says), B = y extent, D = z extent, reference at Lpp/2.
+// Particulars from the mesh extents (length_is_lpp false): Lpp = x extent (AP at the mesh's aft end must be x
+// = 0 for drafts to mean what interfaces.md says), B = y extent, D = z extent, reference at Lpp/2.
 HullParticulars particulars_from_extent(const TriangleMesh& mesh);
 
 }  // namespace floodline::hull

@@ -50,7 +50,8 @@ TriangleMesh make_wigley_mesh(const WigleyParameters& p);
 TriangleMesh read_mesh_file(const std::string& path);
 
 // Writes a mesh as binary STL, OBJ, OFF or PLY (by the extension) with CGAL's writers, 17 significant
-// digits where the format is text (binary STL holds single-precision floats: about 7 digits). Throws InputError naming `path` when it cannot be written.
+// digits where the format is text (binary STL holds single-precision floats: about 7 digits). Throws
+// InputError naming `path` when it cannot be written.
 void write_mesh_file(const TriangleMesh& mesh, const std::string& path);
 
 // The frame a mesh file is drawn in (ship file `hull: {units, axes, origin_m}`, docs/ship-file.md): its
@@ -70,7 +71,7 @@ void to_ship_axes(TriangleMesh& mesh, const MeshFrame& frame);
 // change with where it was (ship axes, m); the volumes are the divergence-theorem volume of the surface as
 // read and as repaired (a doubly covered region counts twice before the repair).
 struct MeshRepair {
-  std::size_t vertices_welded = 0;              // merged with a vertex closer than the weld tolerance
+  std::size_t vertices_welded = 0;               // merged with a vertex closer than the weld tolerance
   std::size_t degenerate_triangles_removed = 0;  // zero area (repeated or collinear corners)
   std::size_t duplicate_triangles_removed = 0;   // the same three corners as another triangle
   std::size_t vertices_split = 0;                // non-manifold vertices or edges made manifold
