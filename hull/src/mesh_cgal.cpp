@@ -178,6 +178,66 @@ std::string pinched_vertices(const TriangleMesh& mesh, const std::vector<Edge>& 
                        : std::string();
 }
 
+// Closed parts one inside another: a box holding a second box (a doubly covered volume, winding number 2)
+// or an inner shell facing inwards (a cavity, winding number 0) is not a hull — carving it crashed CGAL's
+// corefinement and its volume was counted twice. Parts side by side (the demihulls of a catamaran) are
+// fine. The parts are the connected components over shared edges; a part is inside another when the
+// generalized winding number (Σ solid angles / 4π, van Oosterom–Strackee) of one of its vertices with
+// respect to the other is ±1 rather than 0. `edges` sorted, each shared by two triangles.
+std::string nested_parts(const TriangleMesh& mesh, const std::vector<Edge>& edges) {
+  const std::size_t nf = mesh.triangles.size();
+  std::vector<std::uint32_t> parent(nf);
+  for (std::size_t i = 0; i < nf; ++i) parent[i] = static_cast<std::uint32_t>(i);
+  auto find = [&](std::uint32_t f) {
+    while (parent[f] != f) f = parent[f] = parent[parent[f]];
+    return f;
+  };
+  for (std::size_t i = 0; i + 1 < edges.size(); i += 2) {
+    const auto a = find(edges[i].face), b = find(edges[i + 1].face);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+  std::vector<std::uint32_t> roots;
+  std::vector<std::vector<std::size_t>> faces_of;
+  for (std::size_t f = 0; f < nf; ++f) {
+    const auto r = find(static_cast<std::uint32_t>(f));
+    auto it = std::find(roots.begin(), roots.end(), r);
+    if (it == roots.end()) {
+      if (roots.size() == 64) break;  // beyond 64 parts this is not a ship; the other checks stand
+      roots.push_back(r);
+      faces_of.emplace_back();
+      it = roots.end() - 1;
+    }
+    faces_of[static_cast<std::size_t>(it - roots.begin())].push_back(f);
+  }
+  if (roots.size() < 2) return {};
+  auto winding = [&](const Eigen::Vector3d& p, const std::vector<std::size_t>& faces) {
+    double omega = 0.0;
+    for (std::size_t f : faces) {
+      const auto& t = mesh.triangles[f];
+      const Eigen::Vector3d a = mesh.vertices[static_cast<std::size_t>(t[0])] - p;
+      const Eigen::Vector3d b = mesh.vertices[static_cast<std::size_t>(t[1])] - p;
+      const Eigen::Vector3d c = mesh.vertices[static_cast<std::size_t>(t[2])] - p;
+      const double la = a.norm(), lb = b.norm(), lc = c.norm();
+      const double num = a.dot(b.cross(c));
+      const double den = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
+      omega += 2.0 * std::atan2(num, den);
+    }
+    return omega / (4.0 * 3.14159265358979323846);
+  };
+  for (std::size_t i = 0; i < roots.size(); ++i)
+    for (std::size_t j = 0; j < roots.size(); ++j) {
+      if (i == j) continue;
+      const std::size_t f = faces_of[i].front();
+      const Eigen::Vector3d p = mesh.vertices[static_cast<std::size_t>(mesh.triangles[f][0])];
+      if (std::abs(winding(p, faces_of[j])) > 0.5)
+        return "the mesh holds a closed part inside another (" + std::to_string(faces_of[i].size()) +
+               " triangles from " + tri(f) + ", a vertex at " + fmt_point(p) + ", inside the part of " +
+               tri(faces_of[j].front()) +
+               "): a nested or doubly covered volume is not a hull; remove the inner part or join the parts";
+    }
+  return {};
+}
+
 // Pairs of triangles (a < b, sorted) that intersect other than in a shared edge or vertex: candidate pairs
 // from CGAL's box intersection (O(n log n)), each tested with exact predicates as Polygon Mesh Processing
 // does (a shared edge intersects only when the two triangles are coplanar and fold onto each other; a
@@ -350,8 +410,12 @@ MeshCheck check_and_orient_mesh(TriangleMesh& mesh) {
                            kNumbering);
     return check;
   }
-  // Closed, manifold, consistently oriented and free of self-intersections: the enclosed volume is
-  // positive exactly when the normals point outwards.
+  if (const std::string nested = nested_parts(mesh, edges); !nested.empty()) {
+    check.errors.push_back(nested + kNumbering);
+    return check;
+  }
+  // Closed, manifold, consistently oriented, free of self-intersections and of nested parts: the enclosed
+  // volume is positive exactly when the normals point outwards.
   if (enclosed_volume_m3(mesh) < 0.0) {
     for (auto& t : mesh.triangles) std::swap(t[1], t[2]);
     check.warnings.push_back("the mesh's normals pointed inwards; it was re-oriented outwards");

@@ -505,3 +505,13 @@ TEST(IndexReadsTrue, ProgressCanBeForcedAndTheTotalTimeIsPrinted) {
   EXPECT_EQ(quiet.err.find("elapsed"), std::string::npos) << quiet.err;
   EXPECT_EQ(run("index " + box + " --progress --no-progress").status, 2);
 }
+
+TEST(RealMeshes, ANestedHullIsBadInputNotACrash) {
+  const auto ship = mesh_ship("nested",
+                              ft::joined(ft::grid_box({0, -10, 0}, {100, 10, 10}, {2, 2, 2}),
+                                         ft::grid_box({40, -2, 2}, {60, 2, 6}, {1, 1, 1})),
+                              "", "hull.off");
+  const auto r = run("hydrostatics " + ship + " --draft 5");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("inside another"), std::string::npos) << r.err;
+}

@@ -169,3 +169,21 @@ TEST(MeshFrame, MillimetresZDownStarboardAndAnOriginGiveTheShipAxesMesh) {
     EXPECT_LT((file.vertices[i] - ship.vertices[i]).norm(), 1e-9);
   EXPECT_EQ(file.triangles, ship.triangles);
 }
+
+TEST(MeshDefects, NestedPartsAreRejectedSideBySidePartsAccepted) {
+  // #19 item 6: a box holding a second outward box (winding number 2 inside) crashed the carving and
+  // counted its volume twice (Cb 1.24); an inner shell facing inwards is a cavity (winding 0). Both are
+  // refused; two boxes side by side (a catamaran's demihulls) are a hull.
+  const fh::TriangleMesh outer = ft::grid_box({0, -10, 0}, {100, 10, 10}, {2, 2, 2});
+  const fh::TriangleMesh inner = ft::grid_box({40, -2, 2}, {60, 2, 6}, {1, 1, 1});
+  std::string e = first_error(ft::joined(outer, inner));
+  EXPECT_NE(e.find("inside another"), std::string::npos) << e;
+  fh::TriangleMesh cavity = inner;
+  for (auto& t : cavity.triangles) std::swap(t[1], t[2]);
+  e = first_error(ft::joined(outer, cavity));
+  EXPECT_NE(e.find("inside another"), std::string::npos) << e;
+  const fh::TriangleMesh twin = ft::joined(ft::grid_box({0, -10, 0}, {100, -4, 10}, {2, 2, 2}),
+                                           ft::grid_box({0, 4, 0}, {100, 10, 10}, {2, 2, 2}));
+  EXPECT_EQ(first_error(twin), "");
+  EXPECT_NEAR(fh::enclosed_volume_m3(twin), 2 * 100 * 6 * 10, 1e-9);
+}
