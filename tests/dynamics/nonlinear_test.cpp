@@ -160,3 +160,26 @@ TEST(CapsizeBoundary, IsAboveTheMelnikovThresholdAndBelowTheCap) {
     EXPECT_GT(p.forcing, dyn::melnikov_softening(beta, p.frequency));
   }
 }
+
+TEST(WorkBudgets, CountsBeyondTheBudgetAreInputErrorsBeforeAnyAllocation) {
+  // #19 items 7-8: `--count 2e9`, `--transient 2^31-1` (int overflow in transient + count), `--periods 1e12`,
+  // basin grids of 2·10⁴ squared: refused at once, not after minutes or an out-of-memory kill.
+  namespace d = floodline::dynamics;
+  const d::RollModel m = d::softening_cubic(0.34, 0.6, 0.05);
+  EXPECT_THROW(d::poincare(m, {0, 0}, 100, 2'000'000'000), floodline::InputError);
+  EXPECT_THROW(d::poincare(m, {0, 0}, 2'147'483'647, 64), floodline::InputError);
+  EXPECT_THROW(d::poincare(m, {0, 0}, -1, 64), floodline::InputError);
+  EXPECT_THROW(d::simulate(m, {0, 0}, 1e12, 50), floodline::InputError);
+  EXPECT_THROW(d::simulate(m, {0, 0}, 1e6, 50), floodline::InputError);  // 5·10⁷ stored samples
+  EXPECT_THROW(d::lyapunov(m, {0, 0}, 100, 2'000'000'000), floodline::InputError);
+  EXPECT_THROW(d::bifurcation(m, std::vector<double>(10000, 0.01), 1000, 1000), floodline::InputError);
+  d::BasinGrid g;
+  g.phi_min = g.rate_min = -1;
+  g.phi_max = g.rate_max = 1;
+  g.phi_points = g.rate_points = 20001;
+  EXPECT_THROW(g.validate(), floodline::InputError);
+  g.phi_points = g.rate_points = 100;
+  EXPECT_NO_THROW(g.validate());
+  // Within the budget they run.
+  EXPECT_EQ(d::poincare(m, {0, 0}, 10, 8).size(), 8u);
+}

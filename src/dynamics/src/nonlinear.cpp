@@ -6,6 +6,7 @@
 #include <boost/numeric/odeint/stepper/generation.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 #include <cmath>
+#include <string>
 
 #include "floodline/base/constants.hpp"
 #include "floodline/base/error.hpp"
@@ -153,6 +154,11 @@ History simulate(const RollModel& m, State2 start, double periods, int samples) 
   m.validate();
   if (!(periods > 0) || samples < 1)
     throw InputError("simulation periods/samples", "must be positive", "e.g. 50 periods of 50 samples");
+  if (periods > static_cast<double>(kMaxPeriods) || periods * samples > static_cast<double>(kMaxStoredPoints))
+    throw InputError("simulation periods/samples",
+                     "more than " + std::to_string(kMaxPeriods) + " periods or " +
+                         std::to_string(kMaxStoredPoints) + " stored samples (periods x samples)",
+                     "simulate fewer periods or sample more coarsely");
   namespace odeint = boost::numeric::odeint;
   auto stepper = odeint::make_controlled(1e-10, 1e-10, odeint::runge_kutta_dopri5<S>());
   History h;
@@ -174,7 +180,14 @@ History simulate(const RollModel& m, State2 start, double periods, int samples) 
 }
 
 std::vector<State2> poincare(const RollModel& m, State2 start, int transient, int count) {
-  const History h = simulate(m, start, transient + count, 1);
+  if (transient < 0 || count < 1)
+    throw InputError("Poincaré transient/count", "needs transient >= 0 and at least one point",
+                     "e.g. 100 periods of transient, 64 points");
+  if (static_cast<long long>(transient) + count > kMaxPeriods)
+    throw InputError("Poincaré transient/count",
+                     "transient + count beyond " + std::to_string(kMaxPeriods) + " periods",
+                     "ask for fewer periods");
+  const History h = simulate(m, start, static_cast<double>(static_cast<long long>(transient) + count), 1);
   std::vector<State2> out;
   for (std::size_t k = static_cast<std::size_t>(transient) + 1; k < h.points.size(); ++k)
     out.push_back({h.points[k].phi, h.points[k].rate});
@@ -195,6 +208,15 @@ int detect_period(const std::vector<State2>& pts, int max_period, double tol) {
 
 std::vector<BifurcationSlice> bifurcation(const RollModel& m0, const std::vector<double>& forcings,
                                           int transient, int count) {
+  if (transient < 0 || count < 1)
+    throw InputError("bifurcation transient/count", "needs transient >= 0 and at least one point per forcing",
+                     "e.g. 100 periods of transient, 64 points");
+  const auto n = static_cast<long long>(forcings.size());
+  if (n * (static_cast<long long>(transient) + count) > kMaxPeriods || n * count > kMaxStoredPoints)
+    throw InputError("bifurcation forcings x (transient + count)",
+                     "beyond " + std::to_string(kMaxPeriods) + " periods or " +
+                         std::to_string(kMaxStoredPoints) + " points in all",
+                     "fewer forcings, a shorter transient or fewer points");
   std::vector<BifurcationSlice> out;
   State2 start{0, 0};
   for (double f : forcings) {
@@ -211,8 +233,12 @@ std::vector<BifurcationSlice> bifurcation(const RollModel& m0, const std::vector
 
 Lyapunov lyapunov(const RollModel& m, State2 start, int transient, int periods, int steps) {
   m.validate();
-  if (periods < 1 || steps < 8)
-    throw InputError("Lyapunov periods/steps", "needs at least one period, 8 steps", "e.g. 10000 periods");
+  if (periods < 1 || steps < 8 || transient < 0)
+    throw InputError("Lyapunov periods/steps", "needs at least one period, 8 steps, transient >= 0",
+                     "e.g. 10000 periods");
+  if (static_cast<long long>(transient) + periods > kMaxPeriods)
+    throw InputError("Lyapunov transient/periods", "beyond " + std::to_string(kMaxPeriods) + " periods",
+                     "average over fewer periods");
   // State and two tangent vectors, RK4 on the 6-dimensional system; Gram–Schmidt every period.
   using V = std::array<double, 6>;
   auto f = [&m](double t, const V& s) {
@@ -275,6 +301,14 @@ void BasinGrid::validate() const {
       steps_per_period < 4 || threads < 0)
     throw InputError("basin grid", "needs increasing ranges, at least 2 points each, periods and steps >= 1",
                      "e.g. φ and φ' from -1 to 1 in steps of 0.01");
+  const long long cells = static_cast<long long>(phi_points) * rate_points;
+  if (cells > kMaxStoredPoints || cells * periods * static_cast<long long>(steps_per_period) > kMaxBasinSteps)
+    throw InputError("basin grid",
+                     std::to_string(phi_points) + " x " + std::to_string(rate_points) + " cells of " +
+                         std::to_string(periods) + " periods x " + std::to_string(steps_per_period) +
+                         " steps: beyond " + std::to_string(kMaxStoredPoints) + " cells or " +
+                         std::to_string(kMaxBasinSteps) + " steps in all",
+                     "a coarser grid, fewer periods or fewer steps per period");
 }
 
 Basin safe_basin(const RollModel& m, const BasinGrid& g) {
@@ -332,6 +366,8 @@ std::vector<BoundaryPoint> capsize_boundary(const RollModel& m0, const std::vect
                                             double p_max, int periods, double tol) {
   if (!(p_max > 0) || periods < 1)
     throw InputError("capsize boundary p_max/periods", "must be positive", "e.g. P up to 2");
+  if (periods > kMaxPeriods)
+    throw InputError("capsize boundary periods", "beyond " + std::to_string(kMaxPeriods), "fewer periods");
   std::vector<BoundaryPoint> out;
   for (double w : frequencies) {
     RollModel m = m0;

@@ -62,6 +62,14 @@ struct History {
   double capsize_time = 0.0;
 };
 // Adaptive (Dormand–Prince 5(4), relative/absolute tolerance 1e-10) time history over `periods` periods.
+// Work budgets, checked before anything is allocated (an InputError naming the options otherwise): a call
+// stores at most kMaxStoredPoints states (80 MB of them) and integrates at most kMaxPeriods excitation
+// periods (a few minutes of one core); a basin integrates at most kMaxBasinSteps RK4 steps in all. A
+// count given as 2e9 is bad input, never an allocation that kills the process or an int that overflows.
+inline constexpr long long kMaxStoredPoints = 10'000'000;
+inline constexpr long long kMaxPeriods = 10'000'000;
+inline constexpr long long kMaxBasinSteps = 20'000'000'000;
+
 History simulate(const RollModel& m, State2 start, double periods, int samples_per_period = 50);
 
 // Stroboscopic Poincaré map: the state once per period after `transient` periods.
