@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -36,6 +37,38 @@ std::string lower_extension(const std::string& path) {
 
 }  // namespace
 
+namespace {
+// An OFF header states its counts; CGAL reserves for them before reading. A header that claims more
+// vertices or faces than the file can hold (a vertex needs at least 6 bytes, "0 0 0\n"; a face 8,
+// "3 0 1 2\n") is refused before that allocation.
+void check_off_header(const std::string& path) {
+  std::ifstream in(path);
+  std::string word;
+  in >> word;
+  if (word.size() < 3 || word.compare(word.size() - 3, 3, "OFF") != 0) return;  // CGAL reports it
+  std::string token;
+  std::vector<long double> counts;
+  while (counts.size() < 2 && in >> token) {
+    if (token[0] == '#') {
+      std::getline(in, token);
+      continue;
+    }
+    char* end = nullptr;
+    counts.push_back(std::strtold(token.c_str(), &end));
+  }
+  if (counts.size() < 2) return;
+  std::error_code ec;
+  const auto size = static_cast<long double>(std::filesystem::file_size(path, ec));
+  if (!ec && (counts[0] < 0 || counts[1] < 0 || 6.0L * counts[0] + 8.0L * counts[1] > size))
+    throw InputError(path,
+                     "the OFF header claims " + std::to_string(static_cast<long long>(counts[0])) +
+                         " vertices and " + std::to_string(static_cast<long long>(counts[1])) +
+                         " faces, more than the file's " + std::to_string(static_cast<long long>(size)) +
+                         " bytes can hold",
+                     "export the mesh again (the header's counts must match its contents)");
+}
+}  // namespace
+
 TriangleMesh read_mesh_file(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))
@@ -54,6 +87,7 @@ TriangleMesh read_mesh_file(const std::string& path) {
     std::ifstream in(path);
     ok = CGAL::IO::read_OBJ(in, points, polygons);
   } else if (ext == ".off") {
+    check_off_header(path);
     std::ifstream in(path);
     ok = CGAL::IO::read_OFF(in, points, polygons);
   } else {

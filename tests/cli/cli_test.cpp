@@ -524,3 +524,31 @@ TEST(CliReliability, RollSectionErrorsBlameTheirOwnKey) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("zeta.yaml:6 (key roll.zeta)"), std::string::npos) << r.err;
 }
+
+TEST(CliReliability, CountsThatWouldExhaustMemoryAreRefusedBeforeAllocation) {
+  // #19 items 7-8: an OFF header claiming 10⁹ vertices, a Wigley hull of 10⁹ stations, 5 000 zones.
+  const auto dir = ft::temp_dir("cli-budget");
+  std::ofstream(dir / "h.off") << "OFF\n1000000000 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  std::ofstream(dir / "off.yaml") << "ship: {name: b, breadth_m: 1}\nhull:\n  mesh: h.off\n";
+  CliRun r = run("hydrostatics " + (dir / "off.yaml").string() + " --draft 1");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("OFF header claims 1000000000 vertices"), std::string::npos) << r.err;
+  std::ofstream(dir / "w.yaml")
+      << "ship: {name: b, breadth_m: 10}\nhull:\n  wigley: {length_m: 100, breadth_m: 10, "
+         "draft_m: 6, depth_m: 10, stations: 1000000000}\n";
+  r = run("hydrostatics " + (dir / "w.yaml").string() + " --draft 1");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("hull.wigley.stations"), std::string::npos) << r.err;
+  std::string zones = "[0";
+  for (int i = 1; i <= 5000; ++i) zones += ", " + std::to_string(0.02 * i);
+  zones += "]";
+  std::ofstream(dir / "z.yaml")
+      << "ship: {name: b, type: cargo, subdivision_length_m: 100, breadth_m: 20}\n"
+         "hull:\n  box: {length_m: 100, breadth_m: 20, depth_m: 10}\n"
+         "loadcases:\n  - {name: L, displacement_t: 10000, lcg_m: 50, tcg_m: 0, vcg_m: 5}\n"
+         "subdivision:\n  zones_x_m: "
+      << zones << "\n  initial_conditions: {ds: L, dp: L, dl: L}\n";
+  r = run("cases " + (dir / "z.yaml").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("more than 200 damage zones"), std::string::npos) << r.err;
+}

@@ -29,6 +29,17 @@ std::string fixed(double v) {
   return s.str();
 }
 
+// Generated hulls: at most 10 001 stations and 2 001 waterlines (40 million triangles, a few GB) — a typo
+// of 10⁹ stations is bad input, not an allocation that exhausts the machine.
+void check_lofting_counts(MapReader& w, int stations, int waterlines) {
+  if (stations > 10001)
+    throw InputError(w.where_key("stations"), "more than 10 001 stations",
+                     "a hull needs far fewer (81 is plenty)");
+  if (waterlines > 2001)
+    throw InputError(w.where_key("waterlines"), "more than 2 001 waterlines",
+                     "a hull needs far fewer (41 is plenty)");
+}
+
 struct HullSource {
   hull::TriangleMesh mesh;
   hull::HullParticulars particulars;
@@ -137,6 +148,7 @@ HullSource read_hull(MapReader& ship_reader, const std::string& file, const fs::
     p.depth_m = w.positive("depth_m");
     p.stations = w.integer("stations", p.stations);
     p.waterlines = w.integer("waterlines", p.waterlines);
+    check_lofting_counts(w, p.stations, p.waterlines);
     if (p.depth_m < p.draft_m)
       throw InputError(w.where_key("depth_m"), "depth is below the design draft", "give depth_m >= draft_m");
     if (p.stations < 3 || p.waterlines < 2)
@@ -167,6 +179,7 @@ HullSource read_hull(MapReader& ship_reader, const std::string& file, const fs::
     if (auto t = w.optional_number("parallel_fraction")) p.parallel_fraction = *t;
     p.stations = w.integer("stations", p.stations);
     p.waterlines = w.integer("waterlines", p.waterlines);
+    check_lofting_counts(w, p.stations, p.waterlines);
     w.finish();
     hull::ParametricHull g;
     try {
@@ -573,6 +586,11 @@ void read_subdivision(MapReader& top, const std::string& path, const std::set<st
   data.ls_m = required_ls_m(info, "subdivision:");
   data.breadth_m = info.breadth_m;
   data.zones_x_m = r.numbers("zones_x_m");
+  // The damage cases grow with the square of the zone count (every group of adjacent zones); SOLAS practice
+  // is a few dozen zones.
+  if (data.zones_x_m.size() > 201)
+    throw InputError(r.where_key("zones_x_m"), "more than 200 damage zones",
+                     "divide Ls into at most 200 zones (a few dozen is usual)");
   MapReader ic(r.child("initial_conditions"), path, "subdivision.initial_conditions");
   for (auto [key, target] :
        {std::pair<const char*, std::string*>{"ds", &spec.ds}, {"dp", &spec.dp}, {"dl", &spec.dl}}) {
