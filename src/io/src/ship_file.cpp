@@ -103,7 +103,7 @@ std::string repair_summary(const MeshRepairRecord& rec) {
 }
 
 // Repairs a mesh read from `path` and records what changed for warnings and JSON.
-MeshRepairRecord repair_mesh(hull::TriangleMesh& mesh, const std::string& path, const hull::MeshFrame&) {
+MeshRepairRecord repair_mesh(hull::TriangleMesh& mesh, const std::string& path) {
   // Gaps narrower than a millionth of the mesh's size are export round-off, not geometry.
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   for (const auto& v : mesh.vertices) {
@@ -213,7 +213,7 @@ HullSource read_hull(MapReader& ship_reader, const std::string& file, const fs::
     h.mesh = hull::read_mesh_file(path);
     h.frame = read_mesh_frame(r);
     hull::to_ship_axes(h.mesh, h.frame);
-    if (r.optional_bool("repair").value_or(false)) h.repair = repair_mesh(h.mesh, path, h.frame);
+    if (r.optional_bool("repair").value_or(false)) h.repair = repair_mesh(h.mesh, path);
     h.particulars = hull::particulars_from_extent(h.mesh);
     h.description = "mesh " + rel + " (" + std::to_string(h.mesh.triangles.size()) + " triangles)";
     h.source = path;
@@ -288,7 +288,7 @@ void read_compartments(MapReader& top, const std::string& path, const hull::Mesh
       d.where = file + " (compartment " + d.name + ")";
       hull::to_ship_axes(*d.mesh, frame);  // drawn in the hull mesh's frame (docs/ship-file.md)
       if (c.optional_bool("repair").value_or(false)) {
-        MeshRepairRecord rec = repair_mesh(*d.mesh, d.where, frame);
+        MeshRepairRecord rec = repair_mesh(*d.mesh, d.where);
         ship.mesh_repairs.push_back(std::move(rec));
       }
     }
