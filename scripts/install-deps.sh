@@ -16,7 +16,8 @@ packages=(
   libyaml-cpp-dev      # ship files
   nlohmann-json3-dev   # --json output
   libcli11-dev         # command line parsing
-  libnlopt-dev         # calibration: bounded least squares (BOBYQA) fitting tanks to published GMs
+  libnlopt-dev         # calibration (BOBYQA) and design-study optimisation (COBYLA, BOBYQA)
+  libopenmpi-dev openmpi-bin   # design sweeps over many processes/machines (mpirun floodline study)
   libfmt-dev           # formatting of tables and messages
   libgsl-dev           # test-only oracle: Mathieu characteristic values
   gnuplot-nox          # floodline report: every figure (svg terminal)

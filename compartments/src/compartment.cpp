@@ -157,6 +157,7 @@ Compartment carve_compartment(const hull::Hull& hull, const CompartmentDefinitio
                 volume,
                 hull::Hull(std::move(mesh), hull.particulars())};
   if (def.permeability) c.permeability = {*def.permeability, *def.permeability, *def.permeability};
+  c.from_mesh = def.mesh.has_value();
   c.bounds.x_m = {c.geometry.box_min()[0], c.geometry.box_max()[0]};
   c.bounds.y_m = {c.geometry.box_min()[1], c.geometry.box_max()[1]};
   c.bounds.z_m = {c.geometry.box_min()[2], c.geometry.box_max()[2]};

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <sstream>
+#include <unordered_map>
 
 #include "floodline/base/constants.hpp"
 #include "floodline/base/error.hpp"
@@ -153,8 +156,9 @@ std::vector<GeneratedCase> generate_cases(const std::vector<fc::Compartment>& cs
   return out;
 }
 
-namespace {
-
+// One distinct flooding calculation of the index and its outcome (named, not anonymous: the cache keeps
+// them).
+namespace index_detail {
 struct Task {
   fc::Draught draught;
   std::vector<std::size_t> set;
@@ -165,6 +169,132 @@ struct Task {
   std::vector<std::size_t> final_set;
   std::string s_reason;  // what made s < 1 (empty at s = 1)
 };
+}  // namespace index_detail
+using index_detail::Task;
+
+namespace {
+
+// A 128-bit fingerprint of a flooding calculation's inputs: two independent 64-bit streams over the raw
+// bits of every number and string it reads (a different input changes both with probability 1 - 2^-128).
+class Fingerprint {
+ public:
+  void word(std::uint64_t w) {
+    a_ = mix(a_ ^ w) * 0x9E3779B97F4A7C15ull;
+    b_ = mix(b_ + w * 0xC2B2AE3D27D4EB4Full + 0x165667B19E3779F9ull);
+  }
+  void number(double v) {
+    std::uint64_t w;
+    std::memcpy(&w, &v, sizeof w);
+    word(w);
+  }
+  void text(const std::string& t) {
+    word(t.size());
+    for (unsigned char c : t) word(c);
+  }
+  void vec(const Eigen::Vector3d& v) {
+    for (int k = 0; k < 3; ++k) number(v[k]);
+  }
+  void combine(const Fingerprint& f) {
+    word(f.a_);
+    word(f.b_);
+  }
+  std::pair<std::uint64_t, std::uint64_t> value() const { return {a_, b_}; }
+
+ private:
+  static std::uint64_t mix(std::uint64_t z) {  // splitmix64's finaliser
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  std::uint64_t a_ = 0x243F6A8885A308D3ull, b_ = 0x13198A2E03707344ull;
+};
+
+// What the kernels read of a closed geometry: its triangles in tree order, its origin and its tree.
+Fingerprint geometry_fingerprint(const hull::Hull& h) {
+  Fingerprint f;
+  f.vec(h.origin());
+  f.word(h.corners().size());
+  for (const auto& t : h.corners())
+    for (int v = 0; v < 3; ++v)
+      for (int k = 0; k < 3; ++k) f.number(t.v[v][k]);
+  f.word(h.nodes().size());
+  for (const auto& n : h.nodes()) {
+    f.word(static_cast<std::uint64_t>(static_cast<std::int64_t>(n.first)));
+    f.word(static_cast<std::uint64_t>(static_cast<std::int64_t>(n.count)));
+  }
+  const hull::HullParticulars& p = h.particulars();
+  for (double v : {p.length_m, p.breadth_m, p.depth_m, p.x_reference_m}) f.number(v);
+  return f;
+}
+
+Fingerprint compartment_fingerprint(const fc::Compartment& c) {
+  Fingerprint f;
+  f.text(c.name);
+  f.word(static_cast<std::uint64_t>(c.type));
+  for (double v : {c.permeability.ds, c.permeability.dp, c.permeability.dl, c.volume_m3}) f.number(v);
+  for (const auto* r : {&c.bounds.x_m, &c.bounds.y_m, &c.bounds.z_m}) {
+    f.number((*r)[0]);
+    f.number((*r)[1]);
+  }
+  f.combine(geometry_fingerprint(c.geometry));
+  return f;
+}
+
+}  // namespace
+
+namespace index_detail {
+using CacheKey = std::pair<std::uint64_t, std::uint64_t>;
+struct CacheKeyHash {
+  std::size_t operator()(const CacheKey& k) const {
+    return static_cast<std::size_t>(k.first ^ (k.second << 1));
+  }
+};
+}  // namespace index_detail
+using index_detail::CacheKey;
+using index_detail::CacheKeyHash;
+
+struct FloodingCache::Impl {
+  std::size_t max_entries;
+  mutable std::mutex mutex;
+  std::unordered_map<CacheKey, Task, CacheKeyHash> entries;
+  std::uint64_t hits = 0, misses = 0;
+  std::optional<Task> find(const CacheKey& k) {
+    std::lock_guard<std::mutex> lock(mutex);
+    auto it = entries.find(k);
+    if (it == entries.end()) return std::nullopt;
+    ++hits;
+    return it->second;
+  }
+  void store(const CacheKey& k, const Task& t) {
+    std::lock_guard<std::mutex> lock(mutex);
+    ++misses;
+    if (entries.size() >= max_entries) entries.clear();  // a bound on memory; correctness is unaffected
+    entries.emplace(k, t);
+  }
+};
+
+FloodingCache::FloodingCache(std::size_t max_entries) : impl_(std::make_unique<Impl>()) {
+  impl_->max_entries = std::max<std::size_t>(1, max_entries);
+}
+FloodingCache::~FloodingCache() = default;
+std::size_t FloodingCache::size() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->entries.size();
+}
+std::uint64_t FloodingCache::hits() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->hits;
+}
+std::uint64_t FloodingCache::misses() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->misses;
+}
+void FloodingCache::clear() {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  impl_->entries.clear();
+}
+
+namespace {
 
 int draught_index(fc::Draught d) {
   return d == fc::Draught::ds ? 0 : d == fc::Draught::dp ? 1 : 2;
@@ -441,12 +571,89 @@ IndexResult attained_subdivision_index(const fc::Arrangement& ship, const Initia
                   [](const auto& o) { return o.kind == fc::FloodOpeningKind::cross_flooding; });
   const bool intermediate_applies =
       d.type == ShipType::passenger || (d.edition == Edition::solas2020 && cross_flooding_devices);
+  // With a cache: the fingerprint of each calculation's inputs (see FloodingCache), from a context common
+  // to all, one per initial condition and the flooded rooms'.
+  std::vector<CacheKey> keys;
+  if (options.cache) {
+    Fingerprint context;
+    context.number(env.water_density_t_per_m3);
+    context.number(env.gravity_m_per_s2);
+    for (double v :
+         {options.gz_step_deg, options.gz_extent_deg, options.flooding_time_s, options.flooding_dt_s,
+          d.breadth_m, d.lateral_area_m2, d.lateral_area_lever_m, d.survival_craft_moment_tm})
+      context.number(v);
+    context.word(static_cast<std::uint64_t>(d.type));
+    context.word(static_cast<std::uint64_t>(d.edition));
+    context.word(d.passengers ? static_cast<std::uint64_t>(*d.passengers) + 1 : 0);
+    context.word(intermediate_applies ? 1 : 0);
+    context.combine(geometry_fingerprint(hull));
+    context.word(ship.openings.size());
+    for (const fc::Opening& o : ship.openings) {
+      context.text(o.name);
+      context.vec(o.position_m);
+      context.word(static_cast<std::uint64_t>(o.kind));
+      context.word(static_cast<std::uint64_t>(static_cast<std::int64_t>(o.leads_to)));
+    }
+    std::vector<Fingerprint> room(cs.size());
+    for (std::size_t i = 0; i < cs.size(); ++i) room[i] = compartment_fingerprint(cs[i]);
+    context.word(d.flood_openings.size());
+    for (const fc::FloodOpening& o : d.flood_openings) {
+      context.text(o.name);
+      context.word(static_cast<std::uint64_t>(static_cast<std::int64_t>(o.from)));
+      context.word(static_cast<std::uint64_t>(static_cast<std::int64_t>(o.to)));
+      for (double v :
+           {o.area_m2, o.discharge_coefficient, o.z_bottom_m, o.z_top_m, o.x_m, o.y_m, o.collapse_head_m})
+        context.number(v);
+      context.word(static_cast<std::uint64_t>(o.kind));
+    }
+    if (!d.flood_openings.empty())  // flooding in time may reach any room
+      for (const Fingerprint& f : room) context.combine(f);
+    Fingerprint condition[3];
+    for (int k = 0; k < 3; ++k) {
+      Fingerprint& f = condition[k];
+      f.combine(context);
+      f.word(static_cast<std::uint64_t>(k));
+      f.number(displacement[k]);
+      f.word(lcs[k]->items.size());
+      for (const fc::MassItem& m : lcs[k]->items) {
+        f.number(m.mass_t);
+        f.vec(m.centre_m);
+      }
+      f.word(lcs[k]->tanks.size());
+      for (const fc::TankFill& t : lcs[k]->tanks) {
+        f.word(t.tank);
+        f.number(t.volume_m3);
+        f.number(t.density_t_per_m3);
+        f.combine(room.at(t.tank));
+      }
+    }
+    keys.reserve(tasks.size());
+    for (const Task& t : tasks) {
+      Fingerprint f = condition[draught_index(t.draught)];
+      f.word(t.set.size());
+      for (std::size_t i : t.set) {
+        f.word(i);
+        f.combine(room[i]);
+      }
+      keys.push_back(f.value());
+    }
+  }
+  std::vector<char> reused(tasks.size(), 0);
   auto work = [&](std::size_t t) {
+    if (options.cache) {
+      if (std::optional<Task> stored = options.cache->impl().find(keys[t])) {
+        tasks[t] = std::move(*stored);
+        reused[t] = 1;
+        return;
+      }
+    }
     const int k = draught_index(tasks[t].draught);
     evaluate_task(tasks[t], ship, *lcs[k], displacement[k], d, options, intermediate_applies);
+    if (options.cache) options.cache->impl().store(keys[t], tasks[t]);
   };
   parallel_for(tasks.size(), options.threads, work, options.progress, "flooding calculations");
   result.evaluations = static_cast<int>(tasks.size());
+  result.evaluations_reused = static_cast<int>(std::count(reused.begin(), reused.end(), 1));
 
   // Sums in case order (deterministic for any thread count).
   double partial_side[3][2] = {{0, 0}, {0, 0}, {0, 0}};

@@ -99,6 +99,8 @@ void add_index(CLI::App& app, Commands& commands);
 void add_gm_table(CLI::App& app, Commands& commands);
 void add_calibrate(CLI::App& app, Commands& commands);
 void add_report(CLI::App& app, Commands& commands);
-void add_roll(CLI::App& app, Commands& commands);  // roll floquet|chart|gamma|mathieu and roll_models.cpp
+void add_roll(CLI::App& app, Commands& commands);
+void add_study(CLI::App& app, Commands& commands);  // study and optimise (commands/study.cpp)  // roll
+                                                    // floquet|chart|gamma|mathieu and roll_models.cpp
 
 }  // namespace floodline::cli

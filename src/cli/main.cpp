@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   cli::add_calibrate(app, commands);
   cli::add_report(app, commands);
   cli::add_roll(app, commands);
+  cli::add_study(app, commands);
   cli::check_numbers_everywhere(app);
   try {
     app.parse(argc, argv);

@@ -1,7 +1,8 @@
 # floodline::engine — the ship model and the analyses that combine the layers (damage study, index study,
-# roll model of a ship, calibration): values in, values out, no files and no printing.
+# roll model of a ship, calibration, design studies): values in, values out, no files and no printing.
 find_package(NLopt REQUIRED)  # bounded least squares for calibration (BOBYQA)
-add_library(floodline_engine src/analysis.cpp src/calibration.cpp src/loadcase.cpp src/plausibility.cpp src/inventory.cpp)
+add_library(floodline_engine src/analysis.cpp src/calibration.cpp src/loadcase.cpp src/plausibility.cpp src/inventory.cpp
+                             src/study.cpp)
 add_library(floodline::engine ALIAS floodline_engine)
 set_target_properties(floodline_engine PROPERTIES EXPORT_NAME engine OUTPUT_NAME floodline_engine)
 target_include_directories(floodline_engine PUBLIC

@@ -2,7 +2,7 @@
 # GM tables (CSV); one JSON serialiser per result type (nlohmann-json), used by the command line and the
 # report alike.
 add_library(floodline_io src/ship_file.cpp src/offsets_csv.cpp src/calibration_file.cpp src/gm_table_csv.cpp
-            src/text.cpp src/json.cpp)
+            src/text.cpp src/json.cpp src/study_file.cpp)
 add_library(floodline::io ALIAS floodline_io)
 set_target_properties(floodline_io PROPERTIES EXPORT_NAME io OUTPUT_NAME floodline_io)
 target_include_directories(floodline_io PUBLIC

@@ -362,6 +362,12 @@ void read_loadcases(MapReader& top, const std::string& path, Ship& ship) {
         }
         t.finish();
         lc.condition.tanks.push_back(fill);
+        lc.fills.push_back({fraction ? compartments::FillKind::fraction
+                            : volume ? compartments::FillKind::volume_m3
+                                     : compartments::FillKind::sounding_m,
+                            fraction ? *fraction
+                            : volume ? *volume
+                                     : *sounding});
       }
     }
     const bool simple = l.has("displacement_t");

@@ -60,10 +60,11 @@ struct Compartment {
   std::string name;
   SpaceType type = SpaceType::void_space;
   Permeability permeability;
-  Box region;            // as defined
-  Box bounds;            // extents of the carved geometry
-  double volume_m3 = 0;  // hull ∩ region
-  hull::Hull geometry;   // closed mesh of hull ∩ region, integrated with the hull's kernel
+  Box region;              // as defined
+  Box bounds;              // extents of the carved geometry
+  double volume_m3 = 0;    // hull ∩ region
+  hull::Hull geometry;     // closed mesh of hull ∩ region, integrated with the hull's kernel
+  bool from_mesh = false;  // given as its own mesh (region is then the mesh's extent), not as a box
 };
 
 // Carves hull ∩ region (CGAL corefinement, once) and builds its moment tree. Throws InputError naming

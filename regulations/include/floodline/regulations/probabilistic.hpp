@@ -2,6 +2,8 @@
 // The probabilistic damage-stability analysis of SOLAS II-1 Part B-1: damage cases generated from the zones
 // and the compartments' geometry (Reg. 7-1), each flooded from the three initial conditions (Reg. 7), its s
 // weighted over the horizontal boundaries (Reg. 7-2.6), summed into A and compared with R (Reg. 6).
+#include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -64,11 +66,36 @@ std::vector<GeneratedCase> generate_cases(const std::vector<compartments::Compar
 // True when every compartment has a mirror image about the centreline (within 1e-6·B).
 bool arrangement_is_symmetric(const std::vector<compartments::Compartment>& compartments, double breadth_m);
 
+// Flooding calculations kept across index evaluations of variants of one ship (design studies): each is
+// stored under a 128-bit fingerprint of everything it reads — the flooded rooms' geometry, type and
+// permeability, the load case's masses and tanks (their geometry too), the hull, the openings, the flood
+// openings, the physical constants, the regulation's data that s depends on and the options. A variant that
+// changes one bulkhead recomputes only the calculations whose inputs changed; the others are taken as
+// stored, so an index through the cache is bit-identical to one without it (the calculation is a pure
+// function of what the fingerprint covers). Safe to share between threads; one cache per ship family.
+class FloodingCache {
+ public:
+  explicit FloodingCache(std::size_t max_entries = 1000000);
+  ~FloodingCache();
+  FloodingCache(const FloodingCache&) = delete;
+  FloodingCache& operator=(const FloodingCache&) = delete;
+  std::size_t size() const;
+  std::uint64_t hits() const;    // calculations taken from the cache, over its life
+  std::uint64_t misses() const;  // calculations run and stored
+  void clear();
+  struct Impl;
+  Impl& impl() { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
 struct IndexOptions {
   int threads = 0;  // 0: all hardware threads
   double gz_step_deg = 1.0, gz_extent_deg = 60.0;
   double flooding_time_s = 1200.0, flooding_dt_s = 1.0;  // the run of a set with flood openings
-  ProgressCallback progress;  // told after each flooding calculation (task "flooding calculations")
+  ProgressCallback progress;       // told after each flooding calculation (task "flooding calculations")
+  FloodingCache* cache = nullptr;  // reuse flooding calculations of earlier variants (nullptr: none)
   void validate() const;
 };
 
@@ -120,7 +147,8 @@ struct IndexResult {
   PartialIndex partial[3];
   std::vector<GeneratedCase> cases;
   std::vector<CaseResult> results;  // per draught and case, draught-major
-  int evaluations = 0;              // distinct flooding calculations run
+  int evaluations = 0;              // distinct flooding calculations the index needs
+  int evaluations_reused = 0;       // of them, taken from IndexOptions::cache
   // What the caller should know but that does not stop the index: dp off the draught SOLAS II-1/2.11
   // defines (dl + 0.6 (ds − dl)) by more than the tolerance of check_initial_draughts.
   std::vector<std::string> warnings;

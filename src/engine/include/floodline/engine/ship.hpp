@@ -46,10 +46,18 @@ struct LoadCaseTotals {
   std::string where;                             // for messages: the load case in its file
 };
 
+// How a tank's content was given (fill fraction, volume or sounding), to resolve it again when the tank's
+// geometry changes (design studies) exactly as the ship file's reader would.
+struct TankFillSpec {
+  compartments::FillKind kind = compartments::FillKind::fraction;
+  double value = 0.0;
+};
+
 // A load case as the ship file gives it, resolved into masses and tank contents.
 struct LoadCase {
   std::string name;
   compartments::LoadingCondition condition;
+  std::vector<TankFillSpec> fills;       // parallel to condition.tanks when read from a file (else empty)
   std::optional<LoadCaseTotals> totals;  // the simple form; then condition.items is the one derived item
 };
 
