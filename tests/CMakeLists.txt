@@ -36,7 +36,7 @@ target_compile_definitions(test_dynamics PRIVATE FLOODLINE_EXAMPLES="${PROJECT_S
                            FLOODLINE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(test_dynamics PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
-add_executable(test_engine engine/calibration_test.cpp)
+add_executable(test_engine engine/calibration_test.cpp engine/study_test.cpp)
 target_link_libraries(test_engine PRIVATE floodline::io floodline_test_support GTest::gtest_main floodline_warnings)
 gtest_discover_tests(test_engine PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
@@ -59,6 +59,11 @@ add_test(NAME cli.index_is_deterministic
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism_test.sh $<TARGET_FILE:floodline> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/determinism)
 set_tests_properties(cli.index_is_deterministic PROPERTIES LABELS unit TIMEOUT 300)
+
+add_test(NAME cli.study
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_test.sh $<TARGET_FILE:floodline> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/study)
+set_tests_properties(cli.study PROPERTIES LABELS unit TIMEOUT 300)
 
 # The reference study reproduced by the reconstructed Ro-Ro ship (label regression).
 add_executable(test_regression regression/reference_study_test.cpp)

@@ -151,14 +151,23 @@ void offset_bracket(const Hull& hull, const Eigen::Vector3d& n, double* lo, doub
 // The plane offset at which `volume_of(c)` (immersed volume and waterplane area at offset c) reaches
 // `target`: Newton on c (dV/dc = waterplane area) safeguarded by bisection inside the bracket [lo, hi] where
 // the volume goes from 0 to its maximum.
+// `at_root`, when given, receives the integrals at the returned offset if they were the last ones computed
+// (true returned through `*have_root`), so a caller that needs them does not integrate again.
 template <class VolumeAt>
 double bracketed_offset(double lo, double hi, double target, double tol, double scale, double guess,
-                        VolumeAt volume_of) {
+                        VolumeAt volume_of, ImmersedIntegrals* at_root = nullptr, bool* have_root = nullptr) {
+  if (have_root) *have_root = false;
   double c = std::isfinite(guess) && guess > lo && guess < hi ? guess : 0.5 * (lo + hi);
   for (int it = 0; it < 200; ++it) {
     const ImmersedIntegrals in = volume_of(c);
     const double f = in.volume_m3 - target;
-    if (std::abs(f) <= tol) return c;
+    if (std::abs(f) <= tol) {
+      if (at_root) {
+        *at_root = in;
+        *have_root = true;
+      }
+      return c;
+    }
     if (f < 0)
       lo = c;
     else
@@ -438,8 +447,13 @@ LiquidState level_liquid(const LiquidLoad& l, const Eigen::Vector3d& n, double g
     st.integrals = integrate_immersed(*l.tank, n, st.offset_m);
     return st;
   }
-  st.offset_m = offset_for_volume(*l.tank, n, l.volume_m3, guess);
-  st.integrals = integrate_immersed(*l.tank, n, st.offset_m);
+  // The root's integrals come with it when the search ended on a converged evaluation (almost always):
+  // the same numbers a second integration at that offset would give, without the second integration.
+  bool have = false;
+  st.offset_m = bracketed_offset(
+      lo, hi, l.volume_m3, 1e-13 * full, 1.0, guess,
+      [&](double c) { return integrate_immersed(*l.tank, n, c); }, &st.integrals, &have);
+  if (!have) st.integrals = integrate_immersed(*l.tank, n, st.offset_m);
   return st;
 }
 

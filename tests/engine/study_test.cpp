@@ -1,0 +1,338 @@
+// Design studies (#15): a moved plane gives exactly the index of a ship file written with the plane there;
+// the flooding cache changes nothing; impossible geometry names the parameter and the value; sweeps are
+// deterministic; a written variant reads back to the same index; the optimiser stays in bounds.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "floodline/base/error.hpp"
+#include "floodline/engine/analysis.hpp"
+#include "floodline/engine/study.hpp"
+#include "floodline/io/ship_file.hpp"
+#include "floodline/io/study_file.hpp"
+#include "test_hulls.hpp"
+
+namespace fe = floodline::engine;
+namespace fr = floodline::regulations;
+namespace ft = floodline::testing;
+
+namespace {
+
+// A box barge with a double bottom (tanks half full in DP), wing tanks in zones 2-3 and holds; four zones.
+const char* kBarge = R"(ship:
+  name: study barge
+  type: cargo
+  subdivision_length_m: 100
+  breadth_m: 20
+hull:
+  box: {length_m: 100, breadth_m: 20, depth_m: 10}
+compartments:
+  - {name: DB1, type: liquid, box: {x_m: [0, 25], y_m: [-10, 10], z_m: [0, 1.2]}}
+  - {name: H1, type: dry_cargo, box: {x_m: [0, 25], y_m: [-10, 10], z_m: [1.2, 10]}}
+  - {name: DB2, type: liquid, box: {x_m: [25, 50], y_m: [-10, 10], z_m: [0, 1.2]}}
+  - {name: WP2, type: liquid, box: {x_m: [25, 50], y_m: [7, 10], z_m: [1.2, 10]}}
+  - {name: WS2, type: liquid, box: {x_m: [25, 50], y_m: [-10, -7], z_m: [1.2, 10]}}
+  - {name: H2, type: dry_cargo, box: {x_m: [25, 50], y_m: [-7, 7], z_m: [1.2, 10]}}
+  - {name: DB3, type: liquid, box: {x_m: [50, 75], y_m: [-10, 10], z_m: [0, 1.2]}}
+  - {name: WP3, type: liquid, box: {x_m: [50, 75], y_m: [7, 10], z_m: [1.2, 10]}}
+  - {name: WS3, type: liquid, box: {x_m: [50, 75], y_m: [-10, -7], z_m: [1.2, 10]}}
+  - {name: H3, type: dry_cargo, box: {x_m: [50, 75], y_m: [-7, 7], z_m: [1.2, 10]}}
+  - {name: H4, type: dry_cargo, box: {x_m: [75, 100], y_m: [-10, 10], z_m: [0, 10]}}
+loadcases:
+  - {name: DS, displacement_t: 12000, lcg_m: 50, tcg_m: 0, vcg_m: 5.0}
+  - name: DP
+    displacement_t: 10000
+    lcg_m: 50
+    tcg_m: 0
+    vcg_m: 5.0
+    tanks:
+      - {name: DB2, fill: 0.5}
+      - {name: DB3, volume_m3: 300}
+  - {name: DL, displacement_t: 8500, lcg_m: 50, tcg_m: 0, vcg_m: 5.2}
+subdivision:
+  zones_x_m: [0, 25, 50, 75, 100]
+  initial_conditions: {ds: DS, dp: DP, dl: DL}
+)";
+
+std::string write(const std::string& name, const std::string& text) {
+  const auto path = ft::temp_dir("study") / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+fe::StudyParameter plane(const std::string& name, fe::PlaneKind kind, double at, double lo, double hi,
+                         int first = 0, int last = 0) {
+  fe::StudyParameter p;
+  p.name = name;
+  p.kind = kind;
+  p.base_m = at;
+  p.lower_m = lo;
+  p.upper_m = hi;
+  p.first_zone = first;
+  p.last_zone = last;
+  return p;
+}
+
+// Every number the index reports, bit for bit.
+void expect_same_index(const fr::IndexResult& a, const fr::IndexResult& b) {
+  ASSERT_EQ(a.status, b.status);
+  EXPECT_EQ(a.attained_index, b.attained_index);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(a.partial[k].index, b.partial[k].index);
+  ASSERT_EQ(a.results.size(), b.results.size());
+  for (std::size_t i = 0; i < a.results.size(); ++i) {
+    EXPECT_EQ(a.results[i].s, b.results[i].s) << i;
+    EXPECT_EQ(a.results[i].contribution, b.results[i].contribution) << i;
+    EXPECT_EQ(a.results[i].gz_max_m, b.results[i].gz_max_m) << i;
+  }
+}
+
+std::string replace_all(std::string s, const std::string& from, const std::string& to) {
+  std::size_t at = 0;
+  while ((at = s.find(from, at)) != std::string::npos) {
+    s.replace(at, from.size(), to);
+    at += to.size();
+  }
+  return s;
+}
+
+fr::IndexResult index_of(const fe::Ship& s) {
+  return fe::subdivision_index(s);
+}
+
+class StudyBarge : public ::testing::Test {
+ protected:
+  void SetUp() override { ship_.emplace(floodline::io::load_ship(write("barge.yaml", kBarge))); }
+  std::optional<fe::Ship> ship_;  // Ship has no default (its hull is built from a mesh)
+};
+
+}  // namespace
+
+// Done-when of #15, on the barge: each kind of plane moved by the study equals the file written by hand.
+TEST_F(StudyBarge, TransverseBulkheadEqualsAHandWrittenFile) {
+  const auto p = plane("bhd50", fe::PlaneKind::transverse_bulkhead, 50, 40, 60);
+  const fe::Ship moved = fe::apply_study(*ship_, {p}, {54.0});
+  std::string text = replace_all(kBarge, "x_m: [25, 50]", "x_m: [25, 54]");
+  text = replace_all(text, "x_m: [50, 75]", "x_m: [54, 75]");
+  text = replace_all(text, "zones_x_m: [0, 25, 50, 75, 100]", "zones_x_m: [0, 25, 54, 75, 100]");
+  // The DB3 volume was 300 m³ of its old capacity: the study keeps the fraction, so the hand-written file
+  // gives the volume the fraction makes (printed to 17 digits, it reads back to the same bits).
+  const double fraction = 300.0 / ship_->compartments[6].volume_m3;
+  std::ostringstream v;
+  v.precision(17);
+  v << fraction * moved.compartments[6].volume_m3;
+  text = replace_all(text, "volume_m3: 300", "volume_m3: " + v.str());
+  const fe::Ship hand = floodline::io::load_ship(write("barge_bhd54.yaml", text));
+  expect_same_index(index_of(moved), index_of(hand));
+  EXPECT_EQ(moved.subdivision->data.zones_x_m[2], 54.0);
+  EXPECT_EQ(moved.compartments[6].region.x_m[0], 54.0);
+}
+
+TEST_F(StudyBarge, LongitudinalBulkheadMovesBothSidesInItsZones) {
+  const auto p = plane("wing", fe::PlaneKind::longitudinal_bulkhead, 7, 5, 9, 2, 3);
+  const fe::Ship moved = fe::apply_study(*ship_, {p}, {6.0});
+  std::string text = replace_all(kBarge, "y_m: [7, 10]", "y_m: [6, 10]");
+  text = replace_all(text, "y_m: [-10, -7]", "y_m: [-10, -6]");
+  text = replace_all(text, "y_m: [-7, 7]", "y_m: [-6, 6]");
+  const fe::Ship hand = floodline::io::load_ship(write("barge_wing6.yaml", text));
+  expect_same_index(index_of(moved), index_of(hand));
+  // Only zones 2-3 are the bulkhead's: a longitudinal bulkhead in zone 2 alone leaves zone 3 as it was.
+  const fe::Ship only2 =
+      fe::apply_study(*ship_, {plane("w2", fe::PlaneKind::longitudinal_bulkhead, 7, 5, 9, 2, 2)}, {6.0});
+  EXPECT_EQ(only2.compartments[3].region.y_m[0], 6.0);
+  EXPECT_EQ(only2.compartments[7].region.y_m[0], 7.0);
+}
+
+TEST_F(StudyBarge, DeckMovesEveryFaceOnIt) {
+  const auto p = plane("tanktop", fe::PlaneKind::deck, 1.2, 0.8, 1.6);
+  const fe::Ship moved = fe::apply_study(*ship_, {p}, {1.5});
+  const std::string text =
+      replace_all(replace_all(kBarge, "z_m: [0, 1.2]", "z_m: [0, 1.5]"), "z_m: [1.2, 10]", "z_m: [1.5, 10]");
+  std::string fixed = text;
+  // DB3's 300 m³ kept as a fraction of the deeper tank's capacity.
+  std::ostringstream v;
+  v.precision(17);
+  v << 300.0 / ship_->compartments[6].volume_m3 * moved.compartments[6].volume_m3;
+  fixed = replace_all(fixed, "volume_m3: 300", "volume_m3: " + v.str());
+  const fe::Ship hand = floodline::io::load_ship(write("barge_deck15.yaml", fixed));
+  expect_same_index(index_of(moved), index_of(hand));
+  // keep: volume keeps the 300 m³ instead.
+  const fe::Ship kept = fe::apply_study(*ship_, {p}, {1.5}, fe::KeepTanks::volume);
+  EXPECT_EQ(kept.loadcases[1].condition.tanks[1].volume_m3, 300.0);
+  EXPECT_NE(moved.loadcases[1].condition.tanks[1].volume_m3, 300.0);
+  // DB2 given as a fill fraction stays half full of the new capacity.
+  EXPECT_EQ(moved.loadcases[1].condition.tanks[0].volume_m3, 0.5 * moved.compartments[2].volume_m3);
+}
+
+TEST_F(StudyBarge, CacheGivesTheSameIndexAndReusesWhatDidNotChange) {
+  const std::vector<fe::StudyParameter> ps = {plane("bhd75", fe::PlaneKind::transverse_bulkhead, 75, 65, 85)};
+  fr::FloodingCache cache;
+  fr::IndexOptions with;
+  with.cache = &cache;
+  const fe::Ship base = fe::apply_study(*ship_, ps, {75.0});
+  const fr::IndexResult b1 = fe::subdivision_index(base, std::nullopt, with);
+  EXPECT_EQ(b1.evaluations_reused, 0);
+  for (double x : {70.0, 80.0, 75.0}) {
+    const fe::Ship v = fe::apply_study(*ship_, ps, {x});
+    const fr::IndexResult cached = fe::subdivision_index(v, std::nullopt, with);
+    const fr::IndexResult full = fe::subdivision_index(v);
+    expect_same_index(cached, full);
+    EXPECT_GT(cached.evaluations_reused, 0) << x;  // the cases aft of zone 3 keep their rooms
+    if (x == 75.0) {
+      EXPECT_EQ(cached.evaluations_reused, cached.evaluations);  // the base again: all stored
+    }
+  }
+  // Thread counts do not matter through the cache either.
+  fr::IndexOptions one = with;
+  one.threads = 1;
+  expect_same_index(fe::subdivision_index(fe::apply_study(*ship_, ps, {82.0}), std::nullopt, one),
+                    fe::subdivision_index(fe::apply_study(*ship_, ps, {82.0})));
+}
+
+TEST_F(StudyBarge, ImpossibleGeometryNamesTheParameterAndValue) {
+  auto message = [&](const fe::StudyParameter& p, double v) {
+    try {
+      fe::apply_study(*ship_, {p}, {v});
+    } catch (const floodline::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  // The double bottom vanishes.
+  const std::string vanish = message(plane("tanktop", fe::PlaneKind::deck, 1.2, 0.0, 2.0), 0.0);
+  EXPECT_NE(vanish.find("'tanktop' = 0 m"), std::string::npos) << vanish;
+  EXPECT_NE(vanish.find("would vanish"), std::string::npos) << vanish;
+  // A bulkhead moved past its neighbour (zone limits no longer increase).
+  const std::string past = message(plane("bhd50", fe::PlaneKind::transverse_bulkhead, 50, 20, 80), 76.0);
+  EXPECT_NE(past.find("'bhd50' = 76 m"), std::string::npos) << past;
+  // A wing bulkhead moved out to the shell: the wing tank vanishes.
+  const std::string out = message(plane("wing", fe::PlaneKind::longitudinal_bulkhead, 7, 5, 10, 2, 3), 10.0);
+  EXPECT_NE(out.find("would vanish"), std::string::npos) << out;
+  // Outside the range.
+  EXPECT_NE(
+      message(plane("bhd50", fe::PlaneKind::transverse_bulkhead, 50, 45, 55), 56.0).find("outside its range"),
+      std::string::npos);
+  // Nothing on the plane, and a terminal of Ls.
+  EXPECT_THROW(fe::plane_members(*ship_, plane("none", fe::PlaneKind::transverse_bulkhead, 33, 30, 36)),
+               floodline::InputError);
+  EXPECT_THROW(fe::plane_members(*ship_, plane("ap", fe::PlaneKind::transverse_bulkhead, 0, 0, 5)),
+               floodline::InputError);
+  // An impossible point of a sweep is a point with a message, not an exception, in evaluate_variant.
+  const fe::StudyPoint pt = fe::evaluate_variant(*ship_, {plane("tanktop", fe::PlaneKind::deck, 1.2, 0, 2)},
+                                                 {0.0}, fe::KeepTanks::fraction, nullptr, {});
+  EXPECT_FALSE(pt.valid);
+  EXPECT_NE(pt.message.find("tanktop"), std::string::npos);
+}
+
+TEST(StudySweep, GridListAndLatinHypercubeAreDeterministic) {
+  const std::vector<fe::StudyParameter> ps = {plane("a", fe::PlaneKind::transverse_bulkhead, 50, 40, 60),
+                                              plane("b", fe::PlaneKind::deck, 1.2, 1.0, 2.0)};
+  fe::SweepSpec grid;
+  grid.grid = {{"a", 3}, {"b", 2}};
+  const auto g = fe::sweep_points(ps, grid);
+  ASSERT_EQ(g.size(), 6u);
+  EXPECT_EQ(g[0], (std::vector<double>{40, 1.0}));
+  EXPECT_EQ(g[1], (std::vector<double>{40, 2.0}));
+  EXPECT_EQ(g[5], (std::vector<double>{60, 2.0}));
+  fe::SweepSpec list;
+  list.kind = fe::SweepSpec::Kind::list;
+  list.list = {{{"a", 44.0}}, {{"b", 1.5}}};
+  const auto l = fe::sweep_points(ps, list);
+  EXPECT_EQ(l[0], (std::vector<double>{44, 1.2}));
+  EXPECT_EQ(l[1], (std::vector<double>{50, 1.5}));
+  list.list = {{{"c", 1.0}}};
+  EXPECT_THROW(fe::sweep_points(ps, list), floodline::InputError);
+  fe::SweepSpec lhs;
+  lhs.kind = fe::SweepSpec::Kind::lhs;
+  lhs.lhs_samples = 50;
+  lhs.lhs_seed = 7;
+  const auto h1 = fe::sweep_points(ps, lhs), h2 = fe::sweep_points(ps, lhs);
+  EXPECT_EQ(h1, h2);
+  // Latin: each of the 50 strata of each parameter holds exactly one sample.
+  for (std::size_t k = 0; k < ps.size(); ++k) {
+    std::vector<int> count(50, 0);
+    for (const auto& v : h1) {
+      const double u = (v[k] - ps[k].lower_m) / (ps[k].upper_m - ps[k].lower_m);
+      ASSERT_GE(u, 0.0);
+      ASSERT_LT(u, 1.0);
+      ++count[static_cast<std::size_t>(u * 50)];
+    }
+    for (int c : count) EXPECT_EQ(c, 1);
+  }
+  lhs.lhs_seed = 8;
+  EXPECT_NE(fe::sweep_points(ps, lhs), h1);
+}
+
+TEST_F(StudyBarge, WrittenVariantReadsBackToTheSameIndex) {
+  const std::vector<fe::StudyParameter> ps = {plane("bhd50", fe::PlaneKind::transverse_bulkhead, 50, 40, 60),
+                                              plane("tanktop", fe::PlaneKind::deck, 1.2, 0.8, 1.6)};
+  const std::vector<double> values = {47.123456789012345, 1.0987654321};
+  const fe::Ship v = fe::apply_study(*ship_, ps, values);
+  const auto out = ft::temp_dir("study_write") / "variant.yaml";
+  floodline::io::write_ship_variant(ship_->source_path, *ship_, v, out.string());
+  const fe::Ship again = floodline::io::load_ship(out.string());
+  expect_same_index(index_of(v), index_of(again));
+}
+
+TEST_F(StudyBarge, StudyFileErrorsNameTheirLine) {
+  const std::string ship = ship_->source_path;
+  auto error_of = [&](const std::string& text) {
+    try {
+      floodline::io::read_study(write("s.yaml", text), *ship_, ship);
+    } catch (const floodline::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error_of("parameters:\n  - {name: b, transverse_bulkhead: {x_m: 33}, range_m: [30, 36]}\n"
+                     "sweep: {grid: {b: 3}}\n")
+                .find("s.yaml:2"),
+            std::string::npos);
+  EXPECT_NE(error_of("parameters:\n  - {name: b, transverse_bulkhead: {x_m: 50}, range_m: [40, 60]}\n"
+                     "sweep: {grid: {c: 3}}\n")
+                .find("'c' is not a parameter"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of(
+          "ship: other.yaml\nparameters:\n  - {name: b, transverse_bulkhead: {x_m: 50}, range_m: [40, 60]}\n"
+          "sweep: {grid: {b: 3}}\n")
+          .find("the study is for"),
+      std::string::npos);
+  EXPECT_NE(error_of("parameters:\n  - {name: b, transverse_bulkhead: {x_m: 50}, range_m: [52, 60]}\n"
+                     "sweep: {grid: {b: 3}}\n")
+                .find("outside range_m"),
+            std::string::npos);
+  const fe::Study ok = floodline::io::read_study(
+      write(
+          "ok.yaml",
+          "ship: barge.yaml\nparameters:\n  - {name: b, transverse_bulkhead: {x_m: 50}, range_m: [40, 60]}\n"
+          "sweep: {lhs: {samples: 4, seed: 3}}\noptimise: {minimise: b, subject_to: [passes]}\n"),
+      *ship_, ship);
+  EXPECT_EQ(ok.parameters.size(), 1u);
+  EXPECT_TRUE(ok.optimise->subject_to_passes);
+}
+
+TEST_F(StudyBarge, OptimiserStaysInBoundsAndIsDeterministic) {
+  fe::Study st;
+  st.parameters = {plane("bhd50", fe::PlaneKind::transverse_bulkhead, 50, 40, 60)};
+  fe::OptimiseSpec o;
+  o.objective = fe::Objective::maximise_attained_index;
+  o.max_evaluations = 6;
+  st.optimise = o;
+  fr::FloodingCache cache;
+  const fe::OptimiseResult a = fe::optimise_study(*ship_, st, &cache, {});
+  ASSERT_TRUE(a.found);
+  EXPECT_LE(a.history.size(), 6u);
+  for (const auto& p : a.history) {
+    EXPECT_GE(p.values[0], 40.0);
+    EXPECT_LE(p.values[0], 60.0);
+    EXPECT_LE(p.attained_index, a.best.attained_index);
+  }
+  const fe::OptimiseResult b = fe::optimise_study(*ship_, st, nullptr, {});
+  ASSERT_EQ(a.history.size(), b.history.size());
+  for (std::size_t k = 0; k < a.history.size(); ++k) {
+    EXPECT_EQ(a.history[k].values, b.history[k].values);
+    EXPECT_EQ(a.history[k].attained_index, b.history[k].attained_index);
+  }
+}
