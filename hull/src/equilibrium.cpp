@@ -51,6 +51,10 @@ struct System {
   Eigen::Vector3d fixed_moment;  // Δ_fixed · G_fixed
   double length_m;
   mutable std::vector<double> liquid_offsets;  // warm starts for the liquids' levels (sized once per solve)
+  // The centre of each liquid's free surface at its last level (NaN before the first): the plane through it
+  // with the new normal is the next level to second order in the change of normal, which is where the
+  // level's Newton search starts (one or two integrations instead of three or more from the old offset).
+  mutable std::vector<Eigen::Vector3d> surface_centres;
 };
 
 struct Evaluation {
@@ -97,8 +101,12 @@ Evaluation evaluate(const System& s, double c, double t, double h) {
   Eigen::Matrix3d free_surface = Eigen::Matrix3d::Zero();  // Σ ρ_l Cc_l
   for (std::size_t i = 0; i < s.body.liquids.size(); ++i) {
     const LiquidLoad& l = s.body.liquids[i];
-    const LiquidState ls = level_liquid(l, n, s.liquid_offsets[i]);
+    const Eigen::Vector3d& centre = s.surface_centres[i];
+    const double guess = std::isfinite(centre[0]) ? n.dot(centre) : s.liquid_offsets[i];
+    const LiquidState ls = level_liquid(l, n, guess);
     s.liquid_offsets[i] = ls.offset_m;
+    if (ls.integrals.waterplane_area_m2 > 0)
+      s.surface_centres[i] = ls.integrals.waterplane_moment_m3 / ls.integrals.waterplane_area_m2;
     mass_moment += l.density_t_per_m3 * ls.integrals.volume_moment_m4;
     const double al = ls.integrals.waterplane_area_m2;
     if (al > 0) {
@@ -353,7 +361,9 @@ System make_system(const FloatingBody& body, const Environment& env) {
           displacement,
           mass.displacement_t * mass.centre_of_gravity_m,
           body.hull->particulars().length_m,
-          std::vector<double>(body.liquids.size(), std::numeric_limits<double>::quiet_NaN())};
+          std::vector<double>(body.liquids.size(), std::numeric_limits<double>::quiet_NaN()),
+          std::vector<Eigen::Vector3d>(body.liquids.size(),
+                                       Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()))};
 }
 
 // Largest buoyancy the body can give: the whole hull less its flooded spaces.
@@ -539,9 +549,18 @@ GzPoint gz_at_heel(const Hull& hull, const MassProperties& mass, double heel_rad
 }
 
 GzPoint gz_at_heel(const FloatingBody& body, double heel_rad, const Environment& env,
-                   const EquilibriumOptions& options, const Attitude* guess) {
+                   const EquilibriumOptions& options, const Attitude* guess, LiquidLevelHints* hints) {
   options.validate();
   const System s = make_system(body, env);
+  if (hints && hints->surface_centres_m.size() == s.surface_centres.size())
+    s.surface_centres = hints->surface_centres_m;
+  struct Keep {  // the levels found here are the next point's hints, however this point ends
+    const System& s;
+    LiquidLevelHints* h;
+    ~Keep() {
+      if (h) h->surface_centres_m = s.surface_centres;
+    }
+  } keep{s, hints};
   GzPoint p;
   p.heel_rad = heel_rad;
   if (sinks(s)) {

@@ -619,8 +619,10 @@ IndexResult attained_subdivision_index(const fc::Arrangement& ship, const Initia
         f.number(m.mass_t);
         f.vec(m.centre_m);
       }
-      f.word(lcs[k]->tanks.size());
+      // An empty tank changes nothing of a calculation (stage_body and holds_liquid skip it): its geometry
+      // stays out of the fingerprint, so moving its boundary does not invalidate the condition's work.
       for (const fc::TankFill& t : lcs[k]->tanks) {
+        if (!(t.volume_m3 > 0)) continue;
         f.word(t.tank);
         f.number(t.volume_m3);
         f.number(t.density_t_per_m3);

@@ -1,22 +1,93 @@
-// The whole SOLAS index of examples/cargo-ship (15 zones, double bottom port and starboard, wing tanks,
-// holds, engine room and peaks; every case at ds, dp and dl, free-trim GZ to 60°). Issue budget: ≤ 10 s on
-// this 2-core machine. Figures: docs/performance.md.
+// The SOLAS index and design studies. examples/cargo-ship: 15 zones, double bottom port and starboard, wing
+// tanks, holds, engine room and peaks; every case at ds, dp and dl, free-trim GZ to 60°. examples/ro-ro: the
+// reference study's ship, 1 842 cases, 9 219 flooding calculations, up to 14 partly filled tanks. Budgets
+// (#15): Ro-Ro ≤ 5 s, cargo ship ≤ 0.5 s, one incremental re-evaluation after a bulkhead moves ≤ 1 s on this
+// 2-core machine. Figures: docs/performance.md.
 #include <benchmark/benchmark.h>
 
 #include "floodline/engine/analysis.hpp"
+#include "floodline/engine/study.hpp"
 #include "floodline/io/ship_file.hpp"
 
+namespace fe = floodline::engine;
+namespace fr = floodline::regulations;
+
 static void BM_CargoShipIndex(benchmark::State& state) {
-  const floodline::engine::Ship ship = floodline::io::load_ship(FLOODLINE_EXAMPLES "/cargo-ship/ship.yaml");
-  floodline::regulations::IndexOptions o;
+  const fe::Ship ship = floodline::io::load_ship(FLOODLINE_EXAMPLES "/cargo-ship/ship.yaml");
+  fr::IndexOptions o;
   o.threads = static_cast<int>(state.range(0));
   for (auto _ : state) {
-    const auto r = floodline::engine::subdivision_index(ship, {}, o);
+    const auto r = fe::subdivision_index(ship, {}, o);
     state.counters["cases"] = static_cast<double>(r.cases.size());
     state.counters["flooding_calculations"] = r.evaluations;
     benchmark::DoNotOptimize(r.attained_index);
   }
 }
 BENCHMARK(BM_CargoShipIndex)->Arg(2)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+static void BM_RoRoIndex(benchmark::State& state) {
+  const fe::Ship ship = floodline::io::load_ship(FLOODLINE_EXAMPLES "/ro-ro/ship.yaml");
+  fr::IndexOptions o;
+  o.threads = 2;
+  for (auto _ : state) {
+    const auto r = fe::subdivision_index(ship, {}, o);
+    state.counters["flooding_calculations"] = r.evaluations;
+    benchmark::DoNotOptimize(r.attained_index);
+  }
+}
+BENCHMARK(BM_RoRoIndex)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+// One bulkhead of a study moved, the cache warm from the base design: only the flooding calculations whose
+// rooms or tanks changed run again. Arg: 0 the cargo ship's x = 120 m bulkhead (holds 10/11, no tank of a
+// load case on it), 1 the Ro-Ro's x = 163 m bulkhead (T60 bounds it: empty at ds, partly filled at dp).
+static void BM_IncrementalBulkhead(benchmark::State& state) {
+  const bool roro = state.range(0) == 1;
+  const fe::Ship ship = floodline::io::load_ship(roro ? FLOODLINE_EXAMPLES "/ro-ro/ship.yaml"
+                                                      : FLOODLINE_EXAMPLES "/cargo-ship/ship.yaml");
+  fe::StudyParameter p;
+  p.name = "bhd";
+  p.kind = fe::PlaneKind::transverse_bulkhead;
+  p.base_m = roro ? 163.0 : 120.0;
+  p.lower_m = p.base_m - 3.0;
+  p.upper_m = p.base_m + 3.0;
+  fr::FloodingCache cache;
+  fr::IndexOptions o;
+  o.threads = 2;
+  fe::evaluate_variant(ship, {p}, {p.base_m}, fe::KeepTanks::fraction, &cache, o);
+  double x = p.base_m;
+  for (auto _ : state) {
+    x += 0.5;  // a new position every iteration: never a full hit
+    const fe::StudyPoint pt = fe::evaluate_variant(ship, {p}, {x}, fe::KeepTanks::fraction, &cache, o);
+    state.counters["flooding_calculations"] = pt.evaluations;
+    state.counters["reused"] = pt.evaluations_reused;
+    benchmark::DoNotOptimize(pt.attained_index);
+  }
+}
+BENCHMARK(BM_IncrementalBulkhead)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+// Study throughput: a sweep of 8 positions of the cargo ship's x = 120 m bulkhead through one cache.
+static void BM_StudyThroughput(benchmark::State& state) {
+  const fe::Ship ship = floodline::io::load_ship(FLOODLINE_EXAMPLES "/cargo-ship/ship.yaml");
+  fe::StudyParameter p;
+  p.name = "bhd120";
+  p.kind = fe::PlaneKind::transverse_bulkhead;
+  p.base_m = 120.0;
+  p.lower_m = 114.0;
+  p.upper_m = 126.0;
+  fe::SweepSpec sweep;
+  sweep.grid = {{"bhd120", 8}};
+  const auto points = fe::sweep_points({p}, sweep);
+  fr::IndexOptions o;
+  o.threads = 2;
+  for (auto _ : state) {
+    fr::FloodingCache cache;
+    for (const auto& v : points)
+      benchmark::DoNotOptimize(
+          fe::evaluate_variant(ship, {p}, v, fe::KeepTanks::fraction, &cache, o).attained_index);
+    state.counters["points_per_s"] =
+        benchmark::Counter(static_cast<double>(points.size()), benchmark::Counter::kIsRate);
+  }
+}
+BENCHMARK(BM_StudyThroughput)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 BENCHMARK_MAIN();

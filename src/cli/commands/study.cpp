@@ -109,10 +109,11 @@ void print_table(const engine::Study& st, const std::vector<engine::StudyPoint>&
     if (!p.valid || p.status != regulations::IndexStatus::computed) {
       line += "  " + (p.valid ? std::string(regulations::to_string(p.status)) : "invalid") + ": " + p.message;
     } else {
-      line += fmt::format(" {:8.5f} {:+9.5f} {:8.5f} {:8.5f} {:8.5f} {:8.5f}  {:<6}", p.attained_index,
+      line += fmt::format(" {:8.5f} {:+9.5f} {:8.5f} {:8.5f} {:8.5f} {:8.5f}  {}", p.attained_index,
                           shown(p.attained_index - base.attained_index, 5), p.partial[0], p.partial[1],
-                          p.partial[2], p.required_index, p.passes ? "yes" : "no");
+                          p.partial[2], p.required_index, p.passes ? "yes   " : "no    ");
       if (times) line += fmt::format(" {:8.2f} {:>7}", p.seconds, p.evaluations_reused);
+      while (!line.empty() && line.back() == ' ') line.pop_back();
     }
     fmt::print("{}\n", line);
   };

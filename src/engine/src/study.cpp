@@ -458,22 +458,19 @@ double objective_constrained(unsigned, const double* x, double*, void* data) {
 }
 
 // Reg. 6: A ≥ R and each partial index ≥ its floor; the worst shortfall (positive: fails).
-double constraint_passes(unsigned n, const double* x, double*, void* data) {
-  OptimiseProblem& pb = *static_cast<OptimiseProblem*>(data);
-  // The same point as the objective's last evaluation (COBYLA asks for both at each x).
-  for (auto it = pb.result->history.rbegin(); it != pb.result->history.rend(); ++it)
-    if (std::equal(it->values.begin(), it->values.end(), x, x + n)) {
-      const StudyPoint& p = *it;
-      if (!p.valid || p.status != regulations::IndexStatus::computed) return 1.0;
-      double c = p.required_index - p.attained_index;
-      for (int k = 0; k < 3; ++k) c = std::max(c, p.floor[k] - p.partial[k]);
-      return c;
-    }
-  const StudyPoint p = run_point(pb, x);
+double shortfall(const StudyPoint& p) {
   if (!p.valid || p.status != regulations::IndexStatus::computed) return 1.0;
   double c = p.required_index - p.attained_index;
   for (int k = 0; k < 3; ++k) c = std::max(c, p.floor[k] - p.partial[k]);
   return c;
+}
+
+double constraint_passes(unsigned n, const double* x, double*, void* data) {
+  OptimiseProblem& pb = *static_cast<OptimiseProblem*>(data);
+  // COBYLA asks for the objective and the constraint at each x: the point is already in the history.
+  for (auto it = pb.result->history.rbegin(); it != pb.result->history.rend(); ++it)
+    if (std::equal(it->values.begin(), it->values.end(), x, x + n)) return shortfall(*it);
+  return shortfall(run_point(pb, x));
 }
 
 }  // namespace

@@ -94,12 +94,20 @@ struct GzPoint {
   Eigen::Vector3d waterplane_centroid_m = Eigen::Vector3d::Zero();  // pivot for the next point's guess
 };
 
+// Where the liquids' free surfaces were at the previous point of a curve: the next point starts each
+// level's search there (the plane through that centre with the new normal is right to second order). Only a
+// starting point: the levels converge to the same tolerances whatever it holds.
+struct LiquidLevelHints {
+  std::vector<Eigen::Vector3d> surface_centres_m;  // per liquid of the body; empty: no hint yet
+};
+
 // GZ at one heel. `guess` (offset and trim angle; e.g. the previous point's plane turned to this heel about
 // its waterplane centroid) is where Newton starts; nullptr starts from the level plane of the right volume.
 GzPoint gz_at_heel(const Hull& hull, const MassProperties& mass, double heel_rad, const Environment& env,
                    const EquilibriumOptions& options = {}, const Attitude* guess = nullptr);
 GzPoint gz_at_heel(const FloatingBody& body, double heel_rad, const Environment& env,
-                   const EquilibriumOptions& options = {}, const Attitude* guess = nullptr);
+                   const EquilibriumOptions& options = {}, const Attitude* guess = nullptr,
+                   LiquidLevelHints* hints = nullptr);  // read and updated when given
 
 struct GzCurve {
   EquilibriumStatus status = EquilibriumStatus::no_equilibrium;  // worst status over the points
