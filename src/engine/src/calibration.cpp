@@ -58,7 +58,9 @@ std::size_t loadcase_index(const Ship& ship, const std::string& name) {
   return 0;
 }
 
-double& face_ref(compartments::Box& b, BoxFace f) {
+}  // namespace
+
+double& box_face(compartments::Box& b, BoxFace f) {
   switch (f) {
     case BoxFace::x_min:
       return b.x_m[0];
@@ -76,8 +78,6 @@ double& face_ref(compartments::Box& b, BoxFace f) {
   return b.x_m[0];
 }
 
-}  // namespace
-
 CalibrationParameter compartment_face(const Ship& ship, const std::string& compartment, BoxFace face,
                                       double lower, double upper) {
   const std::size_t i = compartment_index(ship, compartment, "calibration parameter");
@@ -86,9 +86,9 @@ CalibrationParameter compartment_face(const Ship& ship, const std::string& compa
   p.lower = lower;
   p.upper = upper;
   compartments::Box region = ship.compartments[i].region;
-  p.start = face_ref(region, face);
+  p.start = box_face(region, face);
   p.compartment = compartment;
-  p.apply = [i, face](Ship& s, double v) { face_ref(s.compartments[i].region, face) = v; };
+  p.apply = [i, face](Ship& s, double v) { box_face(s.compartments[i].region, face) = v; };
   return p;
 }
 

@@ -45,24 +45,6 @@ std::string at_value(const StudyParameter& p, double v) {
   return "parameter '" + p.name + "' = " + show(v) + " m";
 }
 
-double& face_value(compartments::Box& b, BoxFace f) {
-  switch (f) {
-    case BoxFace::x_min:
-      return b.x_m[0];
-    case BoxFace::x_max:
-      return b.x_m[1];
-    case BoxFace::y_min:
-      return b.y_m[0];
-    case BoxFace::y_max:
-      return b.y_m[1];
-    case BoxFace::z_min:
-      return b.z_m[0];
-    case BoxFace::z_max:
-      return b.z_m[1];
-  }
-  return b.x_m[0];
-}
-
 bool near(double a, double b) {
   return std::abs(a - b) <= kOnPlane_m;
 }
@@ -166,9 +148,9 @@ Ship apply_study(const Ship& base, const std::vector<StudyParameter>& parameters
           "give a value within range_m");
     const PlaneMembers m = plane_members(base, p);
     for (const auto& [i, f] : m.faces) {
-      double& face = face_value(s.compartments[i].region, f);
+      double& face = box_face(s.compartments[i].region, f);
       compartments::Box base_box = base.compartments[i].region;
-      const double base_face = face_value(base_box, f);
+      const double base_face = box_face(base_box, f);
       face = p.kind == PlaneKind::longitudinal_bulkhead && base_face < 0 ? -v : v;
       changed[i] = 1;
       changed_by[i] = at_value(p, v);

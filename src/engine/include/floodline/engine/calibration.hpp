@@ -35,6 +35,7 @@ struct CalibrationTarget {
 
 enum class BoxFace { x_min, x_max, y_min, y_max, z_min, z_max };
 const char* to_string(BoxFace f);
+double& box_face(compartments::Box& b, BoxFace f);  // the coordinate of that face
 
 // One face of a box compartment's region, between lower and upper (m); starts where it is.
 CalibrationParameter compartment_face(const Ship& ship, const std::string& compartment, BoxFace face,
