@@ -11,7 +11,7 @@ foreach(reader IN LISTS floodline_fuzz_readers)
   target_link_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer)
 endforeach()
 
-# Every input that once crashed a reader (tests/fuzz/regressions/READER/) is read again by the harness, which
+# Every input that once crashed a reader (tests/data/fuzz/READER/) is read again by the harness, which
 # must now exit 0 on it (libFuzzer runs the given files once each and stops on the first finding).
 foreach(reader IN LISTS floodline_fuzz_readers)
   set(dir ${CMAKE_CURRENT_SOURCE_DIR}/../data/fuzz/${reader})
