@@ -530,7 +530,11 @@ Equilibrium solve_equilibrium(const FloatingBody& body, const Environment& env,
   }
   int evals = 0;
   const double c0 = solve_offset(s, 0.0, 0.0, std::numeric_limits<double>::quiet_NaN(), &evals);
-  Solution sol = solve(s, options, c0, 0.0, 0.0, true);
+  // Newton alone from upright: where it fails (a heeling moment too large for it, e.g. a flooded wing with
+  // the deck edge in) the walk below finds the floating position, and the reduced fallback of solve() would
+  // only delay it — on the cargo ship's index it ran 2 236 iterations for the 14 damage cases that need the
+  // walk and converged in none of them (a quarter of the index's time).
+  Solution sol = newton(s, options, c0, 0.0, 0.0, true);
   Equilibrium best = make_result(s, sol);
   const bool failed = best.status != EquilibriumStatus::converged;
   if (!failed && best.gm_m >= 0.0) return best;
