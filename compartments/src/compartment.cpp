@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "carve.hpp"
 #include "floodline/base/error.hpp"
+#include "floodline/base/parallel.hpp"
 
 namespace floodline::compartments {
 
@@ -190,16 +192,22 @@ double overlap_volume_m3(const Compartment& a, const Compartment& b) {
 
 std::vector<Compartment> build_compartments(const hull::Hull& hull,
                                             const std::vector<CompartmentDefinition>& defs,
-                                            double overlap_tolerance_m3) {
+                                            double overlap_tolerance_m3, int threads) {
   for (std::size_t i = 0; i < defs.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
       if (defs[i].name == defs[j].name)
         throw InputError(defs[i].where, "compartment '" + defs[i].name + "' is defined twice", "rename one");
+  // Each compartment is carved on its own thread's CGAL objects (none is shared: CGAL's rule for threads)
+  // into its own slot, so the compartments are the same for any thread count; the first failing one by order
+  // is the error reported, as in a loop. On the Ro-Ro's 111 compartments this was a third of loading the
+  // ship.
+  std::vector<std::optional<Compartment>> carved(defs.size());
+  parallel_for(defs.size(), threads, [&](std::size_t i) { carved[i] = carve_compartment(hull, defs[i]); });
   std::vector<Compartment> out;
   out.reserve(defs.size());
   double total = 0.0;
-  for (const auto& d : defs) {
-    out.push_back(carve_compartment(hull, d));
+  for (auto& c : carved) {
+    out.push_back(std::move(*c));
     total += out.back().volume_m3;
   }
   for (std::size_t i = 0; i < defs.size(); ++i)

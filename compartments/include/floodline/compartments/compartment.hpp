@@ -79,10 +79,11 @@ double overlap_volume_m3(const Compartment& a, const Compartment& b);
 
 // Carves every compartment and checks them together: names unique, no two overlapping by more than
 // `overlap_tolerance_m3` (the message names both and the overlap volume), the sum of volumes not above the
-// hull's. Throws InputError.
+// hull's. Throws InputError. The compartments are carved on `threads` threads (0: every core), with the same
+// result for any count.
 std::vector<Compartment> build_compartments(const hull::Hull& hull,
                                             const std::vector<CompartmentDefinition>& defs,
-                                            double overlap_tolerance_m3 = 1e-3);
+                                            double overlap_tolerance_m3 = 1e-3, int threads = 0);
 
 // Where a compartment sits, derived from its geometry.
 struct Placement {
