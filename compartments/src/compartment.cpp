@@ -199,8 +199,7 @@ std::vector<Compartment> build_compartments(const hull::Hull& hull,
         throw InputError(defs[i].where, "compartment '" + defs[i].name + "' is defined twice", "rename one");
   // Each compartment is carved on its own thread's CGAL objects (none is shared: CGAL's rule for threads)
   // into its own slot, so the compartments are the same for any thread count; the first failing one by order
-  // is the error reported, as in a loop. On the Ro-Ro's 111 compartments this was a third of loading the
-  // ship.
+  // is the error reported, as in a loop. On two cores the Ro-Ro's 94 load in 0.50 s instead of 0.70 s.
   std::vector<std::optional<Compartment>> carved(defs.size());
   parallel_for(defs.size(), threads, [&](std::size_t i) { carved[i] = carve_compartment(hull, defs[i]); });
   std::vector<Compartment> out;
