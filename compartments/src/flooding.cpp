@@ -281,7 +281,10 @@ DamageResult assess_stability(DamageResult r, const hull::FloatingBody& body, co
   double best = 0.0;
   hull::LiquidLevelHints hints;  // each point's liquid levels start from the previous point's
   for (std::size_t k = 0; k < heels.size(); ++k) {
-    const std::optional<hull::Attitude> guess = k > 0 ? hull::next_gz_guess(r.gz, heels[k]) : std::nullopt;
+    // The first point is the equilibrium itself (heel θe): Newton starts on its plane, where the volume and
+    // the trimming moment already meet the tolerances, instead of searching the volume from scratch.
+    const std::optional<hull::Attitude> guess =
+        k > 0 ? hull::next_gz_guess(r.gz, heels[k]) : std::optional<hull::Attitude>(e.attitude);
     r.gz.push_back(
         hull::gz_at_heel(body, heels[k], env, options.equilibrium, guess ? &*guess : nullptr, &hints));
     const hull::GzPoint& p = r.gz.back();
