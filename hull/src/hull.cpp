@@ -6,6 +6,7 @@
 #include <limits>
 #include <numeric>
 #include <optional>
+#include <tuple>
 #include <utility>
 
 #include "floodline/base/error.hpp"
@@ -23,9 +24,16 @@ constexpr std::int32_t kLeafSize = 8;
 // the longest of y and z (measured best on the 20 000-triangle Wigley benchmark).
 const Eigen::Vector3d kSplitWeight(0.2, 1.0, 1.0);
 
+// A face of at least this many triangles is integrated as a polygon (its boundary edges go into the tree):
+// a waterline crosses a convex face's boundary twice, at two edge records each, where it would cross up to
+// all of a fan's triangles. A single triangle or a rectangle's two stay triangles (no fewer records cut).
+constexpr std::size_t kMinFaceTriangles = 3;
+
+// The tree is built over elements (triangles and flat faces' edges) from their boxes and centres.
 struct TreeBuilder {
-  const std::vector<detail::TriangleCorners>& tri;  // unordered corners
-  std::vector<Eigen::Vector3d> centroid;
+  const std::vector<Eigen::Vector3d>& lo;  // each element's box
+  const std::vector<Eigen::Vector3d>& hi;
+  const std::vector<Eigen::Vector3d>& centroid;
   std::vector<std::int32_t> order;
   std::vector<detail::MomentNode>& nodes;
 
@@ -33,22 +41,15 @@ struct TreeBuilder {
     const auto index = static_cast<std::int32_t>(nodes.size());
     nodes.emplace_back();
     detail::MomentNode node{};
-    double box_min[3], box_max[3];
-    for (int k = 0; k < 3; ++k) {
-      box_min[k] = std::numeric_limits<double>::infinity();
-      box_max[k] = -std::numeric_limits<double>::infinity();
-    }
-    Eigen::Vector3d cmin = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-    Eigen::Vector3d cmax = -cmin;
+    Eigen::Vector3d box_min = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Vector3d box_max = -box_min;
+    Eigen::Vector3d cmin = box_min, cmax = box_max;
     for (std::int32_t t = first; t < first + count; ++t) {
-      const auto& c = tri[static_cast<std::size_t>(order[static_cast<std::size_t>(t)])];
-      for (int v = 0; v < 3; ++v)
-        for (int k = 0; k < 3; ++k) {
-          box_min[k] = std::min(box_min[k], c.v[v][k]);
-          box_max[k] = std::max(box_max[k], c.v[v][k]);
-        }
-      cmin = cmin.cwiseMin(centroid[static_cast<std::size_t>(order[static_cast<std::size_t>(t)])]);
-      cmax = cmax.cwiseMax(centroid[static_cast<std::size_t>(order[static_cast<std::size_t>(t)])]);
+      const auto e = static_cast<std::size_t>(order[static_cast<std::size_t>(t)]);
+      box_min = box_min.cwiseMin(lo[e]);
+      box_max = box_max.cwiseMax(hi[e]);
+      cmin = cmin.cwiseMin(centroid[e]);
+      cmax = cmax.cwiseMax(centroid[e]);
     }
     for (int k = 0; k < 3; ++k) {
       node.centre[k] = 0.5 * (box_min[k] + box_max[k]);
@@ -65,7 +66,7 @@ struct TreeBuilder {
     ((cmax - cmin).cwiseProduct(kSplitWeight)).maxCoeff(&axis);
     const std::int32_t half = count / 2;
     auto begin = order.begin() + first;
-    // Ties broken by triangle index, so the tree (and every sum over it) is the same on every platform.
+    // Ties broken by element index, so the tree (and every sum over it) is the same on every platform.
     std::nth_element(begin, begin + half, begin + count, [&](std::int32_t a, std::int32_t b) {
       const double ca = centroid[static_cast<std::size_t>(a)][axis];
       const double cb = centroid[static_cast<std::size_t>(b)][axis];
@@ -81,9 +82,147 @@ struct TreeBuilder {
   }
 };
 
+// Quadratic corner sums q_ab = Σ_v v_a v_b + s_a s_b (xx, yy, zz, xy, xz, yz) of the triangle (p0, p1, p2).
+void corner_sums(const double* p0, const double* p1, const double* p2, double s[3], double q[6]) {
+  constexpr int pa[6] = {0, 1, 2, 0, 0, 1};
+  constexpr int pb[6] = {0, 1, 2, 1, 2, 2};
+  for (int k = 0; k < 3; ++k) s[k] = p0[k] + p1[k] + p2[k];
+  for (int k = 0; k < 6; ++k)
+    q[k] = p0[pa[k]] * p0[pb[k]] + p1[pa[k]] * p1[pb[k]] + p2[pa[k]] * p2[pb[k]] + s[pa[k]] * s[pb[k]];
+}
+
+// The flat faces of a mesh: triangles whose three vertices share one coordinate exactly (the planes a
+// carving cuts: bulkheads, decks, tank tops), grouped by plane and normal direction and then into pieces
+// connected through shared edges. Returns, per triangle, whether it went into a face, and appends the faces'
+// boundary edges (as FaceEdge, coordinates relative to `origin`).
+std::vector<bool> find_flat_faces(const TriangleMesh& mesh, const Eigen::Vector3d& origin,
+                                  std::vector<detail::FaceEdge>& edges) {
+  const std::size_t nt = mesh.triangles.size();
+  std::vector<bool> in_face(nt, false);
+  struct Flat {
+    int axis, sign;
+    double coordinate;
+    std::int32_t triangle;
+  };
+  std::vector<Flat> flat;
+  for (std::size_t t = 0; t < nt; ++t) {
+    const Eigen::Vector3d& a = mesh.vertices[static_cast<std::size_t>(mesh.triangles[t][0])];
+    const Eigen::Vector3d& b = mesh.vertices[static_cast<std::size_t>(mesh.triangles[t][1])];
+    const Eigen::Vector3d& c = mesh.vertices[static_cast<std::size_t>(mesh.triangles[t][2])];
+    const Eigen::Vector3d nv = (b - a).cross(c - a);
+    for (int k = 0; k < 3; ++k)
+      if (a[k] == b[k] && b[k] == c[k] && nv[k] != 0.0) {
+        flat.push_back({k, nv[k] > 0.0 ? 1 : -1, a[k], static_cast<std::int32_t>(t)});
+        break;
+      }
+  }
+  std::sort(flat.begin(), flat.end(), [](const Flat& p, const Flat& q) {
+    return std::tie(p.axis, p.sign, p.coordinate, p.triangle) <
+           std::tie(q.axis, q.sign, q.coordinate, q.triangle);
+  });
+  // Within one plane and direction: pieces by union-find over shared (undirected) edges.
+  std::vector<std::int32_t> parent;
+  auto find = [&](std::int32_t i) {
+    while (parent[static_cast<std::size_t>(i)] != i)
+      i = parent[static_cast<std::size_t>(i)] =
+          parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
+    return i;
+  };
+  struct Edge {
+    std::int32_t lo, hi, orientation, member;  // undirected key, +1 if directed lo → hi, member of the plane
+    bool operator<(const Edge& e) const { return std::tie(lo, hi, member) < std::tie(e.lo, e.hi, e.member); }
+  };
+  std::vector<Edge> plane_edges;
+  for (std::size_t begin = 0; begin < flat.size();) {
+    std::size_t end = begin + 1;
+    while (end < flat.size() && flat[end].axis == flat[begin].axis && flat[end].sign == flat[begin].sign &&
+           flat[end].coordinate == flat[begin].coordinate)
+      ++end;
+    const std::size_t count = end - begin;
+    if (count < kMinFaceTriangles) {
+      begin = end;
+      continue;
+    }
+    parent.resize(count);
+    std::iota(parent.begin(), parent.end(), 0);
+    plane_edges.clear();
+    for (std::size_t m = 0; m < count; ++m) {
+      const auto& tri = mesh.triangles[static_cast<std::size_t>(flat[begin + m].triangle)];
+      for (int v = 0; v < 3; ++v) {
+        const std::int32_t u = tri[v], w = tri[(v + 1) % 3];
+        plane_edges.push_back({std::min(u, w), std::max(u, w), u < w ? 1 : -1, static_cast<std::int32_t>(m)});
+      }
+    }
+    std::sort(plane_edges.begin(), plane_edges.end());
+    for (std::size_t e = 1; e < plane_edges.size(); ++e)
+      if (plane_edges[e].lo == plane_edges[e - 1].lo && plane_edges[e].hi == plane_edges[e - 1].hi)
+        parent[static_cast<std::size_t>(find(plane_edges[e].member))] = find(plane_edges[e - 1].member);
+    // Each piece: its triangles, apex (lowest vertex number), and boundary (the edges' net directions).
+    std::vector<std::int32_t> piece(count);
+    for (std::size_t m = 0; m < count; ++m) piece[m] = find(static_cast<std::int32_t>(m));
+    std::vector<std::int32_t> roots(piece);
+    std::sort(roots.begin(), roots.end());
+    roots.erase(std::unique(roots.begin(), roots.end()), roots.end());
+    const int axis = flat[begin].axis, sign = flat[begin].sign;
+    for (const std::int32_t root : roots) {
+      std::size_t members = 0;
+      std::int32_t apex = std::numeric_limits<std::int32_t>::max();
+      for (std::size_t m = 0; m < count; ++m)
+        if (piece[m] == root) {
+          ++members;
+          for (auto v : mesh.triangles[static_cast<std::size_t>(flat[begin + m].triangle)])
+            apex = std::min(apex, v);
+        }
+      if (members < kMinFaceTriangles) continue;
+      const Eigen::Vector3d o = mesh.vertices[static_cast<std::size_t>(apex)] - origin;
+      double radius = 0.0;
+      for (std::size_t m = 0; m < count; ++m)
+        if (piece[m] == root) {
+          in_face[static_cast<std::size_t>(flat[begin + m].triangle)] = true;
+          for (auto v : mesh.triangles[static_cast<std::size_t>(flat[begin + m].triangle)])
+            radius = std::max(radius, (mesh.vertices[static_cast<std::size_t>(v)] - origin - o).norm());
+        }
+      // Edges sorted by key: a run of one undirected edge sums its directions over the piece's triangles;
+      // what does not cancel is boundary (an interior edge is used once each way).
+      for (std::size_t e = 0; e < plane_edges.size();) {
+        std::size_t f = e;
+        int net = 0;
+        while (f < plane_edges.size() && plane_edges[f].lo == plane_edges[e].lo &&
+               plane_edges[f].hi == plane_edges[e].hi) {
+          if (piece[static_cast<std::size_t>(plane_edges[f].member)] == root)
+            net += plane_edges[f].orientation;
+          ++f;
+        }
+        for (int r = 0; r < std::abs(net); ++r) {
+          const std::int32_t from = net > 0 ? plane_edges[e].lo : plane_edges[e].hi;
+          const std::int32_t to = net > 0 ? plane_edges[e].hi : plane_edges[e].lo;
+          const Eigen::Vector3d a = mesh.vertices[static_cast<std::size_t>(from)] - origin;
+          const Eigen::Vector3d b = mesh.vertices[static_cast<std::size_t>(to)] - origin;
+          detail::FaceEdge fe{};
+          for (int k = 0; k < 3; ++k) {
+            fe.o[k] = o[k];
+            fe.a[k] = a[k];
+            fe.b[k] = b[k];
+          }
+          const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+          fe.area = 0.5 * sign * ((a[i] - o[i]) * (b[j] - o[j]) - (a[j] - o[j]) * (b[i] - o[i]));
+          corner_sums(fe.o, fe.a, fe.b, fe.s, fe.q);
+          fe.radius = radius;
+          fe.axis = axis;
+          fe.sign = sign;
+          edges.push_back(fe);
+        }
+        e = f;
+      }
+    }
+    begin = end;
+  }
+  return in_face;
+}
+
 }  // namespace
 
-Hull::Hull(TriangleMesh mesh, HullParticulars particulars)
+Hull::Hull(TriangleMesh mesh, HullParticulars particulars, FlatFaces flat_faces)
     : mesh_(std::move(mesh)), particulars_(particulars) {
   assert(!mesh_.triangles.empty());
   box_min_ = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
@@ -98,40 +237,65 @@ Hull::Hull(TriangleMesh mesh, HullParticulars particulars)
   total_volume_m3_ = enclosed_volume_m3(mesh_);
   assert(total_volume_m3_ > 0.0);
 
-  const std::size_t nt = mesh_.triangles.size();
-  std::vector<detail::TriangleCorners> raw(nt);
-  std::vector<Eigen::Vector3d> centroid(nt);
-  for (std::size_t t = 0; t < nt; ++t) {
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  // The tree's elements: the triangles that are not on a flat face, then the flat faces' boundary edges.
+  std::vector<detail::FaceEdge> raw_edges;
+  const std::vector<bool> in_face = flat_faces == FlatFaces::as_polygons
+                                        ? find_flat_faces(mesh_, origin_, raw_edges)
+                                        : std::vector<bool>(mesh_.triangles.size(), false);
+  std::vector<detail::TriangleCorners> raw;
+  for (std::size_t t = 0; t < mesh_.triangles.size(); ++t) {
+    if (in_face[t]) continue;
+    detail::TriangleCorners c{};
     for (int v = 0; v < 3; ++v) {
       const Eigen::Vector3d p = mesh_.vertices[static_cast<std::size_t>(mesh_.triangles[t][v])] - origin_;
-      for (int k = 0; k < 3; ++k) raw[t].v[v][k] = p[k];
-      sum += p;
+      for (int k = 0; k < 3; ++k) c.v[v][k] = p[k];
     }
-    centroid[t] = sum / 3.0;
-  }
-  std::vector<std::int32_t> order(nt);
-  std::iota(order.begin(), order.end(), 0);
-  nodes_.reserve(2 * nt / kLeafSize + 2);
-  TreeBuilder builder{raw, std::move(centroid), std::move(order), nodes_};
-  builder.build(0, static_cast<std::int32_t>(nt));
-  corners_.resize(nt);
-  for (std::size_t t = 0; t < nt; ++t) {
-    detail::TriangleCorners& c = corners_[t];
-    c = raw[static_cast<std::size_t>(builder.order[t])];
     detail::SurfaceMoments one;
     detail::clear(one);
     detail::accumulate_triangle(one, c.v[0], c.v[1], c.v[2]);
-    for (int k = 0; k < 3; ++k) {
-      c.nv[k] = one.a0[k];
-      c.s[k] = c.v[0][k] + c.v[1][k] + c.v[2][k];
-    }
+    for (int k = 0; k < 3; ++k) c.nv[k] = one.a0[k];
     c.area = one.area;
-    constexpr int pa[6] = {0, 1, 2, 0, 0, 1};
-    constexpr int pb[6] = {0, 1, 2, 1, 2, 2};
-    for (int k = 0; k < 6; ++k)
-      c.q[k] = c.v[0][pa[k]] * c.v[0][pb[k]] + c.v[1][pa[k]] * c.v[1][pb[k]] + c.v[2][pa[k]] * c.v[2][pb[k]] +
-               c.s[pa[k]] * c.s[pb[k]];
+    corner_sums(c.v[0], c.v[1], c.v[2], c.s, c.q);
+    raw.push_back(c);
+  }
+  const std::size_t nt = raw.size(), ne = raw_edges.size();
+  std::vector<Eigen::Vector3d> lo(nt + ne), hi(nt + ne), centroid(nt + ne);
+  for (std::size_t t = 0; t < nt; ++t) {
+    const Eigen::Vector3d p0(raw[t].v[0]), p1(raw[t].v[1]), p2(raw[t].v[2]);
+    lo[t] = p0.cwiseMin(p1).cwiseMin(p2);
+    hi[t] = p0.cwiseMax(p1).cwiseMax(p2);
+    centroid[t] = (p0 + p1 + p2) / 3.0;
+  }
+  for (std::size_t e = 0; e < ne; ++e) {  // an edge's box is its segment's: the apex is not tested
+    const Eigen::Vector3d a(raw_edges[e].a), b(raw_edges[e].b);
+    lo[nt + e] = a.cwiseMin(b);
+    hi[nt + e] = a.cwiseMax(b);
+    centroid[nt + e] = 0.5 * (a + b);
+  }
+  std::vector<std::int32_t> order(nt + ne);
+  std::iota(order.begin(), order.end(), 0);
+  nodes_.reserve(2 * (nt + ne) / kLeafSize + 2);
+  TreeBuilder builder{lo, hi, centroid, std::move(order), nodes_};
+  builder.build(0, static_cast<std::int32_t>(nt + ne));
+  // Leaves in tree order (preorder visits their element ranges in increasing order): each leaf's triangles
+  // go to corners_, its edges to edges_, both in tree order.
+  corners_.reserve(nt);
+  edges_.reserve(ne);
+  for (auto& node : nodes_) {
+    if (node.count < 0) continue;
+    const std::int32_t first_triangle = static_cast<std::int32_t>(corners_.size());
+    const std::int32_t first_edge = static_cast<std::int32_t>(edges_.size());
+    for (std::int32_t i = node.first; i < node.first + node.count; ++i) {
+      const auto e = static_cast<std::size_t>(builder.order[static_cast<std::size_t>(i)]);
+      if (e < nt)
+        corners_.push_back(raw[e]);
+      else
+        edges_.push_back(raw_edges[e - nt]);
+    }
+    node.first = first_triangle;
+    node.count = static_cast<std::int32_t>(corners_.size()) - first_triangle;
+    node.right = first_edge;
+    node.edge_count = static_cast<std::int32_t>(edges_.size()) - first_edge;
   }
 
   // Node moments, children before parents (children always have larger indices).
@@ -145,6 +309,8 @@ Hull::Hull(TriangleMesh mesh, HullParticulars particulars)
         const auto& c = corners_[static_cast<std::size_t>(t)];
         detail::accumulate_triangle(m, c.v[0], c.v[1], c.v[2]);
       }
+      for (std::int32_t e = n.right; e < n.right + n.edge_count; ++e)
+        detail::accumulate_face_edge(m, edges_[static_cast<std::size_t>(e)]);
     } else {
       detail::add(m, node_moments_[static_cast<std::size_t>(n.first)]);
       detail::add(m, node_moments_[static_cast<std::size_t>(n.right)]);

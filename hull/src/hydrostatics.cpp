@@ -76,6 +76,26 @@ inline void add_triangle(Contracted& acc, const detail::TriangleCorners& t, cons
   acc.area += sign * t.area;
 }
 
+// The moments of the triangle (p0, p1, p2) whose vector area has component nn along n and whose area is
+// `area`: ∫ p_k (n·N) = nn·S_k/3, ∫ p_a p_b (n·N) = nn·q_ab/12 with S = p0 + p1 + p2.
+inline void add_moments(Contracted& acc, const double* p0, const double* p1, const double* p2, double nn,
+                        double area) {
+  double s[3];
+  for (int k = 0; k < 3; ++k) s[k] = p0[k] + p1[k] + p2[k];
+  const double k1 = nn * (1.0 / 3.0), k2 = nn * (1.0 / 12.0);
+  acc.na0 += nn;
+  acc.u[0] += k1 * s[0];
+  acc.u[1] += k1 * s[1];
+  acc.u[2] += k1 * s[2];
+  acc.w[0] += k2 * (p0[0] * p0[0] + p1[0] * p1[0] + p2[0] * p2[0] + s[0] * s[0]);
+  acc.w[1] += k2 * (p0[1] * p0[1] + p1[1] * p1[1] + p2[1] * p2[1] + s[1] * s[1]);
+  acc.w[2] += k2 * (p0[2] * p0[2] + p1[2] * p1[2] + p2[2] * p2[2] + s[2] * s[2]);
+  acc.w[3] += k2 * (p0[0] * p0[1] + p1[0] * p1[1] + p2[0] * p2[1] + s[0] * s[1]);
+  acc.w[4] += k2 * (p0[0] * p0[2] + p1[0] * p1[2] + p2[0] * p2[2] + s[0] * s[2]);
+  acc.w[5] += k2 * (p0[1] * p0[2] + p1[1] * p1[2] + p2[1] * p2[2] + s[1] * s[2]);
+  acc.area += area;
+}
+
 // The corner (a, a + sb (b - a), a + sc (c - a)) of a triangle, same orientation; its vector area is the
 // triangle's scaled by sb·sc, so no cross product or square root is needed.
 inline void add_corner(Contracted& acc, const detail::TriangleCorners& t, int ia, double sb, double sc,
@@ -83,26 +103,13 @@ inline void add_corner(Contracted& acc, const detail::TriangleCorners& t, int ia
   const double* a = t.v[ia];
   const double* b = t.v[(ia + 1) % 3];
   const double* c = t.v[(ia + 2) % 3];
-  double p[3], q[3], s[3];
+  double p[3], q[3];
   for (int k = 0; k < 3; ++k) {
     p[k] = a[k] + sb * (b[k] - a[k]);
     q[k] = a[k] + sc * (c[k] - a[k]);
-    s[k] = a[k] + p[k] + q[k];
   }
   const double ratio = sign * sb * sc;
-  const double nn = ratio * (n[0] * t.nv[0] + n[1] * t.nv[1] + n[2] * t.nv[2]);
-  const double k1 = nn * (1.0 / 3.0), k2 = nn * (1.0 / 12.0);
-  acc.na0 += nn;
-  acc.u[0] += k1 * s[0];
-  acc.u[1] += k1 * s[1];
-  acc.u[2] += k1 * s[2];
-  acc.w[0] += k2 * (a[0] * a[0] + p[0] * p[0] + q[0] * q[0] + s[0] * s[0]);
-  acc.w[1] += k2 * (a[1] * a[1] + p[1] * p[1] + q[1] * q[1] + s[1] * s[1]);
-  acc.w[2] += k2 * (a[2] * a[2] + p[2] * p[2] + q[2] * q[2] + s[2] * s[2]);
-  acc.w[3] += k2 * (a[0] * a[1] + p[0] * p[1] + q[0] * q[1] + s[0] * s[1]);
-  acc.w[4] += k2 * (a[0] * a[2] + p[0] * p[2] + q[0] * q[2] + s[0] * s[2]);
-  acc.w[5] += k2 * (a[1] * a[2] + p[1] * p[2] + q[1] * q[2] + s[1] * s[2]);
-  acc.area += ratio * t.area;
+  add_moments(acc, a, p, q, ratio * (n[0] * t.nv[0] + n[1] * t.nv[1] + n[2] * t.nv[2]), ratio * t.area);
 }
 
 // The immersed part (h < 0) of a triangle that the plane crosses. A corner with h >= 0 counts as dry, so a
@@ -127,12 +134,71 @@ inline void add_immersed_part(Contracted& acc, const detail::TriangleCorners& t,
   }
 }
 
+// A triangle (p0, p1, p2) of a flat face, of signed area `area` about the face's normal, whose normal
+// component along n is nk = σ n_k.
+inline void add_flat_triangle(Contracted& acc, const double* p0, const double* p1, const double* p2,
+                              double area, double nk) {
+  add_moments(acc, p0, p1, p2, nk * area, area);
+}
+
+// A wholly wet edge of a flat face: its triangle (o, a, b), from the precomputed sums.
+inline void add_face_edge(Contracted& acc, const detail::FaceEdge& e, const double n[3]) {
+  const double nn = e.sign * n[e.axis] * e.area;
+  const double k1 = nn * (1.0 / 3.0), k2 = nn * (1.0 / 12.0);
+  acc.na0 += nn;
+  for (int k = 0; k < 3; ++k) acc.u[k] += k1 * e.s[k];
+  for (int k = 0; k < 6; ++k) acc.w[k] += k2 * e.q[k];
+  acc.area += e.area;
+}
+
+// An edge of a flat face that the plane crosses at x (ha < 0 <= hb: the boundary leaves the water there;
+// the other way round it enters). Its wet part adds its triangle from the apex o, and the waterline chord
+// that starts (leaving) or ends (entering) at x adds ∓ the triangle (o, x0, x): summed over the face's
+// crossings these are the chords' triangles from o, because for x0, x, y on one line (o, x, y) = (o, x0, y) −
+// (o, x0, x). x0 is the foot of the perpendicular from o to the waterline in the face's plane (n·x0 = c), the
+// same for every edge of the face. In exact arithmetic it lies within the face's radius of o whenever the
+// line crosses the face; a face nearly parallel to the water whose crossing is round-off (|g| ~ 1e-17) would
+// put it far away, so it is kept within that radius, where the error is the clipping's own.
+inline void add_crossing_face_edge(Contracted& acc, const detail::FaceEdge& e, double ha, double hb,
+                                   const double n[3], double c_local) {
+  const int k = e.axis, i = (k + 1) % 3, j = (k + 2) % 3;
+  const double nk = e.sign * n[k];
+  const bool leaves = ha < 0.0;
+  const double f = ha / (ha - hb);
+  const double x[3] = {e.a[0] + f * (e.b[0] - e.a[0]), e.a[1] + f * (e.b[1] - e.a[1]),
+                       e.a[2] + f * (e.b[2] - e.a[2])};
+  if (leaves)
+    add_flat_triangle(acc, e.o, e.a, x, f * e.area, nk);
+  else
+    add_flat_triangle(acc, e.o, x, e.b, (1.0 - f) * e.area, nk);
+  const double gg = n[i] * n[i] + n[j] * n[j];  // |g|², g = n less its k component (in the face's plane)
+  if (!(gg > 0.0)) return;  // h is then the same at every vertex of the face: no edge is crossed
+  const double ho = n[0] * e.o[0] + n[1] * e.o[1] + n[2] * e.o[2] - c_local;
+  double t = ho / gg;
+  if (ho * ho > e.radius * e.radius * gg) t = std::copysign(e.radius / std::sqrt(gg), ho);
+  double x0[3];
+  x0[k] = e.o[k];
+  x0[i] = e.o[i] - t * n[i];
+  x0[j] = e.o[j] - t * n[j];
+  double chord = 0.5 * e.sign * ((x0[i] - e.o[i]) * (x[j] - e.o[j]) - (x0[j] - e.o[j]) * (x[i] - e.o[i]));
+  if (leaves) chord = -chord;
+  add_flat_triangle(acc, e.o, x0, x, chord, nk);
+}
+
 // Immersed moments in local coordinates (relative to hull.origin()); plane n·p = c_local.
 Contracted immersed_moments(const Hull& hull, const double n[3], double c_local) {
   Contracted acc;
   const auto& nodes = hull.nodes();
   const auto& corners = hull.corners();
+  const auto& edges = hull.face_edges();
   const double an[3] = {std::abs(n[0]), std::abs(n[1]), std::abs(n[2])};
+  // A node is taken whole (wet or dry) only when its box clears the plane by more than the round-off of
+  // this test and of h at a vertex (each within 8ε of |c| plus the root box's half extents, since the origin
+  // is the box's centre): then every vertex inside it gets the same verdict from its own h. A flat face needs
+  // that: its chords' terms cancel only between edges that agree where the boundary enters and leaves.
+  const detail::MomentNode& root = nodes[0];
+  const double margin = 16.0 * std::numeric_limits<double>::epsilon() *
+                        (root.half[0] + root.half[1] + root.half[2] + std::abs(c_local));
   std::int32_t stack[128];
   int top = 0;
   stack[top++] = 0;
@@ -142,8 +208,8 @@ Contracted immersed_moments(const Hull& hull, const double n[3], double c_local)
     const detail::MomentNode& node = nodes[static_cast<std::size_t>(index)];
     const double hc = n[0] * node.centre[0] + n[1] * node.centre[1] + n[2] * node.centre[2] - c_local;
     const double r = an[0] * node.half[0] + an[1] * node.half[1] + an[2] * node.half[2];
-    if (hc - r >= 0.0) continue;  // wholly dry
-    if (hc + r < 0.0) {           // wholly immersed
+    if (hc - r >= margin) continue;  // wholly dry
+    if (hc + r < -margin) {          // wholly immersed
       add_node(acc, moments[static_cast<std::size_t>(index)], n);
       continue;
     }
@@ -161,6 +227,16 @@ Contracted immersed_moments(const Hull& hull, const double n[3], double c_local)
         add_triangle(acc, t, n, 1.0);
       else
         add_immersed_part(acc, t, h, n);
+    }
+    for (std::int32_t i = node.right; i < node.right + node.edge_count; ++i) {
+      const detail::FaceEdge& e = edges[static_cast<std::size_t>(i)];
+      const double ha = n[0] * e.a[0] + n[1] * e.a[1] + n[2] * e.a[2] - c_local;
+      const double hb = n[0] * e.b[0] + n[1] * e.b[1] + n[2] * e.b[2] - c_local;
+      if (ha >= 0.0 && hb >= 0.0) continue;
+      if (ha < 0.0 && hb < 0.0)
+        add_face_edge(acc, e, n);
+      else
+        add_crossing_face_edge(acc, e, ha, hb, n, c_local);
     }
   }
   return acc;
@@ -244,10 +320,11 @@ double midship_area(const Hull& hull, const Eigen::Vector3d& n, double offset_m)
 }
 
 // Depth-first walk of the moment tree for the queries below (not the integration kernel, whose node test
-// also adds whole nodes): `enter(node)` says whether to look inside a node, `triangle(t)` is told each
-// triangle of the leaves entered.
-template <class Enter, class Triangle>
-void walk_tree(const Hull& hull, Enter&& enter, Triangle&& triangle) {
+// also adds whole nodes): `enter(node)` says whether to look inside a node, `segment(p, q)` is told each edge
+// of the triangles and each boundary edge of the flat faces in the leaves entered (a flat face's extreme
+// points along any direction, and where its waterline ends, are on its boundary).
+template <class Enter, class Segment>
+void walk_tree(const Hull& hull, Enter&& enter, Segment&& segment) {
   std::int32_t stack[128];
   int top = 0;
   stack[top++] = 0;
@@ -259,8 +336,14 @@ void walk_tree(const Hull& hull, Enter&& enter, Triangle&& triangle) {
       stack[top++] = node.first;
       continue;
     }
-    for (std::int32_t i = node.first; i < node.first + node.count; ++i)
-      triangle(hull.corners()[static_cast<std::size_t>(i)]);
+    for (std::int32_t i = node.first; i < node.first + node.count; ++i) {
+      const detail::TriangleCorners& t = hull.corners()[static_cast<std::size_t>(i)];
+      for (int v = 0; v < 3; ++v) segment(t.v[v], t.v[(v + 1) % 3]);
+    }
+    for (std::int32_t i = node.right; i < node.right + node.edge_count; ++i) {
+      const detail::FaceEdge& e = hull.face_edges()[static_cast<std::size_t>(i)];
+      segment(e.a, e.b);
+    }
   }
 }
 
@@ -279,22 +362,18 @@ std::pair<double, double> waterline_extent(const Hull& hull, const Eigen::Vector
     const double r = an[0] * node.half[0] + an[1] * node.half[1] + an[2] * node.half[2];
     return !(hc - r >= 0.0 || hc + r < 0.0);
   };
-  walk_tree(hull, crossed, [&](const detail::TriangleCorners& t) {
-    double h[3];
-    for (int v = 0; v < 3; ++v) h[v] = n[0] * t.v[v][0] + n[1] * t.v[v][1] + n[2] * t.v[v][2] - c;
-    for (int v = 0; v < 3; ++v) {
-      const int w = (v + 1) % 3;
-      if ((h[v] < 0.0) == (h[w] < 0.0)) continue;
-      const double s = h[v] / (h[v] - h[w]);
-      const Eigen::Vector3d p(t.v[v][0] + s * (t.v[w][0] - t.v[v][0]),
-                              t.v[v][1] + s * (t.v[w][1] - t.v[v][1]),
-                              t.v[v][2] + s * (t.v[w][2] - t.v[v][2]));
-      const double a = e1.dot(p), b = e2.dot(p);
-      lo1 = std::min(lo1, a);
-      hi1 = std::max(hi1, a);
-      lo2 = std::min(lo2, b);
-      hi2 = std::max(hi2, b);
-    }
+  walk_tree(hull, crossed, [&](const double* p0, const double* p1) {
+    const double h0 = n[0] * p0[0] + n[1] * p0[1] + n[2] * p0[2] - c;
+    const double h1 = n[0] * p1[0] + n[1] * p1[1] + n[2] * p1[2] - c;
+    if ((h0 < 0.0) == (h1 < 0.0)) return;
+    const double s = h0 / (h0 - h1);
+    const Eigen::Vector3d p(p0[0] + s * (p1[0] - p0[0]), p0[1] + s * (p1[1] - p0[1]),
+                            p0[2] + s * (p1[2] - p0[2]));
+    const double a = e1.dot(p), b = e2.dot(p);
+    lo1 = std::min(lo1, a);
+    hi1 = std::max(hi1, a);
+    lo2 = std::min(lo2, b);
+    hi2 = std::max(hi2, b);
   });
   if (!(hi1 >= lo1)) return {0.0, 0.0};
   return {hi1 - lo1, hi2 - lo2};
@@ -377,9 +456,8 @@ double deepest_point_depth_m(const Hull& hull, const Eigen::Vector3d& normal, do
     const double r = an[0] * node.half[0] + an[1] * node.half[1] + an[2] * node.half[2];
     return c - (hc - r) > best;  // else nothing in this box is deeper
   };
-  walk_tree(hull, may_be_deeper, [&](const detail::TriangleCorners& t) {
-    for (int v = 0; v < 3; ++v)
-      best = std::max(best, c - (n[0] * t.v[v][0] + n[1] * t.v[v][1] + n[2] * t.v[v][2]));
+  walk_tree(hull, may_be_deeper, [&](const double* p0, const double*) {
+    best = std::max(best, c - (n[0] * p0[0] + n[1] * p0[1] + n[2] * p0[2]));
   });
   return best;
 }

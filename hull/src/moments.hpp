@@ -1,5 +1,6 @@
 #pragma once
 // Private: surface moments of triangles (see detail::SurfaceMoments in hull.hpp).
+#include <cmath>
 #include <cstring>
 
 #include "floodline/hull/hull.hpp"
@@ -42,6 +43,18 @@ inline void accumulate_triangle(SurfaceMoments& acc, const double* a, const doub
     for (int k = 0; k < 6; ++k) acc.m2[k][j] += nv[j] * q[k];
   }
   acc.area += area;
+}
+
+// Adds the moments of a flat face's edge, i.e. of its triangle (o, a, b), whose vector area is area·σ e_k
+// (signed: a fan over a face that is not convex has triangles of both orientations). The wetted area adds
+// the signed area too, so a face's edges sum to its area.
+inline void accumulate_face_edge(SurfaceMoments& acc, const FaceEdge& e) {
+  const int k = e.axis;
+  const double nv = e.sign * e.area;
+  acc.a0[k] += nv;
+  for (int i = 0; i < 3; ++i) acc.m1[i][k] += nv * e.s[i] * (1.0 / 3.0);
+  for (int s = 0; s < 6; ++s) acc.m2[s][k] += nv * e.q[s] * (1.0 / 12.0);
+  acc.area += e.area;
 }
 
 }  // namespace floodline::hull::detail

@@ -209,7 +209,8 @@ class Fingerprint {
   std::uint64_t a_ = 0x243F6A8885A308D3ull, b_ = 0x13198A2E03707344ull;
 };
 
-// What the kernels read of a closed geometry: its triangles in tree order, its origin and its tree.
+// What the kernels read of a closed geometry: its triangles and flat faces' edges in tree order, its origin
+// and its tree.
 Fingerprint geometry_fingerprint(const hull::Hull& h) {
   Fingerprint f;
   f.vec(h.origin());
@@ -217,10 +218,15 @@ Fingerprint geometry_fingerprint(const hull::Hull& h) {
   for (const auto& t : h.corners())
     for (int v = 0; v < 3; ++v)
       for (int k = 0; k < 3; ++k) f.number(t.v[v][k]);
+  f.word(h.face_edges().size());
+  for (const auto& e : h.face_edges())
+    for (const double* p : {e.o, e.a, e.b})
+      for (int k = 0; k < 3; ++k) f.number(p[k]);
   f.word(h.nodes().size());
   for (const auto& n : h.nodes()) {
     f.word(static_cast<std::uint64_t>(static_cast<std::int64_t>(n.first)));
     f.word(static_cast<std::uint64_t>(static_cast<std::int64_t>(n.count)));
+    f.word(static_cast<std::uint64_t>(static_cast<std::int64_t>(n.edge_count)));
   }
   const hull::HullParticulars& p = h.particulars();
   for (double v : {p.length_m, p.breadth_m, p.depth_m, p.x_reference_m}) f.number(v);

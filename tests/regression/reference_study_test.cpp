@@ -62,6 +62,10 @@ const std::set<std::pair<std::string, std::size_t>> kAgainstDirection = {
     // The study prints 7.051 against the intact 7.052: one unit of its last digit. T26A is full in LC5
     // (its fit), so breaching it changes nothing (+0.00003 m).
     {"D18", 4},
+    // The study lowers GM by 0.013 m; the fitted T42 is full of ballast in LC3, so breaching it replaces
+    // sea water by sea water and the engine's GM does not move (its shift is round-off, ~1e-15 m either
+    // way: it passed as "the study's direction" on a sign of round-off until 2026-12-17).
+    {"D2", 2},
 };
 
 // Cells beyond the 0.10 m, pinned at the engine's value so that any change shows

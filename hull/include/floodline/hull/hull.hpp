@@ -41,7 +41,8 @@ struct SurfaceMoments {
 struct MomentNode {
   double centre[3], half[3];
   std::int32_t first, count;  // leaf: triangle range; inner: count = -1, first = index of left child
-  std::int32_t right;         // inner: index of the right child
+  std::int32_t right;         // inner: index of the right child; leaf: first of its face edges
+  std::int32_t edge_count;    // leaf: number of face edges (from `right`); inner: 0
 };
 
 // A triangle of the tree (relative to the origin), stored in tree order for locality, with what the
@@ -55,6 +56,24 @@ struct TriangleCorners {
   double q[6];
 };
 
+// A boundary edge a → b of a flat face: a connected piece of the surface that lies in one plane p_k = const
+// with one outward normal σ e_k (a bulkhead, deck, tank top or flat side, which a carving triangulates into
+// fans). The kernel takes such a face's moments from its boundary instead of its triangles: the fan of the
+// boundary's directed edges from any point o is the face, with signed areas (Green's theorem), so the wet
+// part of the face is the fan of its wet edge parts plus, along the waterline chords, the triangles (o, x0,
+// x) to each point x where the boundary crosses the water (added where it enters, subtracted where it leaves;
+// x0 any one point of the waterline in the face's plane), and no crossing needs its partner. Each edge stores
+// the triangle (o, a, b), o the face's apex (one of its vertices), like TriangleCorners.
+struct FaceEdge {
+  double o[3], a[3], b[3];  // relative to the origin
+  double area;              // signed area of (o, a, b) about σ e_k
+  double s[3];              // o + a + b
+  double q[6];              // Σ_v v_a v_b + s_a s_b over (o, a, b)
+  double radius;            // the face's farthest vertex from o
+  std::int32_t axis;        // k
+  std::int32_t sign;        // σ
+};
+
 // A segment of the hull's section at x = x_reference, for the immersed midship area.
 struct SectionSegment {
   double y0, z0, y1, z1;  // endpoints, in ship axes (absolute, like the plane offsets that clip them)
@@ -62,10 +81,14 @@ struct SectionSegment {
 };
 }  // namespace detail
 
+// How the Hull treats flat faces: as polygons (the kernel integrates their boundaries; the default), or as
+// the triangles of the mesh (for tests that compare the two, which agree to rounding).
+enum class FlatFaces { as_polygons, as_triangles };
+
 class Hull {
  public:
   // `mesh` must be closed and outward oriented (validate_hull_mesh); a broken contract is an assertion.
-  Hull(TriangleMesh mesh, HullParticulars particulars);
+  Hull(TriangleMesh mesh, HullParticulars particulars, FlatFaces flat_faces = FlatFaces::as_polygons);
 
   const TriangleMesh& mesh() const { return mesh_; }
   const HullParticulars& particulars() const { return particulars_; }
@@ -77,7 +100,8 @@ class Hull {
   const Eigen::Vector3d& origin() const { return origin_; }
   const std::vector<detail::MomentNode>& nodes() const { return nodes_; }
   const std::vector<detail::SurfaceMoments>& node_moments() const { return node_moments_; }
-  const std::vector<detail::TriangleCorners>& corners() const { return corners_; }
+  const std::vector<detail::TriangleCorners>& corners() const { return corners_; }  // not on flat faces
+  const std::vector<detail::FaceEdge>& face_edges() const { return edges_; }
   const std::vector<detail::SectionSegment>& midship_section() const { return section_; }
 
  private:
@@ -88,6 +112,7 @@ class Hull {
   std::vector<detail::MomentNode> nodes_;
   std::vector<detail::SurfaceMoments> node_moments_;
   std::vector<detail::TriangleCorners> corners_;
+  std::vector<detail::FaceEdge> edges_;
   std::vector<detail::SectionSegment> section_;
 };
 
