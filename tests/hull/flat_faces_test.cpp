@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <random>
 #include <vector>
@@ -24,19 +25,23 @@ namespace {
 using Section = std::vector<std::array<double, 2>>;  // (y, z), counter-clockwise seen from +x
 using Caps = std::vector<std::array<int, 3>>;        // triangulation of the section, counter-clockwise
 
+using Boundary =
+    std::vector<std::array<int, 2>>;  // the section's directed boundary edges, region on the left
+
 // A prism x ∈ [0, length] over `section`, its two end caps triangulated by `caps` (flat faces x = const),
-// its sides one quad (two triangles) per section edge.
-fh::TriangleMesh prism(const Section& section, const Caps& caps, double length) {
+// its sides one quad (two triangles) per boundary edge (by default the section's outline, in order).
+fh::TriangleMesh prism(const Section& section, const Caps& caps, double length, Boundary boundary = {}) {
   fh::TriangleMesh m;
   const int n = static_cast<int>(section.size());
+  if (boundary.empty())
+    for (int i = 0; i < n; ++i) boundary.push_back({i, (i + 1) % n});
   for (const double x : {0.0, length})
     for (const auto& p : section) m.vertices.emplace_back(x, p[0], p[1]);
   for (const auto& t : caps) {
     m.triangles.push_back({n + t[0], n + t[1], n + t[2]});  // x = length, normal +x
     m.triangles.push_back({t[0], t[2], t[1]});              // x = 0, normal -x
   }
-  for (int i = 0; i < n; ++i) {
-    const int j = (i + 1) % n;
+  for (const auto& [i, j] : boundary) {
     m.triangles.push_back({i, j, n + j});
     m.triangles.push_back({i, n + j, n + i});
   }
@@ -83,6 +88,47 @@ TEST(FlatFaces, ConvexCapsAgreeWithTheirTriangles) {
 TEST(FlatFaces, ACapThatIsNotConvexAgreesWithItsTriangles) {
   const fh::TriangleMesh m = prism(u_section(), u_caps(), 12.0);
   EXPECT_GT(compare_random_planes(m, 2000, fh::particulars_from_extent(m)), 0u);
+}
+
+TEST(FlatFaces, ACapWithAHoleAgreesWithItsTriangles) {
+  // A square tube: each cap is a ring, bounded by two loops (outer counter-clockwise, inner clockwise).
+  const Section s = {{-5, 0}, {5, 0}, {5, 10}, {-5, 10}, {-2, 3}, {2, 3}, {2, 7}, {-2, 7}};
+  Caps caps;
+  Boundary boundary;
+  for (int i = 0; i < 4; ++i) {
+    const int j = (i + 1) % 4;
+    caps.push_back({i, j, 4 + j});
+    caps.push_back({i, 4 + j, 4 + i});
+    boundary.push_back({i, j});
+    boundary.push_back({4 + j, 4 + i});
+  }
+  const fh::TriangleMesh m = prism(s, caps, 20.0, boundary);
+  EXPECT_NEAR(fh::enclosed_volume_m3(m), 20.0 * (100.0 - 16.0), 1e-9);
+  EXPECT_GT(compare_random_planes(m, 2000, fh::particulars_from_extent(m)), 0u);
+}
+
+TEST(FlatFaces, CapsWhoseTrianglesDoNotShareVertexNumbers) {
+  // The same cap with its fan's apex stored twice (two vertex numbers, one position) for half of the fan:
+  // the face falls into two pieces whose seams are boundary edges of both, run both ways. Their terms cancel.
+  const Section s = ship_section();
+  fh::TriangleMesh m = prism(s, fan(static_cast<int>(s.size())), 30.0);
+  const auto apex = static_cast<std::int32_t>(s.size());  // vertex 0 of the x = length cap
+  m.vertices.push_back(m.vertices[static_cast<std::size_t>(apex)]);
+  const auto twin = static_cast<std::int32_t>(m.vertices.size() - 1);
+  int moved = 0;
+  for (auto& t : m.triangles) {
+    const bool on_cap = m.vertices[static_cast<std::size_t>(t[0])].x() == 30.0 &&
+                        m.vertices[static_cast<std::size_t>(t[1])].x() == 30.0 &&
+                        m.vertices[static_cast<std::size_t>(t[2])].x() == 30.0;
+    if (!on_cap || moved >= 12) continue;
+    for (auto& v : t)
+      if (v == apex) {
+        v = twin;
+        ++moved;
+      }
+  }
+  ASSERT_EQ(moved, 12);
+  EXPECT_GT(compare_random_planes(m, 1000, fh::particulars_from_extent(m)), 0u);
 }
 
 TEST(FlatFaces, OnlyFacesOfThreeOrMoreTrianglesBecomePolygons) {
