@@ -157,42 +157,46 @@ std::vector<bool> find_flat_faces(const TriangleMesh& mesh, const Eigen::Vector3
     for (std::size_t e = 1; e < plane_edges.size(); ++e)
       if (plane_edges[e].lo == plane_edges[e - 1].lo && plane_edges[e].hi == plane_edges[e - 1].hi)
         parent[static_cast<std::size_t>(find(plane_edges[e].member))] = find(plane_edges[e - 1].member);
-    // Each piece: its triangles, apex (lowest vertex number), and boundary (the edges' net directions).
-    std::vector<std::int32_t> piece(count);
-    for (std::size_t m = 0; m < count; ++m) piece[m] = find(static_cast<std::int32_t>(m));
-    std::vector<std::int32_t> roots(piece);
-    std::sort(roots.begin(), roots.end());
-    roots.erase(std::unique(roots.begin(), roots.end()), roots.end());
+    // Each piece (named by its root): its size, apex (lowest vertex number) and radius about the apex.
+    std::vector<std::int32_t> piece(count), members(count, 0);
+    std::vector<std::int32_t> apex(count, std::numeric_limits<std::int32_t>::max());
+    std::vector<double> radius(count, 0.0);
+    auto triangle_of = [&](std::size_t m) -> const std::array<std::int32_t, 3>& {
+      return mesh.triangles[static_cast<std::size_t>(flat[begin + m].triangle)];
+    };
+    for (std::size_t m = 0; m < count; ++m) {
+      const auto root = static_cast<std::size_t>(find(static_cast<std::int32_t>(m)));
+      piece[m] = static_cast<std::int32_t>(root);
+      ++members[root];
+      for (auto v : triangle_of(m)) apex[root] = std::min(apex[root], v);
+    }
+    for (std::size_t m = 0; m < count; ++m) {
+      const auto root = static_cast<std::size_t>(piece[m]);
+      if (static_cast<std::size_t>(members[root]) < kMinFaceTriangles) continue;
+      in_face[static_cast<std::size_t>(flat[begin + m].triangle)] = true;
+      const Eigen::Vector3d& o = mesh.vertices[static_cast<std::size_t>(apex[root])];
+      for (auto v : triangle_of(m))
+        radius[root] = std::max(radius[root], (mesh.vertices[static_cast<std::size_t>(v)] - o).norm());
+    }
+    // The boundary of each piece: its edges sorted by piece and key, a run of one undirected edge sums its
+    // directions over the piece's triangles; what does not cancel is boundary (an interior edge is used once
+    // each way).
+    for (auto& e : plane_edges) e.member = piece[static_cast<std::size_t>(e.member)];
+    std::sort(plane_edges.begin(), plane_edges.end(), [](const Edge& p, const Edge& q) {
+      return std::tie(p.member, p.lo, p.hi) < std::tie(q.member, q.lo, q.hi);
+    });
     const int axis = flat[begin].axis, sign = flat[begin].sign;
-    for (const std::int32_t root : roots) {
-      std::size_t members = 0;
-      std::int32_t apex = std::numeric_limits<std::int32_t>::max();
-      for (std::size_t m = 0; m < count; ++m)
-        if (piece[m] == root) {
-          ++members;
-          for (auto v : mesh.triangles[static_cast<std::size_t>(flat[begin + m].triangle)])
-            apex = std::min(apex, v);
-        }
-      if (members < kMinFaceTriangles) continue;
-      const Eigen::Vector3d o = mesh.vertices[static_cast<std::size_t>(apex)] - origin;
-      double radius = 0.0;
-      for (std::size_t m = 0; m < count; ++m)
-        if (piece[m] == root) {
-          in_face[static_cast<std::size_t>(flat[begin + m].triangle)] = true;
-          for (auto v : mesh.triangles[static_cast<std::size_t>(flat[begin + m].triangle)])
-            radius = std::max(radius, (mesh.vertices[static_cast<std::size_t>(v)] - origin - o).norm());
-        }
-      // Edges sorted by key: a run of one undirected edge sums its directions over the piece's triangles;
-      // what does not cancel is boundary (an interior edge is used once each way).
-      for (std::size_t e = 0; e < plane_edges.size();) {
-        std::size_t f = e;
-        int net = 0;
-        while (f < plane_edges.size() && plane_edges[f].lo == plane_edges[e].lo &&
-               plane_edges[f].hi == plane_edges[e].hi) {
-          if (piece[static_cast<std::size_t>(plane_edges[f].member)] == root)
-            net += plane_edges[f].orientation;
-          ++f;
-        }
+    const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+    for (std::size_t e = 0; e < plane_edges.size();) {
+      std::size_t f = e;
+      int net = 0;
+      for (; f < plane_edges.size() && plane_edges[f].member == plane_edges[e].member &&
+             plane_edges[f].lo == plane_edges[e].lo && plane_edges[f].hi == plane_edges[e].hi;
+           ++f)
+        net += plane_edges[f].orientation;
+      const auto root = static_cast<std::size_t>(plane_edges[e].member);
+      if (static_cast<std::size_t>(members[root]) >= kMinFaceTriangles) {
+        const Eigen::Vector3d o = mesh.vertices[static_cast<std::size_t>(apex[root])] - origin;
         for (int r = 0; r < std::abs(net); ++r) {
           const std::int32_t from = net > 0 ? plane_edges[e].lo : plane_edges[e].hi;
           const std::int32_t to = net > 0 ? plane_edges[e].hi : plane_edges[e].lo;
@@ -204,16 +208,15 @@ std::vector<bool> find_flat_faces(const TriangleMesh& mesh, const Eigen::Vector3
             fe.a[k] = a[k];
             fe.b[k] = b[k];
           }
-          const int i = (axis + 1) % 3, j = (axis + 2) % 3;
           fe.area = 0.5 * sign * ((a[i] - o[i]) * (b[j] - o[j]) - (a[j] - o[j]) * (b[i] - o[i]));
           corner_sums(fe.o, fe.a, fe.b, fe.s, fe.q);
-          fe.radius = radius;
+          fe.radius = radius[root];
           fe.axis = axis;
           fe.sign = sign;
           edges.push_back(fe);
         }
-        e = f;
       }
+      e = f;
     }
     begin = end;
   }
