@@ -2,8 +2,13 @@
 // damage on a 20 000-triangle hull ≤ 30 ms on one core). Figures: docs/performance.md.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <utility>
+#include <vector>
+
 #include "floodline/compartments/flooding.hpp"
 #include "floodline/compartments/progressive.hpp"
+#include "floodline/hull/hydrostatics.hpp"
 #include "floodline/hull/mesh.hpp"
 #include "test_hulls.hpp"
 
@@ -51,6 +56,34 @@ static void BM_ThreeCompartmentDamage20k(benchmark::State& state) {
   state.counters["gz_points"] = 61;
 }
 BENCHMARK(BM_ThreeCompartmentDamage20k)->Unit(benchmark::kMillisecond);
+
+// One kernel call on a carved room, the index's commonest call (25 M of the Ro-Ro's 26 M): the WING tank
+// (the Wigley hull ∩ a box: curved shell, two transverse bulkheads, a longitudinal one, deck and tank top),
+// 64 planes of 0–40° heel and ±1° trim through its depth in turn, with the flat faces integrated as polygons
+// (/0, as the engine does) or as the mesh's triangles (/1).
+static void BM_RoomIntegrals(benchmark::State& state) {
+  const fh::Hull& room = setup().comps[0].geometry;
+  const fh::Hull hull(room.mesh(), room.particulars(),
+                      state.range(0) == 0 ? fh::FlatFaces::as_polygons : fh::FlatFaces::as_triangles);
+  std::vector<std::pair<Eigen::Vector3d, double>> planes;
+  for (int i = 0; i < 64; ++i) {
+    const Eigen::Vector3d n = fh::attitude_normal(0.7 * (i % 8) / 8.0, 0.017 * ((i / 8) % 3 - 1));
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto& v : room.mesh().vertices) {
+      lo = std::min(lo, n.dot(v));
+      hi = std::max(hi, n.dot(v));
+    }
+    planes.emplace_back(n, lo + (0.1 + 0.8 * (i % 5) / 4.0) * (hi - lo));
+  }
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const auto& [n, c] = planes[k++ % planes.size()];
+    benchmark::DoNotOptimize(fh::integrate_immersed(hull, n, c).volume_m3);
+  }
+  state.counters["triangles"] = static_cast<double>(room.mesh().triangles.size());
+  state.counters["face_edges"] = static_cast<double>(hull.face_edges().size());
+}
+BENCHMARK(BM_RoomIntegrals)->Arg(0)->Arg(1)->Unit(benchmark::kNanosecond);
 
 // Progressive flooding (issue budget: 1000 rooms, 3000 openings, 1 s of flooding at 0.1 s steps ≤ 1 s on one
 // core): a 10 × 10 × 10 block of 2 m box rooms, each joined to its neighbours in x, y and z by 0.05 m²
