@@ -81,10 +81,15 @@ hull::FloatingBody stage_body(const hull::Hull& hull, const std::vector<Compartm
       if (s.compartment == i) return true;
     return false;
   };
-  for (const TankFill& f : lc.tanks) {
+  const std::vector<Eigen::Vector3d>* hints = options.liquid_surface_hints;
+  const bool have_hints = hints && hints->size() == lc.tanks.size();
+  for (std::size_t k = 0; k < lc.tanks.size(); ++k) {
+    const TankFill& f = lc.tanks[k];
     const bool lose = in_stage(f.tank) && !options.breached_tanks_keep_liquid;
-    if (f.volume_m3 > 0 && !lose)
+    if (f.volume_m3 > 0 && !lose) {
       b.liquids.push_back({&compartments.at(f.tank).geometry, f.volume_m3, f.density_t_per_m3});
+      if (have_hints) b.liquids.back().surface_hint_m = (*hints)[k];
+    }
   }
   for (std::size_t k = 0; k < stage.size(); ++k) {
     const Compartment& c = compartments.at(stage[k].compartment);
@@ -279,7 +284,8 @@ DamageResult assess_stability(DamageResult r, const hull::FloatingBody& body, co
   const double d = r.heel_direction;
   r.gz.reserve(heels.size());
   double best = 0.0;
-  hull::LiquidLevelHints hints;  // each point's liquid levels start from the previous point's
+  // Each point's liquid levels start from the previous point's, the first from the equilibrium's own.
+  hull::LiquidLevelHints hints = e.liquid_levels;
   for (std::size_t k = 0; k < heels.size(); ++k) {
     // The first point is the equilibrium itself (heel θe): Newton starts on its plane, where the volume and
     // the trimming moment already meet the tolerances, instead of searching the volume from scratch.

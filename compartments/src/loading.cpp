@@ -1,5 +1,7 @@
 #include "floodline/compartments/loading.hpp"
 
+#include <limits>
+
 #include <cmath>
 #include <sstream>
 
@@ -61,6 +63,25 @@ hull::FloatingBody intact_body(const hull::Hull& hull, const std::vector<Compart
     if (f.volume_m3 > 0)
       b.liquids.push_back({&compartments.at(f.tank).geometry, f.volume_m3, f.density_t_per_m3});
   return b;
+}
+
+std::vector<Eigen::Vector3d> upright_liquid_surfaces(const std::vector<Compartment>& compartments,
+                                                     const LoadingCondition& lc) {
+  std::vector<Eigen::Vector3d> points;
+  points.reserve(lc.tanks.size());
+  const Eigen::Vector3d up(0.0, 0.0, 1.0);
+  for (const TankFill& f : lc.tanks) {
+    Eigen::Vector3d p = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+    if (f.volume_m3 > 0) {
+      const hull::LiquidState st =
+          hull::level_liquid({&compartments.at(f.tank).geometry, f.volume_m3, f.density_t_per_m3}, up,
+                             std::numeric_limits<double>::quiet_NaN());
+      const double a = st.integrals.waterplane_area_m2;
+      if (a > 0) p = st.integrals.waterplane_moment_m3 / a;  // pressed full: no free surface, no hint
+    }
+    points.push_back(p);
+  }
+  return points;
 }
 
 LoadingSummary summarize_loading(const hull::Hull& hull, const std::vector<Compartment>& compartments,

@@ -381,6 +381,17 @@ double gz_slope(const Eigen::Matrix3d& j, double volume) {
   return dx.allFinite() ? -df3 / volume : 0.0;
 }
 
+// Each liquid's start for its first level: the point its load gives (LiquidLoad::surface_hint_m), or NaN.
+std::vector<Eigen::Vector3d> surface_hints(const FloatingBody& body) {
+  std::vector<Eigen::Vector3d> centres;
+  centres.reserve(body.liquids.size());
+  for (const LiquidLoad& l : body.liquids)
+    centres.push_back(l.surface_hint_m.allFinite()
+                          ? l.surface_hint_m
+                          : Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
+  return centres;
+}
+
 System make_system(const FloatingBody& body, const Environment& env) {
   env.validate();
   if (!body.hull) throw InputError("floating body", "has no hull", "set FloatingBody::hull");
@@ -407,8 +418,7 @@ System make_system(const FloatingBody& body, const Environment& env) {
           mass.displacement_t * mass.centre_of_gravity_m,
           body.hull->particulars().length_m,
           std::vector<double>(body.liquids.size(), std::numeric_limits<double>::quiet_NaN()),
-          std::vector<Eigen::Vector3d>(body.liquids.size(),
-                                       Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()))};
+          surface_hints(body)};
 }
 
 // Largest buoyancy the body can give: the whole hull less its flooded spaces.
@@ -452,6 +462,9 @@ Equilibrium make_result(const System& s, const Solution& sol) {
   // Longitudinal: -d(f2)/dt / V at fixed heel with c following = KB + BMl - KG in the trimmed frame.
   const Eigen::Matrix3d& j = sol.eval.jac;
   r.gml_m = j(0, 0) > 0 ? -(j(1, 1) - j(1, 0) * j(0, 1) / j(0, 0)) / in.volume_m3 : 0.0;
+  // A converged solve ends on its evaluation at the solution (newton() and reduced_newton() return right
+  // after it), so the levels it left are this attitude's.
+  if (sol.ok) r.liquid_levels.surface_centres_m = s.surface_centres;
   if (!sol.ok) {
     std::ostringstream m;
     m << "no floating position found: residual volume " << sol.eval.f[0] << " m³, lever "

@@ -368,12 +368,14 @@ bool holds_liquid(const std::vector<std::size_t>& set, const std::vector<fc::Com
 // One distinct flooding calculation of the index (Reg. 7-2): the set flooded from one initial condition,
 // in time first where flood openings lead from it (Reg. 7-2.2, MSC.362(92)), then to its final equilibrium
 // with the breached tanks' liquid lost and kept (Reg. 7-3.1), the worse s kept.
+// `liquid_surfaces`: upright_liquid_surfaces() of `lc`, where every calculation's liquid levels start.
 void evaluate_task(Task& task, const fc::Arrangement& ship, const fc::LoadingCondition& lc,
                    double displacement_t, const SubdivisionData& d, const IndexOptions& options,
-                   bool intermediate_applies) {
+                   bool intermediate_applies, const std::vector<Eigen::Vector3d>& liquid_surfaces) {
   const std::vector<fc::Compartment>& cs = ship.compartments;
   const std::vector<fc::Opening>& openings = ship.openings;
   fc::FloodingOptions fo;
+  fo.liquid_surface_hints = &liquid_surfaces;
   fo.draught = task.draught;
   fo.gz_step_deg = options.gz_step_deg;
   fo.gz_extent_deg = options.gz_extent_deg;
@@ -646,6 +648,11 @@ IndexResult attained_subdivision_index(const fc::Arrangement& ship, const Initia
       keys.push_back(f.value());
     }
   }
+  // Each condition's tanks level the same way upright in every damage case, where the damaged equilibria
+  // start: levelled once here, a start for all of them (a function of the tanks alone, so cached and fresh
+  // calculations start alike).
+  std::vector<Eigen::Vector3d> liquid_surfaces[3];
+  for (int k = 0; k < 3; ++k) liquid_surfaces[k] = fc::upright_liquid_surfaces(cs, *lcs[k]);
   std::vector<char> reused(tasks.size(), 0);
   auto work = [&](std::size_t t) {
     if (options.cache) {
@@ -656,7 +663,8 @@ IndexResult attained_subdivision_index(const fc::Arrangement& ship, const Initia
       }
     }
     const int k = draught_index(tasks[t].draught);
-    evaluate_task(tasks[t], ship, *lcs[k], displacement[k], d, options, intermediate_applies);
+    evaluate_task(tasks[t], ship, *lcs[k], displacement[k], d, options, intermediate_applies,
+                  liquid_surfaces[k]);
     if (options.cache) options.cache->impl().store(keys[t], tasks[t]);
   };
   parallel_for(tasks.size(), options.threads, work, options.progress, "flooding calculations");

@@ -178,6 +178,52 @@ TEST(Tanks, GzWithMovingLiquidEqualsExactClippingAt30Degrees) {
   }
 }
 
+TEST(Tanks, UprightSurfacesAndLevelHintsOnlyMoveWhereTheLevelsStart) {
+  Barge b;
+  b.comps = fc::build_compartments(b.hull, {box_compartment("WING", {40, 60}, {2, 10}, {0, 10}),
+                                            box_compartment("TANK", {20, 40}, {-8, 0}, {1, 4}),
+                                            box_compartment("FULL", {70, 80}, {-5, 5}, {1, 3})});
+  fc::LoadingCondition lc = barge_load();
+  lc.items[0].mass_t -= 240.0 + 200.0;
+  lc.tanks.push_back({1, 240.0, 1.0});  // half full: its surface at z = 2.5 upright
+  lc.tanks.push_back({2, 200.0, 1.0});  // pressed full: no free surface
+  const std::vector<Eigen::Vector3d> up = fc::upright_liquid_surfaces(b.comps, lc);
+  ASSERT_EQ(up.size(), 2u);
+  EXPECT_NEAR(up[0].x(), 30.0, 1e-9);
+  EXPECT_NEAR(up[0].y(), -4.0, 1e-9);
+  EXPECT_NEAR(up[0].z(), 2.5, 1e-12);
+  EXPECT_FALSE(up[1].allFinite());
+
+  const fc::Arrangement ship{b.hull, b.comps, {}, {}};
+  const fc::DamageResult plain = fc::flood(ship, lc, {"D", {0}}, {});
+  fc::FloodingOptions hinted;
+  hinted.liquid_surface_hints = &up;
+  const fc::DamageResult with = fc::flood(ship, lc, {"D", {0}}, hinted);
+  // A hint far from the surface is only a poor start: the same answer.
+  std::vector<Eigen::Vector3d> far = up;
+  far[0].z() += 50.0;
+  hinted.liquid_surface_hints = &far;
+  const fc::DamageResult poor = fc::flood(ship, lc, {"D", {0}}, hinted);
+  for (const fc::DamageResult* r : {&with, &poor}) {
+    ASSERT_EQ(r->status, plain.status);
+    ASSERT_EQ(r->gz.size(), plain.gz.size());
+    // The solvers' tolerances: lever 1e-10 per metre of Lpp, so θe to that over GM and GZ to 1e-8 m.
+    EXPECT_NEAR(r->equilibrium.attitude.heel_rad, plain.equilibrium.attitude.heel_rad,
+                1e-8 / plain.equilibrium.gm_m);
+    for (std::size_t k = 0; k < plain.gz.size(); ++k) EXPECT_NEAR(r->gz[k].gz_m, plain.gz[k].gz_m, 1e-8) << k;
+  }
+  ASSERT_GT(std::abs(plain.equilibrium.attitude.heel_rad), 1 * kDeg);  // the levels really move
+
+  // The equilibrium says where its free surfaces are: on the level plane of each liquid there.
+  const fh::FloatingBody body = fc::stage_body(b.hull, b.comps, lc, {{0, true, 0.0}}, {}, {});
+  const fh::Equilibrium& e = with.equilibrium;
+  ASSERT_EQ(e.liquid_levels.surface_centres_m.size(), body.liquids.size());
+  const Eigen::Vector3d n = fh::attitude_normal(e.attitude.heel_rad, e.attitude.trim_angle_rad);
+  const fh::LiquidState tank = fh::level_liquid(body.liquids[0], n, std::nan(""));
+  EXPECT_NEAR(n.dot(e.liquid_levels.surface_centres_m[0]), tank.offset_m, 1e-9);
+  EXPECT_FALSE(e.liquid_levels.surface_centres_m[1].allFinite());  // pressed full
+}
+
 TEST(Tanks, FillsAndErrors) {
   Barge b;
   b.comps = fc::build_compartments(b.hull, {box_compartment("TANK", {40, 60}, {-5, 5}, {1, 4})});

@@ -48,6 +48,10 @@ struct FloodingOptions {
   // the index does when s can no longer change (SOLAS s_final caps GZmax and Range). 0 = the whole extent.
   double stop_range_deg = 0.0, stop_gz_m = 0.0;
   hull::EquilibriumOptions equilibrium;
+  // Optional, kept alive by the caller: upright_liquid_surfaces() of the loading condition the calculation
+  // uses (one point per entry of its tanks). The equilibrium's liquid levels start there; only a starting
+  // point, so results agree with a calculation without it to the solvers' tolerances.
+  const std::vector<Eigen::Vector3d>* liquid_surface_hints = nullptr;
   void validate() const;
 };
 

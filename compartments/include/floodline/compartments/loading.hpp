@@ -41,6 +41,12 @@ hull::MassProperties fixed_mass(const LoadingCondition& lc);
 hull::FloatingBody intact_body(const hull::Hull& hull, const std::vector<Compartment>& compartments,
                                const LoadingCondition& lc);
 
+// A point of each tank's free surface with the ship upright, per entry of lc.tanks (NaN where the tank is
+// empty or pressed full): where a damaged equilibrium's liquid levels start (FloodingOptions), since its
+// iteration starts upright. The same for every damage case of the condition, so computed once per condition.
+std::vector<Eigen::Vector3d> upright_liquid_surfaces(const std::vector<Compartment>& compartments,
+                                                     const LoadingCondition& lc);
+
 // Summary of a loading condition at its intact equilibrium.
 struct LoadingSummary {
   double displacement_t = 0.0;

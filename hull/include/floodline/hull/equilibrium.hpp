@@ -1,6 +1,7 @@
 #pragma once
 // Floating position for a given displacement and centre of gravity, and the free-trim GZ curve.
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,11 @@ struct LiquidLoad {
   const Hull* tank = nullptr;  // the tank's closed geometry
   double volume_m3 = 0.0;      // liquid volume, 0..tank volume
   double density_t_per_m3 = 1.025;
+  // Optional: a point of this liquid's free surface from an earlier level (e.g. the ship upright, which is
+  // where a damaged equilibrium's iteration starts). The first level's search starts on the plane through it
+  // with the new normal, one integration where it is right instead of a bracketed search from the tank's
+  // middle; only a starting point: the level converges to its tolerance wherever it starts. NaN: none.
+  Eigen::Vector3d surface_hint_m = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
 // A space open to the sea (lost buoyancy, SOLAS II-1/7-2.1): sea water fills it up to the outside waterplane
@@ -55,6 +61,14 @@ enum class EquilibriumStatus {
 };
 const char* to_string(EquilibriumStatus s);
 
+// Where the liquids' free surfaces were at the previous point of a curve (or at the equilibrium it starts
+// from): the next point starts each level's search there (the plane through that centre with the new normal
+// is right to second order). Only a starting point: the levels converge to the same tolerances whatever it
+// holds.
+struct LiquidLevelHints {
+  std::vector<Eigen::Vector3d> surface_centres_m;  // per liquid of the body; empty: no hint yet
+};
+
 struct Equilibrium {
   EquilibriumStatus status = EquilibriumStatus::no_equilibrium;
   std::string message;
@@ -69,6 +83,9 @@ struct Equilibrium {
   double gml_m = 0.0;  // longitudinal GM: KB + BMl - KG at the equilibrium
   Eigen::Vector3d centre_of_buoyancy_m = Eigen::Vector3d::Zero();
   int iterations = 0;
+  // Where the liquids' free surfaces are at this equilibrium (converged only; else empty): the start of the
+  // levels at the first point of a GZ curve from here, which is this very attitude.
+  LiquidLevelHints liquid_levels;
 };
 
 // Free floating: draft, heel and trim such that the volume is Δ/ρ and B lies on the vertical through G.
@@ -92,13 +109,6 @@ struct GzPoint {
   // goes negative once the centreline leaves the water).
   double keel_draft_m = 0.0;
   Eigen::Vector3d waterplane_centroid_m = Eigen::Vector3d::Zero();  // pivot for the next point's guess
-};
-
-// Where the liquids' free surfaces were at the previous point of a curve: the next point starts each
-// level's search there (the plane through that centre with the new normal is right to second order). Only a
-// starting point: the levels converge to the same tolerances whatever it holds.
-struct LiquidLevelHints {
-  std::vector<Eigen::Vector3d> surface_centres_m;  // per liquid of the body; empty: no hint yet
 };
 
 // GZ at one heel. `guess` (offset and trim angle; e.g. the previous point's plane turned to this heel about
