@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <tuple>
 #include <utility>
@@ -96,41 +97,122 @@ inline void add_moments(Contracted& acc, const double* p0, const double* p1, con
   acc.area += area;
 }
 
-// The corner (a, a + sb (b - a), a + sc (c - a)) of a triangle, same orientation; its vector area is the
-// triangle's scaled by sb·sc, so no cross product or square root is needed.
-inline void add_corner(Contracted& acc, const detail::TriangleCorners& t, int ia, double sb, double sc,
-                       const double n[3], double sign) {
-  const double* a = t.v[ia];
-  const double* b = t.v[(ia + 1) % 3];
-  const double* c = t.v[(ia + 2) % 3];
-  double p[3], q[3];
-  for (int k = 0; k < 3; ++k) {
-    p[k] = a[k] + sb * (b[k] - a[k]);
-    q[k] = a[k] + sc * (c[k] - a[k]);
+// Four doubles, one per lane: the corners below are clipped four at a time. GCC/Clang vector extensions,
+// which lower to whatever the target has (two SSE2 operations each on baseline x86-64); every lane does the
+// same IEEE operations as the scalar code would, so the result does not depend on the instruction set.
+// (No function takes or returns one: without AVX that would change the calling convention.)
+typedef double Lanes __attribute__((vector_size(32)));
+
+// The batch's arithmetic is compiled twice where GCC can dispatch at load time (x86-64 Linux): for AVX2 (one
+// 256-bit operation per line; docs/performance.md has what each gives) and for baseline x86-64. Neither
+// enables FMA, so no multiply-add is contracted and both clones give the same bits (checked: the Ro-Ro
+// index's JSON byte-identical). Not under the sanitizers, whose runtime must start before any load-time
+// resolver runs, nor with Clang (the fuzzing build), which compile the single baseline version.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
+    !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+#define FLOODLINE_LANE_CLONES __attribute__((target_clones("avx2", "default"), noinline))
+#else
+#define FLOODLINE_LANE_CLONES
+#endif
+
+typedef double LanesOfDoubles __attribute__((vector_size(32), may_alias));     // to read the arrays as lanes
+#define FLOODLINE_LANES(p) Lanes(*reinterpret_cast<const LanesOfDoubles*>(p))  // p: 32-byte aligned doubles
+
+// The corners (a, a + sb (b − a), a + sc (c − a)) of the triangles the plane crosses, collected while the
+// tree is walked and clipped in groups of four (the crossing triangles are a large part of the kernel's
+// arithmetic: ~180 per call on the Ro-Ro's 4 600-triangle hull). Each entry holds the corner a, the two other
+// vertices, their heights over the plane (sb, sc are computed in the batch, divisions included) and the
+// triangle's n·Nv and area with the corner's sign (the corner's vector area is the triangle's scaled by
+// sb·sc, so it needs no cross product or square root). Accumulated in four lane sums per moment, reduced once
+// per call.
+class CornerBatch {
+ public:
+  static constexpr int kSize = 16;
+
+  void push(const detail::TriangleCorners& t, int ia, const double h[3], double nn, double area) {
+    const int ib = ia == 2 ? 0 : ia + 1, ic = ia == 0 ? 2 : ia - 1;
+    for (int k = 0; k < 3; ++k) {
+      a_[k][count_] = t.v[ia][k];
+      b_[k][count_] = t.v[ib][k];
+      c_[k][count_] = t.v[ic][k];
+    }
+    ha_[count_] = h[ia];
+    hb_[count_] = h[ib];
+    hc_[count_] = h[ic];
+    nn_[count_] = nn;
+    area_[count_] = area;
+    if (++count_ == kSize) flush();
   }
-  const double ratio = sign * sb * sc;
-  add_moments(acc, a, p, q, ratio * (n[0] * t.nv[0] + n[1] * t.nv[1] + n[2] * t.nv[2]), ratio * t.area);
-}
+
+  // Clips what is queued; the lanes past the last entry of a partial group add exact zeros.
+  FLOODLINE_LANE_CLONES void flush() {
+    for (int i = count_; i % 4 != 0; ++i) {
+      for (int k = 0; k < 3; ++k) a_[k][i] = b_[k][i] = c_[k][i] = 0.0;
+      ha_[i] = -1.0;
+      hb_[i] = hc_[i] = 1.0;
+      nn_[i] = area_[i] = 0.0;
+    }
+    for (int i = 0; i < count_; i += 4) {
+      const Lanes ha = FLOODLINE_LANES(ha_ + i);
+      const Lanes sb = ha / (ha - FLOODLINE_LANES(hb_ + i));
+      const Lanes sc = ha / (ha - FLOODLINE_LANES(hc_ + i));
+      Lanes a[3], p[3], q[3], sum[3];
+      for (int k = 0; k < 3; ++k) {
+        a[k] = FLOODLINE_LANES(a_[k] + i);
+        p[k] = a[k] + sb * (FLOODLINE_LANES(b_[k] + i) - a[k]);
+        q[k] = a[k] + sc * (FLOODLINE_LANES(c_[k] + i) - a[k]);
+        sum[k] = a[k] + p[k] + q[k];
+      }
+      const Lanes ratio = sb * sc;
+      const Lanes nn = ratio * FLOODLINE_LANES(nn_ + i);
+      const Lanes k1 = nn * (1.0 / 3.0), k2 = nn * (1.0 / 12.0);
+      na0_ += nn;
+      for (int k = 0; k < 3; ++k) u_[k] += k1 * sum[k];
+      constexpr int pa[6] = {0, 1, 2, 0, 0, 1};
+      constexpr int pb[6] = {0, 1, 2, 1, 2, 2};
+      for (int m = 0; m < 6; ++m) {
+        const int x = pa[m], y = pb[m];
+        w_[m] += k2 * (a[x] * a[y] + p[x] * p[y] + q[x] * q[y] + sum[x] * sum[y]);
+      }
+      area_sum_ += ratio * FLOODLINE_LANES(area_ + i);
+    }
+    count_ = 0;
+  }
+
+  // Flushes and adds the lane sums to `acc`.
+  void add_to(Contracted& acc) {
+    flush();
+    auto sum = [](const Lanes& v) { return (v[0] + v[1]) + (v[2] + v[3]); };
+    acc.na0 += sum(na0_);
+    for (int k = 0; k < 3; ++k) acc.u[k] += sum(u_[k]);
+    for (int m = 0; m < 6; ++m) acc.w[m] += sum(w_[m]);
+    acc.area += sum(area_sum_);
+  }
+
+ private:
+  alignas(32) double a_[3][kSize], b_[3][kSize], c_[3][kSize];
+  alignas(32) double ha_[kSize], hb_[kSize], hc_[kSize], nn_[kSize], area_[kSize];
+  int count_ = 0;
+  Lanes na0_ = {0, 0, 0, 0}, u_[3] = {}, w_[6] = {}, area_sum_ = {0, 0, 0, 0};
+};
 
 // The immersed part (h < 0) of a triangle that the plane crosses. A corner with h >= 0 counts as dry, so a
 // vertex on the plane is treated the same way by every triangle that shares it and the clipped surface
 // stays closed against the waterplane cap. One wet corner: that corner's triangle; two: the whole triangle
-// less the dry corner's.
-inline void add_immersed_part(Contracted& acc, const detail::TriangleCorners& t, const double h[3],
-                              const double n[3]) {
+// less the dry corner's. The corner goes to the batch.
+inline void add_immersed_part(Contracted& acc, CornerBatch& batch, const detail::TriangleCorners& t,
+                              const double h[3], const double n[3]) {
   const bool wet[3] = {h[0] < 0.0, h[1] < 0.0, h[2] < 0.0};
   const int wet_count = int(wet[0]) + int(wet[1]) + int(wet[2]);
   const bool want = wet_count == 1;  // the odd corner is the wet one (1 wet) or the dry one (2 wet)
   int odd = 0;
   while (wet[odd] != want) ++odd;
-  const int ib = (odd + 1) % 3, ic = (odd + 2) % 3;
-  const double sb = h[odd] / (h[odd] - h[ib]);
-  const double sc = h[odd] / (h[odd] - h[ic]);
+  const double nn = n[0] * t.nv[0] + n[1] * t.nv[1] + n[2] * t.nv[2];
   if (wet_count == 1) {
-    add_corner(acc, t, odd, sb, sc, n, 1.0);
+    batch.push(t, odd, h, nn, t.area);
   } else {
     add_triangle(acc, t, n, 1.0);
-    add_corner(acc, t, odd, sb, sc, n, -1.0);
+    batch.push(t, odd, h, -nn, -t.area);
   }
 }
 
@@ -203,6 +285,7 @@ Contracted immersed_moments(const Hull& hull, const double n[3], double c_local)
   int top = 0;
   stack[top++] = 0;
   const auto& moments = hull.node_moments();
+  CornerBatch batch;
   while (top > 0) {
     const std::int32_t index = stack[--top];
     const detail::MomentNode& node = nodes[static_cast<std::size_t>(index)];
@@ -226,7 +309,7 @@ Contracted immersed_moments(const Hull& hull, const double n[3], double c_local)
       if (h[0] < 0.0 && h[1] < 0.0 && h[2] < 0.0)
         add_triangle(acc, t, n, 1.0);
       else
-        add_immersed_part(acc, t, h, n);
+        add_immersed_part(acc, batch, t, h, n);
     }
     for (std::int32_t i = node.right; i < node.right + node.edge_count; ++i) {
       const detail::FaceEdge& e = edges[static_cast<std::size_t>(i)];
@@ -239,6 +322,7 @@ Contracted immersed_moments(const Hull& hull, const double n[3], double c_local)
         add_crossing_face_edge(acc, e, ha, hb, n, c_local);
     }
   }
+  batch.add_to(acc);
   return acc;
 }
 

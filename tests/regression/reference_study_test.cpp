@@ -66,6 +66,10 @@ const std::set<std::pair<std::string, std::size_t>> kAgainstDirection = {
     // sea water by sea water and the engine's GM does not move (its shift is round-off, ~1e-15 m either
     // way: it passed as "the study's direction" on a sign of round-off until 2026-12-17).
     {"D2", 2},
+    // The study lowers GM by 0.071 m; the fitted T26A is full in LC3 as in LC5, so the engine's GM does not
+    // move (round-off, ~1e-15 m: it too passed on that sign until the corner batches changed the kernel's
+    // summation order, 2026-12-17).
+    {"D18", 2},
 };
 
 // Cells beyond the 0.10 m, pinned at the engine's value so that any change shows
