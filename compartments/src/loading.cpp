@@ -1,8 +1,7 @@
 #include "floodline/compartments/loading.hpp"
 
-#include <limits>
-
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "floodline/base/error.hpp"
