@@ -66,10 +66,12 @@ const std::set<std::pair<std::string, std::size_t>> kAgainstDirection = {
     // sea water by sea water and the engine's GM does not move (its shift is round-off, ~1e-15 m either
     // way: it passed as "the study's direction" on a sign of round-off until 2026-12-17).
     {"D2", 2},
-    // The study lowers GM by 0.071 m; the fitted T26A is full in LC3 as in LC5, so the engine's GM does not
-    // move (round-off, ~1e-15 m: it too passed on that sign until the corner batches changed the kernel's
-    // summation order, 2026-12-17).
+    // The study lowers GM by 0.071 m in LC3 and by 0.003 m in LC6; the fitted T26A is full there as in LC5,
+    // so
+    // the engine's GM does not move (round-off, ~1e-14 m: both passed on that sign until 2026-12-17, when the
+    // corner batches changed the kernel's summation order and the test began to require a real movement).
     {"D18", 2},
+    {"D18", 5},
 };
 
 // Cells beyond the 0.10 m, pinned at the engine's value so that any change shows
@@ -137,8 +139,14 @@ TEST(ReferenceStudy, Table5WithinTheCalibrationTolerances) {
         EXPECT_LT(std::abs(shift), 1e-9) << s.rows[d].damage_case << " LC" << l + 1;
         ++unchanged;
       } else if (!kAgainstDirection.count({s.rows[d].damage_case, l})) {
+        // The study's direction, and a real movement: a shift within the solver's 1e-9 m has the sign of
+        // round-off, which a change in summation order can flip (D2 and D18 LC3 passed on it for a while).
         EXPECT_GT(shift * study_shift, 0.0) << s.rows[d].damage_case << " LC" << l + 1 << ": study "
                                             << study_shift << ", floodline " << shift;
+        EXPECT_GE(std::abs(shift), 1e-9)
+            << s.rows[d].damage_case << " LC" << l + 1 << ": the engine does not "
+            << "move (" << shift << " m) where the study does (" << study_shift
+            << " m): a cell for kAgainstDirection, with its reason";
       } else {
         // A shift below the solver's 1e-9 is no movement at all (D18 LC5 changes GM by ~1e-16, whose sign
         // is round-off): only a real movement the study's way means the exception can go.
