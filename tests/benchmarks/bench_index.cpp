@@ -7,6 +7,7 @@
 
 #include "floodline/engine/analysis.hpp"
 #include "floodline/engine/study.hpp"
+#include "floodline/hull/hydrostatics.hpp"
 #include "floodline/io/ship_file.hpp"
 
 namespace fe = floodline::engine;
@@ -36,6 +37,33 @@ static void BM_RoRoIndex(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_RoRoIndex)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+// One call of the integration kernel on the Ro-Ro's own geometry, at the planes its index spends its time on:
+// heels 0–16° (the damaged GZ curves run θe to θe + 16°), trims within ±0.5°, offsets across 5–9 m of draft
+// amidships. Arg 0: the hull (4 582 triangles of shell off its flat faces); Arg 1: its 94 rooms and tanks in
+// turn, each call the next one (the index's 25 M small calls). What a kernel change is measured on first.
+static void BM_RoRoKernelCall(benchmark::State& state) {
+  static const fe::Ship ship = floodline::io::load_ship(FLOODLINE_EXAMPLES "/ro-ro/ship.yaml");
+  const double kDeg = 3.14159265358979323846 / 180.0;
+  std::vector<std::pair<Eigen::Vector3d, double>> planes;
+  const double x_mid = ship.hull.particulars().x_reference_m;
+  for (int i = 0; i < 64; ++i) {
+    const Eigen::Vector3d n =
+        floodline::hull::attitude_normal(16.0 * kDeg * (i % 8) / 7.0, 0.5 * kDeg * ((i / 8) % 3 - 1));
+    const double draft = 5.0 + 4.0 * (i % 5) / 4.0;
+    planes.emplace_back(n, n.dot(Eigen::Vector3d(x_mid, 0.0, draft)));
+  }
+  const bool rooms = state.range(0) == 1;
+  std::size_t k = 0, room = 0;
+  for (auto _ : state) {
+    const auto& [n, c] = planes[k++ % planes.size()];
+    const floodline::hull::Hull& h =
+        rooms ? ship.compartments[room++ % ship.compartments.size()].geometry : ship.hull;
+    benchmark::DoNotOptimize(floodline::hull::integrate_immersed(h, n, c).volume_m3);
+  }
+  state.counters["geometries"] = rooms ? static_cast<double>(ship.compartments.size()) : 1.0;
+}
+BENCHMARK(BM_RoRoKernelCall)->Arg(0)->Arg(1)->Unit(benchmark::kNanosecond);
 
 // One bulkhead of a study moved, the cache warm from the base design: only the flooding calculations whose
 // rooms or tanks changed run again. Arg: 0 the cargo ship's x = 120 m bulkhead (holds 10/11, no tank of a
