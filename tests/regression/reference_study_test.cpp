@@ -66,10 +66,10 @@ const std::set<std::pair<std::string, std::size_t>> kAgainstDirection = {
     // sea water by sea water and the engine's GM does not move (its shift is round-off, ~1e-15 m either
     // way: it passed as "the study's direction" on a sign of round-off until 2026-12-17).
     {"D2", 2},
-    // The study lowers GM by 0.071 m in LC3 and by 0.003 m in LC6; the fitted T26A is full there as in LC5,
-    // so
-    // the engine's GM does not move (round-off, ~1e-14 m: both passed on that sign until 2026-12-17, when the
-    // corner batches changed the kernel's summation order and the test began to require a real movement).
+    // The study lowers GM by 0.071 m in LC3 and by 0.003 m in LC6; the fitted T26A is full there as in
+    // LC5, so the engine's GM does not move (round-off, ~1e-14 m: both passed on that sign until 2026-12-17,
+    // when the corner batches changed the kernel's summation order and the test began to require a real
+    // movement).
     {"D18", 2},
     {"D18", 5},
 };
