@@ -55,6 +55,11 @@ struct System {
   // with the new normal is the next level to second order in the change of normal, which is where the
   // level's Newton search starts (one or two integrations instead of three or more from the old offset).
   mutable std::vector<Eigen::Vector3d> surface_centres;
+  // Each liquid's state at the last evaluation, at (c, t, h) = `states_at`, and whether it was levelled to
+  // its tolerance there: the exact re-level of a linearised evaluation at that point keeps those.
+  mutable std::vector<LiquidState> liquid_states = std::vector<LiquidState>(body.liquids.size());
+  mutable std::vector<char> liquid_exact = std::vector<char>(body.liquids.size(), 0);
+  mutable double states_at[3] = {std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0};
 };
 
 struct Evaluation {
@@ -91,6 +96,17 @@ ImmersedIntegrals buoyancy(const FloatingBody& b, const Eigen::Vector3d& n, doub
   return in;
 }
 
+// A levelled liquid's share of the mass moment and of Σ ρ_l Cc_l (the free-surface tensor).
+void accumulate_liquid(const LiquidLoad& l, const LiquidState& ls, Eigen::Vector3d& mass_moment,
+                       Eigen::Matrix3d& free_surface) {
+  mass_moment += l.density_t_per_m3 * ls.integrals.volume_moment_m4;
+  const double al = ls.integrals.waterplane_area_m2;
+  if (al > 0) {
+    const Eigen::Vector3d ml = ls.integrals.waterplane_moment_m3;
+    free_surface += l.density_t_per_m3 * (ls.integrals.waterplane_second_m4 - ml * ml.transpose() / al);
+  }
+}
+
 // `linearise`: a liquid whose starting plane (the hint) misses its volume by a little is not levelled to
 // convergence but moved by one Newton step with its moment corrected to first order (one integration instead
 // of two or three), and the evaluation is marked inexact. Newton does that in its intermediate steps only:
@@ -114,13 +130,20 @@ Evaluation evaluate(const System& s, double c, double t, double h, bool linearis
   // -Cc·dn with Cc the central second moment of its free surface (the free-surface effect).
   Eigen::Vector3d mass_moment = s.fixed_moment;
   Eigen::Matrix3d free_surface = Eigen::Matrix3d::Zero();  // Σ ρ_l Cc_l
+  // Re-levelling at the point of the last evaluation: the liquids levelled exactly there keep their state.
+  const bool keep_exact =
+      same_point && !linearise && s.states_at[0] == c && s.states_at[1] == t && s.states_at[2] == h;
   for (std::size_t i = 0; i < s.body.liquids.size(); ++i) {
     const LiquidLoad& l = s.body.liquids[i];
+    if (keep_exact && s.liquid_exact[i]) {
+      accumulate_liquid(l, s.liquid_states[i], mass_moment, free_surface);
+      continue;
+    }
     const Eigen::Vector3d& centre = s.surface_centres[i];
     const double guess = std::isfinite(centre[0]) ? n.dot(centre) : s.liquid_offsets[i];
     LiquidState ls;
     const double full = l.tank->total_volume_m3();
-    bool levelled = false;
+    bool levelled = false, liquid_exact = true;
     double shifted_by = 0.0;
     if (linearise && std::isfinite(guess) && l.volume_m3 > 0.0 && l.volume_m3 < full * (1.0 - 1e-12)) {
       const ImmersedIntegrals at = integrate_immersed(*l.tank, n, guess);
@@ -136,7 +159,7 @@ Evaluation evaluate(const System& s, double c, double t, double h, bool linearis
         shifted_by = dc;  // the next start is the moved plane: its centre shifted along n by the step
         // Within kExactStepFraction the corrected moment is as good as a converged level's (its error is
         // second order in the step, below the 10⁻¹³ volume tolerance's first-order one).
-        if (std::abs(dv) > kExactStepFraction * full) e.exact = false;
+        if (std::abs(dv) > kExactStepFraction * full) e.exact = liquid_exact = false;
         levelled = true;
       } else if (area > 0) {
         ls = level_liquid(l, n, guess + dv / area);  // the step already taken
@@ -148,13 +171,13 @@ Evaluation evaluate(const System& s, double c, double t, double h, bool linearis
     if (ls.integrals.waterplane_area_m2 > 0)
       s.surface_centres[i] =
           ls.integrals.waterplane_moment_m3 / ls.integrals.waterplane_area_m2 + shifted_by * n;
-    mass_moment += l.density_t_per_m3 * ls.integrals.volume_moment_m4;
-    const double al = ls.integrals.waterplane_area_m2;
-    if (al > 0) {
-      const Eigen::Vector3d ml = ls.integrals.waterplane_moment_m3;
-      free_surface += l.density_t_per_m3 * (ls.integrals.waterplane_second_m4 - ml * ml.transpose() / al);
-    }
+    s.liquid_states[i] = ls;
+    s.liquid_exact[i] = liquid_exact;
+    accumulate_liquid(l, ls, mass_moment, free_surface);
   }
+  s.states_at[0] = c;
+  s.states_at[1] = t;
+  s.states_at[2] = h;
   const Eigen::Vector3d g = mass_moment / s.displacement_t;
   const Eigen::Vector3d dg_dt = -(free_surface * el) / s.displacement_t;
   const Eigen::Vector3d dg_dh = -ct * (free_surface * et) / s.displacement_t;
@@ -643,6 +666,15 @@ GzPoint gz_at_heel(const FloatingBody& body, double heel_rad, const Environment&
   p.waterplane_defined = wp.has_value();
   p.waterplane = wp.value_or(Waterplane{0.0, heel_rad, 0.0});
   p.waterplane_centroid_m = sol.eval.waterplane_centroid;
+  if (sol.ok) {
+    // d(c, t)/dh with f1 = f2 = 0 held: J2·(dc, dt) = −(∂f1/∂h, ∂f2/∂h), J2 the (c, t) block.
+    const Eigen::Vector2d slope =
+        sol.eval.jac.topLeftCorner<2, 2>().fullPivLu().solve(-sol.eval.jac.block<2, 1>(0, 2));
+    if (slope.allFinite()) {
+      p.offset_slope_m_per_rad = slope[0];
+      p.trim_slope = slope[1];
+    }
+  }
   p.keel_draft_m = deepest_point_depth_m(
       *body.hull, attitude_normal(p.attitude.heel_rad, p.attitude.trim_angle_rad), p.attitude.offset_m);
   return p;
@@ -726,36 +758,65 @@ std::optional<Attitude> next_gz_guess(const GzPoint& prev, double heel) {
   return guess;
 }
 
+namespace {
+
+// The value at `at` of the polynomial of degree 2m − 1 with the values f[i] and slopes df[i] at the m
+// distinct nodes x[i] (Hermite interpolation, Newton's divided differences with each node taken twice).
+double hermite_at(const double* x, const double* f, const double* df, std::size_t m, double at) {
+  constexpr std::size_t kMax = 6;
+  double z[kMax], q[kMax][kMax];
+  const std::size_t n = 2 * m;
+  for (std::size_t i = 0; i < m; ++i) {
+    z[2 * i] = z[2 * i + 1] = x[i];
+    q[2 * i][0] = q[2 * i + 1][0] = f[i];
+    q[2 * i + 1][1] = df[i];
+    if (i > 0) q[2 * i][1] = (f[i] - f[i - 1]) / (x[i] - x[i - 1]);
+  }
+  for (std::size_t k = 2; k < n; ++k)
+    for (std::size_t r = k; r < n; ++r) q[r][k] = (q[r][k - 1] - q[r - 1][k - 1]) / (z[r] - z[r - k]);
+  double value = q[n - 1][n - 1];
+  for (std::size_t r = n - 1; r-- > 0;) value = q[r][r] + (at - z[r]) * value;
+  return value;
+}
+
+}  // namespace
+
 std::optional<Attitude> next_gz_guess(const std::vector<GzPoint>& curve, double heel) {
   if (curve.empty()) return std::nullopt;
   std::optional<Attitude> guess = next_gz_guess(curve.back(), heel);
-  // With up to four converged points before it, on one side and close, the plane's offset and trim angle are
-  // extrapolated as polynomials in heel (Lagrange, cubic from four points): right to fourth order in the step
-  // where the pivot guess is right to second, so one Newton step usually meets the tolerances (two
-  // evaluations a point instead of three).
-  constexpr std::size_t kMaxPoints = 4;
+  // With two or three converged points before it, on one side and close, the plane's offset and trim angle
+  // are extrapolated by the polynomial that matches their values and their slopes in heel (each point's
+  // Jacobian gives those exactly): the error of the cubic through two points is a sixth of that of the
+  // cubic through four points' values, and the quintic through three is two orders in the step better. What
+  // limits it on a real ship is the mesh: the waterline crossing vertices puts kinks in the second
+  // derivative that no polynomial follows (the Ro-Ro's first residuals stay near 10⁻⁶ of the volume), so
+  // its GZ points after the first take 2.74 evaluations on average instead of 2.90 with the cubic through
+  // four values.
+  constexpr std::size_t kMaxPoints = 3;
   std::size_t m = 0;
   const GzPoint* p[kMaxPoints];
   for (std::size_t k = curve.size(); k-- > 0 && m < kMaxPoints;) {
     const GzPoint& q = curve[k];
-    if (q.status != EquilibriumStatus::converged || std::abs(heel - q.heel_rad) > 0.2) break;
+    if (q.status != EquilibriumStatus::converged || std::abs(heel - q.heel_rad) > 0.2 ||
+        !std::isfinite(q.offset_slope_m_per_rad) || !std::isfinite(q.trim_slope))
+      break;
     const double last = m == 0 ? heel : p[m - 1]->heel_rad;
     if (!((q.heel_rad < last && heel > curve.back().heel_rad) ||
           (q.heel_rad > last && heel < curve.back().heel_rad)))
       break;  // not on one side, in order
     p[m++] = &q;
   }
-  if (!guess || m < 3) return guess;
-  double trim = 0.0, offset = 0.0;
+  if (!guess || m < 2) return guess;
+  double x[kMaxPoints], trim[kMaxPoints], dtrim[kMaxPoints], offset[kMaxPoints], doffset[kMaxPoints];
   for (std::size_t a = 0; a < m; ++a) {
-    double w = 1.0;
-    for (std::size_t b = 0; b < m; ++b)
-      if (b != a) w *= (heel - p[b]->heel_rad) / (p[a]->heel_rad - p[b]->heel_rad);
-    trim += w * p[a]->attitude.trim_angle_rad;
-    offset += w * p[a]->attitude.offset_m;
+    x[a] = p[a]->heel_rad;
+    trim[a] = p[a]->attitude.trim_angle_rad;
+    dtrim[a] = p[a]->trim_slope;
+    offset[a] = p[a]->attitude.offset_m;
+    doffset[a] = p[a]->offset_slope_m_per_rad;
   }
-  guess->trim_angle_rad = trim;
-  guess->offset_m = offset;
+  guess->trim_angle_rad = hermite_at(x, trim, dtrim, m, heel);
+  guess->offset_m = hermite_at(x, offset, doffset, m, heel);
   return guess;
 }
 

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
+#include <vector>
 
 #include "floodline/base/error.hpp"
 #include "floodline/hull/equilibrium.hpp"
@@ -89,4 +91,67 @@ TEST(Equilibrium, BadMassIsAnInputError) {
   fh::Environment env;
   env.water_density_t_per_m3 = 0;
   EXPECT_THROW(fh::solve_equilibrium(hull, {100.0, {50, 0, 6}}, env), floodline::InputError);
+}
+
+TEST(GzPoint, SlopesAreExactOnABoxBarge) {
+  // Below deck-edge immersion (26.6°) a box's heeled waterplane passes through the upright waterline's
+  // centre, so the plane offset is c = T cos φ with T = 5 m: dc/dφ = −T sin φ; G amidships keeps trim at 0.
+  const fh::Hull hull = ft::box_barge();
+  const fh::MassProperties m{10250.0, {50.0, 0.0, 6.0}};
+  for (double deg : {0.0, 5.0, 12.0, 20.0}) {
+    const fh::GzPoint p = fh::gz_at_heel(hull, m, deg * kDeg, {});
+    ASSERT_EQ(p.status, fh::EquilibriumStatus::converged);
+    EXPECT_NEAR(p.offset_slope_m_per_rad, -5.0 * std::sin(deg * kDeg), 1e-9) << deg;
+    EXPECT_NEAR(p.trim_slope, 0.0, 1e-12) << deg;
+  }
+}
+
+TEST(GzPoint, SlopesMatchCentralDifferencesOnAnAsymmetricHull) {
+  // The transom hull trims as it heels. Central differences over ±δ: truncation δ²/6·|x'''| ~ 1e-9, and the
+  // solver's tolerances divided by 2δ: the offset's (10⁻¹² of the volume over the waterplane area, ~10⁻¹¹ m)
+  // gives 5·10⁻⁸ m/rad, the trim's (the lever tolerance 10⁻¹⁰·L over BML, ~10⁻¹⁰ rad) 5·10⁻⁷.
+  const fh::Hull hull = ft::transom_hull();
+  const fh::Hydrostatics h = fh::hydrostatics(hull, {6.0, 0.0, 0.0}, {});
+  const fh::MassProperties m{h.displacement_t, {h.lcb_m, 0.0, 5.5}};
+  constexpr double kDelta = 1e-4;
+  for (double deg : {10.0, 30.0, 50.0}) {
+    const fh::GzPoint p = fh::gz_at_heel(hull, m, deg * kDeg, {});
+    const fh::GzPoint lo = fh::gz_at_heel(hull, m, deg * kDeg - kDelta, {});
+    const fh::GzPoint hi = fh::gz_at_heel(hull, m, deg * kDeg + kDelta, {});
+    ASSERT_EQ(p.status, fh::EquilibriumStatus::converged);
+    const double dc = (hi.attitude.offset_m - lo.attitude.offset_m) / (2 * kDelta);
+    const double dt = (hi.attitude.trim_angle_rad - lo.attitude.trim_angle_rad) / (2 * kDelta);
+    EXPECT_GT(std::abs(p.trim_slope), 1e-3) << deg;  // the case is not trivial
+    EXPECT_NEAR(p.offset_slope_m_per_rad, dc, 1e-7) << deg;
+    EXPECT_NEAR(p.trim_slope, dt, 1e-6) << deg;
+  }
+}
+
+TEST(GzCurve, HermiteGuessIsCloserThanTheTurnedPlane) {
+  // Each point's guess from the points before it (their values and slopes) against where that point
+  // converged, and the previous point's plane turned to the new heel (what a curve's second point gets).
+  const fh::Hull hull = ft::transom_hull();
+  const fh::Hydrostatics h = fh::hydrostatics(hull, {6.0, 0.0, 0.0}, {});
+  const fh::MassProperties m{h.displacement_t, {h.lcb_m, 0.0, 5.5}};
+  const fh::GzCurve c = fh::gz_curve(hull, m, heels(0, 1, 40), {});
+  ASSERT_EQ(c.status, fh::EquilibriumStatus::converged);
+  double sum = 0, sum_turned = 0;
+  for (std::size_t k = 3; k < c.points.size(); ++k) {
+    const std::vector<fh::GzPoint> before(c.points.begin(), c.points.begin() + static_cast<long>(k));
+    const fh::GzPoint& p = c.points[k];
+    const std::optional<fh::Attitude> g = fh::next_gz_guess(before, p.heel_rad);
+    const std::optional<fh::Attitude> turned = fh::next_gz_guess(before.back(), p.heel_rad);
+    ASSERT_TRUE(g && turned);
+    const double err = std::abs(g->offset_m - p.attitude.offset_m);
+    const double err_turned = std::abs(turned->offset_m - p.attitude.offset_m);
+    const double terr = std::abs(g->trim_angle_rad - p.attitude.trim_angle_rad);
+    const double terr_turned = std::abs(turned->trim_angle_rad - p.attitude.trim_angle_rad);
+    // The waterline crossing the mesh's vertices puts kinks in the second derivative, which no polynomial
+    // follows: the worst points here are 1/125 of the turned plane's error, most 1/1000 or less.
+    EXPECT_LT(err, err_turned / 20) << k;
+    EXPECT_LT(terr, terr_turned / 20) << k;
+    sum += err;
+    sum_turned += err_turned;
+  }
+  EXPECT_LT(sum, sum_turned / 300);  // 1/1500 measured: the points between kinks are far better
 }

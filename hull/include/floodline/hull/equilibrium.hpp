@@ -109,6 +109,11 @@ struct GzPoint {
   // goes negative once the centreline leaves the water).
   double keel_draft_m = 0.0;
   Eigen::Vector3d waterplane_centroid_m = Eigen::Vector3d::Zero();  // pivot for the next point's guess
+  // How the free-trim attitude moves with the heel here, d(offset_m)/d(heel) and d(trim angle)/d(heel): from
+  // the converged Jacobian by the implicit-function theorem (f1 = f2 = 0 held as the heel changes). NaN
+  // where the point did not converge. The next points' guesses extrapolate with them (next_gz_guess).
+  double offset_slope_m_per_rad = std::numeric_limits<double>::quiet_NaN();
+  double trim_slope = std::numeric_limits<double>::quiet_NaN();  // rad of trim angle per rad of heel
 };
 
 // GZ at one heel. `guess` (offset and trim angle; e.g. the previous point's plane turned to this heel about
@@ -151,8 +156,10 @@ GzCurve gz_curve(const Hull& hull, const MassProperties& mass, const std::vector
 // The starting plane for the GZ point at `heel_rad` after `previous`: its plane turned about its waterplane
 // centroid. Nothing (no useful guess) when the previous point did not converge or the step exceeds 0.2 rad.
 std::optional<Attitude> next_gz_guess(const GzPoint& previous, double heel_rad);
-// The same from the curve so far (in the order computed): with three converged points, on one side of the
-// new heel and within 0.2 rad, the offset and trim angle extrapolated as quadratics in heel.
+// The same from the curve so far (in the order computed): from the last converged points (up to three) on
+// one side of the new heel and within 0.2 rad, the offset and trim angle extrapolated by the polynomial
+// that matches their values and slopes (Hermite: cubic through two points, quintic through three); with one
+// point, its plane turned about its waterplane centroid.
 std::optional<Attitude> next_gz_guess(const std::vector<GzPoint>& curve, double heel_rad);
 GzCurve gz_curve(const FloatingBody& body, const std::vector<double>& heels_rad, const Environment& env,
                  const EquilibriumOptions& options = {}, double from_heel_rad = 0.0);
