@@ -199,6 +199,19 @@ TEST(Cli, IndexOfTheCargoShipIsBitIdenticalForOneAndTwoThreads) {
   const json j = json::parse(a.out);
   EXPECT_GT(j["cases"].size(), 300u);
   EXPECT_TRUE(j["passes"].get<bool>());
+  // θe, GZmax and range are figures of a floating position: null for a case without one (the cargo ship has
+  // 13 that capsize and one without equilibrium), numbers for every other.
+  int without = 0;
+  for (const auto& c : j["cases"]) {
+    const std::string status = c["status"].get<std::string>();
+    const bool floats = status == "survives" || status == "no_positive_stability";
+    without += floats ? 0 : 1;
+    for (const char* key : {"theta_e_deg", "gz_max_m", "range_deg"}) {
+      ASSERT_TRUE(c.contains(key)) << key;
+      EXPECT_EQ(c[key].is_null(), !floats) << key << " of a case that " << status;
+    }
+  }
+  EXPECT_EQ(without, 14);
 }
 
 TEST(Cli, RollFloquetJsonHasEveryContractKey) {

@@ -86,8 +86,7 @@ int run(const IndexOptions& o) {
                names_width, "status");
     for (const auto& c : r.results) {
       const regulations::GeneratedCase& g = r.cases[c.case_index];
-      const bool floats = c.status == compartments::DamageStatus::survives ||
-                          c.status == compartments::DamageStatus::no_positive_stability;
+      const bool floats = compartments::has_gz_figures(c.status);
       const char* at_least = c.gz_stopped_at_targets ? "≥" : " ";
       fmt::print("{:<3} {:>7} {:>10} {:>3} {:7.3f} {:10.7f} {:8.5f} {:10.7f} {:>7} {:>8} {:>7}  {:<{}}  {}\n",
                  io::draught_name(c.draught), io::zone_text(g), regulations::to_string(g.side), g.barrier,

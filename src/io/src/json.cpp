@@ -266,9 +266,11 @@ Json index_json(const engine::Ship& ship, const regulations::IndexResult& r, con
     j["contribution"] = c.contribution;
     j["status"] = compartments::to_string(c.status);
     j["verdict"] = case_verdict(c);
-    j["theta_e_deg"] = c.theta_e_deg;
-    j["gz_max_m"] = c.gz_max_m;
-    j["range_deg"] = c.range_deg;
+    // No floating position, no θe, GZmax or range (null, like the text table's "-").
+    const bool floats = compartments::has_gz_figures(c.status);
+    j["theta_e_deg"] = floats ? Json(c.theta_e_deg) : Json(nullptr);
+    j["gz_max_m"] = floats ? Json(c.gz_max_m) : Json(nullptr);
+    j["range_deg"] = floats ? Json(c.range_deg) : Json(nullptr);
     j["gz_stopped_at_targets"] = c.gz_stopped_at_targets;
     j["s_intermediate"] = c.s_intermediate;
     j["equalisation_time_s"] = c.equalisation_time_s ? Json(*c.equalisation_time_s) : Json(nullptr);
@@ -298,12 +300,13 @@ std::string index_csv(const engine::Ship& ship, const regulations::IndexResult& 
     const regulations::GeneratedCase& g = r.cases[c.case_index];
     std::string names = names_text(ship, g.compartments);
     std::replace(names.begin(), names.end(), ',', ';');
+    const bool floats = compartments::has_gz_figures(c.status);  // else θe, GZmax and range are empty
+    auto figure = [&](double x) { return floats ? fmt::format("{:.10g}", x) : std::string(); };
     csv += fmt::format(
-        "{},{},{},{},{:.10g},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{},{:.10g},{:.10g},{:.10g},{},\"{}"
-        "\"\n",
+        "{},{},{},{},{:.10g},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{},{},{},{},{},\"{}\"\n",
         draught_name(c.draught), zone_text(g), regulations::to_string(g.side), g.barrier, g.b_m, names, g.p,
-        g.r, c.v, c.s, c.contribution, compartments::to_string(c.status), c.theta_e_deg, c.gz_max_m,
-        c.range_deg, c.levels.size(), case_verdict(c));
+        g.r, c.v, c.s, c.contribution, compartments::to_string(c.status), figure(c.theta_e_deg),
+        figure(c.gz_max_m), figure(c.range_deg), c.levels.size(), case_verdict(c));
   }
   return csv;
 }

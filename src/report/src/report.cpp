@@ -480,18 +480,27 @@ void index(Builder& b) {
     const int side = gc.side == regulations::DamageSide::port        ? 0
                      : gc.side == regulations::DamageSide::starboard ? 1
                                                                      : 2;
+    // θe, GZmax and range belong to a floating position: a case without one leaves them empty in the CSV
+    // (write_csv writes NaN so) and names its status in the table.
+    const bool floats = compartments::has_gz_figures(cr.status);
+    const double none = std::numeric_limits<double>::quiet_NaN();
     cases.push_back({static_cast<double>(d), static_cast<double>(gc.first_zone),
                      static_cast<double>(gc.last_zone), static_cast<double>(side),
                      static_cast<double>(gc.barrier), gc.b_m, gc.p, gc.r, cr.v, cr.s, cr.contribution,
-                     cr.theta_e_deg, cr.gz_max_m, cr.range_deg});
+                     floats ? cr.theta_e_deg : none, floats ? cr.gz_max_m : none,
+                     floats ? cr.range_deg : none});
     std::string names;
     for (std::size_t c : gc.compartments) names += (names.empty() ? "" : ", ") + s.compartments[c].name;
+    const std::string figures =
+        floats ? fmt::format("<td>{:.2f}</td><td>{}{:.3f}</td><td>{}{:.1f}</td>", cr.theta_e_deg,
+                             cr.gz_stopped_at_targets ? "≥ " : "", cr.gz_max_m,
+                             cr.gz_stopped_at_targets ? "≥ " : "", cr.range_deg)
+               : fmt::format("<td colspan=\"3\">{}</td>", compartments::to_string(cr.status));
     case_rows += fmt::format(
         "<tr><td>{}</td><td>{}–{}</td><td>{}</td><td>{}</td><td>{:.3f}</td><td>{:.6f}</td><td>{:.4f}</td>"
-        "<td>{:.4f}</td><td>{:.6f}</td><td>{:.2f}</td><td>{}{:.3f}</td><td>{}{:.1f}</td><td>{}</td></tr>\n",
+        "<td>{:.4f}</td><td>{:.6f}</td>{}<td>{}</td></tr>\n",
         io::draught_name(cr.draught), gc.first_zone, gc.last_zone, side_name[side], gc.barrier, gc.b_m, gc.p,
-        cr.v, cr.s, cr.contribution, cr.theta_e_deg, cr.gz_stopped_at_targets ? "≥ " : "", cr.gz_max_m,
-        cr.gz_stopped_at_targets ? "≥ " : "", cr.range_deg, html_escape(names));
+        cr.v, cr.s, cr.contribution, figures, html_escape(names));
   }
   const std::string cdata = write_csv(
       b.dir, "index_cases",

@@ -63,6 +63,12 @@ enum class DamageStatus {
   no_equilibrium,         // the solver did not converge (reported, never NaN)
 };
 const char* to_string(DamageStatus s);
+// Whether the status comes with a stable equilibrium and its GZ curve (survives, no positive stability): only
+// then do θe, GZmax and the range describe the damaged ship (a capsize at a converged heel has a floating
+// position, see has_floating_position below, but no GZ curve).
+inline bool has_gz_figures(DamageStatus s) {
+  return s == DamageStatus::survives || s == DamageStatus::no_positive_stability;
+}
 
 struct OpeningState {
   std::string name;
