@@ -227,7 +227,11 @@ TEST(OffsetsCsv, WigleyTableEqualsThePrimitive) {
   fh::WigleyParameters p;
   p.stations = 41;
   p.waterlines = 21;
-  std::ofstream csv(ft::temp_dir("offsets") / "wigley.csv");
+  // The ship file names the table relatively, from its folder to the table's. temp_dir() appends the
+  // process id: the fixed "../floodline-test-offsets/" this used found the table only on a machine where an
+  // old run had left that folder (on a new one the test failed).
+  const std::filesystem::path dir = ft::temp_dir("offsets");
+  std::ofstream csv(dir / "wigley.csv");
   csv.precision(17);
   csv << "x_m,z_m,half_breadth_m\n";
   for (const auto& st : fh::wigley_stations(p))
@@ -235,7 +239,7 @@ TEST(OffsetsCsv, WigleyTableEqualsThePrimitive) {
       csv << st.x_m << "," << st.z_m[k] << "," << st.half_breadth_m[k] << "\n";
   csv.close();
   const std::string yaml = replace(replace(kMinimum, "box: {length_m: 100, breadth_m: 20, depth_m: 10}",
-                                           "offsets: ../floodline-test-offsets/wigley.csv"),
+                                           "offsets: ../" + dir.filename().string() + "/wigley.csv"),
                                    "  box: {x_m: [40, 60], y_m: [-10, 10], z_m: [0, 10]}",
                                    "  box: {x_m: [40, 60], y_m: [-5, 5], z_m: [0, 10]}");
   const fe::Ship s = floodline::io::load_ship(
