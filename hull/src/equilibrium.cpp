@@ -50,15 +50,18 @@ struct System {
   double displacement_t;         // Δ, liquids included
   Eigen::Vector3d fixed_moment;  // Δ_fixed · G_fixed
   double length_m;
-  mutable std::vector<double> liquid_offsets;  // warm starts for the liquids' levels (sized once per solve)
   // The centre of each liquid's free surface at its last level (NaN before the first): the plane through it
   // with the new normal is the next level to second order in the change of normal, which is where the
   // level's Newton search starts (one or two integrations instead of three or more from the old offset).
   mutable std::vector<Eigen::Vector3d> surface_centres;
-  // Each liquid's state at the last evaluation, at (c, t, h) = `states_at`, and whether it was levelled to
-  // its tolerance there: the exact re-level of a linearised evaluation at that point keeps those.
-  mutable std::vector<LiquidState> liquid_states = std::vector<LiquidState>(body.liquids.size());
-  mutable std::vector<char> liquid_exact = std::vector<char>(body.liquids.size(), 0);
+  // Each liquid's state at the last evaluation, at (c, t, h) = `states_at` (its offset the warm start of the
+  // next level where there is no surface centre yet), and whether it was levelled to its tolerance there:
+  // the exact re-level of a linearised evaluation at that point keeps those.
+  struct LiquidTrack {
+    LiquidState state{std::numeric_limits<double>::quiet_NaN(), {}};
+    bool exact = false;
+  };
+  mutable std::vector<LiquidTrack> liquids = std::vector<LiquidTrack>(body.liquids.size());
   mutable double states_at[3] = {std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0};
 };
 
@@ -135,12 +138,12 @@ Evaluation evaluate(const System& s, double c, double t, double h, bool linearis
       same_point && !linearise && s.states_at[0] == c && s.states_at[1] == t && s.states_at[2] == h;
   for (std::size_t i = 0; i < s.body.liquids.size(); ++i) {
     const LiquidLoad& l = s.body.liquids[i];
-    if (keep_exact && s.liquid_exact[i]) {
-      accumulate_liquid(l, s.liquid_states[i], mass_moment, free_surface);
+    if (keep_exact && s.liquids[i].exact) {
+      accumulate_liquid(l, s.liquids[i].state, mass_moment, free_surface);
       continue;
     }
     const Eigen::Vector3d& centre = s.surface_centres[i];
-    const double guess = std::isfinite(centre[0]) ? n.dot(centre) : s.liquid_offsets[i];
+    const double guess = std::isfinite(centre[0]) ? n.dot(centre) : s.liquids[i].state.offset_m;
     LiquidState ls;
     const double full = l.tank->total_volume_m3();
     bool levelled = false, liquid_exact = true;
@@ -167,12 +170,10 @@ Evaluation evaluate(const System& s, double c, double t, double h, bool linearis
       }
     }
     if (!levelled) ls = level_liquid(l, n, guess);
-    s.liquid_offsets[i] = ls.offset_m;
     if (ls.integrals.waterplane_area_m2 > 0)
       s.surface_centres[i] =
           ls.integrals.waterplane_moment_m3 / ls.integrals.waterplane_area_m2 + shifted_by * n;
-    s.liquid_states[i] = ls;
-    s.liquid_exact[i] = liquid_exact;
+    s.liquids[i] = {ls, liquid_exact};
     accumulate_liquid(l, ls, mass_moment, free_surface);
   }
   s.states_at[0] = c;
@@ -440,7 +441,6 @@ System make_system(const FloatingBody& body, const Environment& env) {
           displacement,
           mass.displacement_t * mass.centre_of_gravity_m,
           body.hull->particulars().length_m,
-          std::vector<double>(body.liquids.size(), std::numeric_limits<double>::quiet_NaN()),
           surface_hints(body)};
 }
 
@@ -474,8 +474,9 @@ Equilibrium make_result(const System& s, const Solution& sol) {
   const double slope = r.waterplane.trim_m / hp.length_m;
   r.draft_aft_m = r.waterplane.draft_m + slope * hp.x_reference_m;
   r.draft_fwd_m = r.waterplane.draft_m - slope * (hp.length_m - hp.x_reference_m);
-  const Eigen::Vector3d n = attitude_normal(sol.h, sol.t);
-  const ImmersedIntegrals in = buoyancy(s.body, n, sol.c);
+  // Every solve returns the evaluation at its (c, t, h), whose normal is attitude_normal(h, t) to the bit:
+  // its buoyancy integrals are this attitude's, and integrating them again would give the same numbers.
+  const ImmersedIntegrals& in = sol.eval.buoyancy;
   r.centre_of_buoyancy_m = in.volume_moment_m4 / in.volume_m3;
   r.gm_m = gz_slope(sol.eval.jac, in.volume_m3);
   r.gm_solid_m = gz_slope(sol.eval.jac_solid, in.volume_m3);

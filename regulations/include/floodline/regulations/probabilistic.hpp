@@ -115,8 +115,9 @@ struct CaseResult {
   double v = 1.0;             // v of the first level (1 when the case has one level); per level in `levels`
   double s = 0.0;             // Σ (v_m - v_{m-1}) s_min,m: the case's s with its vertical levels
   double contribution = 0.0;  // what enters A_c: w·p·s, w = ½ when port and starboard are averaged, else 1
-  // The final-stage figures of the set that governs the first level (figures of a floating position: where
-  // compartments::has_gz_figures(status) is false they are 0 and the outputs show none):
+  // The final-stage figures of the set that governs the first level, figures of a floating position. Where
+  // compartments::has_gz_figures(status) is false there is none: θe is then the heel where the failed
+  // iteration stopped and GZmax, range are 0, and the outputs show none of the three (null, empty, status).
   double theta_e_deg = 0, gz_max_m = 0, range_deg = 0;
   // Intermediate stages of that set (Reg. 7-2.2): 1 when it has none or the rule does not apply.
   double s_intermediate = 1.0;
