@@ -143,6 +143,66 @@ TEST(Cli, DamageJsonHasEveryContractKey) {
   EXPECT_NEAR(c["draft_m"].get<double>(), 10000.0 / (2000.0 - 0.95 * 400.0), 1e-9);
 }
 
+TEST(Cli, DamageGivesNoFiguresAStatusDoesNotHave) {
+  // A box barge with a high KG, half its length split into a port and a starboard wing: flooding the
+  // starboard wing capsizes it (the equilibrium the solver finds, 60° of heel, has negative GM), flooding
+  // everything sinks it. `damage` printed GZmax 0, θv 0 and range 0 for the capsize and draft, heel, trim
+  // and GM 0 for the sinking, placeholders that read as results; the keys stay, the values are null (JSON),
+  // empty (CSV) or "-" (text), as in the index (docs/reliability.md).
+  const auto dir = ft::temp_dir("cli-damage-status");
+  const std::string path = (dir / "wing.yaml").string();
+  std::ofstream(path)
+      << "ship: {name: wing barge, type: cargo, subdivision_length_m: 100, breadth_m: 20}\n"
+         "hull:\n  box: {length_m: 100, breadth_m: 20, depth_m: 10}\n"
+         "compartments:\n"
+         "  - {name: PORT, box: {x_m: [0, 50], y_m: [-10, 0], z_m: [0, 10]}, permeability: 0.95}\n"
+         "  - {name: STBD, box: {x_m: [0, 50], y_m: [0, 10], z_m: [0, 10]}, permeability: 0.95}\n"
+         "  - {name: FWD, box: {x_m: [50, 100], y_m: [-10, 10], z_m: [0, 10]}, permeability: 0.95}\n"
+         "loadcases:\n  - {name: LC, displacement_t: 10250, lcg_m: 50, tcg_m: 0, vcg_m: 7.5}\n"
+         "damage_cases:\n"
+         "  - {name: WING, compartments: [STBD]}\n"
+         "  - {name: ALL, compartments: [PORT, STBD, FWD]}\n";
+  const CliRun r = run("damage " + path + " --loadcase LC --all --json");
+  EXPECT_EQ(r.status, 3) << r.err;  // the sinking case has no answer
+  const json j = json::parse(r.out);
+  ASSERT_EQ(j["cases"].size(), 2u);
+  const json& wing = j["cases"][0];
+  const json& all = j["cases"][1];
+  EXPECT_EQ(wing["status"], "capsizes");
+  EXPECT_EQ(all["status"], "sinks");
+  // The capsize has a position (the unstable equilibrium the solver converged on) but no GZ curve.
+  EXPECT_GT(wing["heel_deg"].get<double>(), 30.0);
+  EXPECT_LT(wing["gm_m"].get<double>(), 0.0);
+  for (const char* key : {"gz_max_m", "heel_at_gz_max_deg", "theta_v_deg", "theta_v_by", "range_deg"}) {
+    ASSERT_TRUE(wing.contains(key)) << key;
+    EXPECT_TRUE(wing[key].is_null()) << key << " = " << wing[key];
+    ASSERT_TRUE(all.contains(key)) << key;
+    EXPECT_TRUE(all[key].is_null()) << key << " = " << all[key];
+  }
+  for (const char* key :
+       {"draft_m", "draft_aft_m", "draft_fwd_m", "heel_deg", "trim_m", "gm_m", "gm_lost_buoyancy_m",
+        "gm_added_weight_m", "gm_intact_displacement_m", "flood_water_t"}) {
+    ASSERT_TRUE(all.contains(key)) << key;
+    EXPECT_TRUE(all[key].is_null()) << key << " = " << all[key];
+    EXPECT_TRUE(wing[key].is_number()) << key;
+  }
+  const CliRun csv = run("damage " + path + " --loadcase LC --all --csv");
+  EXPECT_NE(csv.out.find("\nALL,PORT;STBD;FWD,sinks,,,,,,,\n"), std::string::npos) << csv.out;
+  const std::size_t wing_row = csv.out.find("\nWING,STBD,capsizes,");
+  ASSERT_NE(wing_row, std::string::npos) << csv.out;
+  const std::string wing_csv = csv.out.substr(wing_row + 1, csv.out.find('\n', wing_row + 1) - wing_row - 1);
+  ASSERT_GT(wing_csv.size(), 4u);
+  EXPECT_EQ(wing_csv.substr(wing_csv.size() - 3), ",,,") << wing_csv;  // GM, then three empty fields
+  EXPECT_NE(wing_csv[wing_csv.size() - 4], ',') << wing_csv;
+  EXPECT_EQ(std::count(wing_csv.begin(), wing_csv.end(), ','), 9) << wing_csv;
+  const CliRun text = run("damage " + path + " --loadcase LC --all");
+  const std::size_t row = text.out.find("WING ");
+  ASSERT_NE(row, std::string::npos) << text.out;
+  const std::string line = text.out.substr(row, text.out.find('\n', row) - row);
+  EXPECT_NE(line.find("       -       -       -"), std::string::npos) << line;
+  EXPECT_EQ(line.find("0.0000 "), std::string::npos) << line;
+}
+
 TEST(Cli, GzOfADamageCaseStartsAtTheDamagedEquilibrium) {
   const CliRun r = run("gz " + kBox + " --loadcase LC --damage D1 --heel 0:5:40 --json");
   ASSERT_EQ(r.status, 0) << r.err;

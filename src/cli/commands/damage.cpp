@@ -58,11 +58,15 @@ int run(const DamageOptions& o) {
         fmt::print("{:<10} {:<22} {:>22}\n", r.name, names, compartments::to_string(r.status));
         continue;
       }
-      fmt::print("{:<10} {:<22} {:>22} {:9.4f} {:8.3f} {:8.4f} {:8.4f} {:8.4f} {:7.2f} {:7.2f}\n", r.name,
-                 names, compartments::to_string(r.status), r.equilibrium.waterplane.draft_m,
+      // A capsize at a converged (unstable) heel has a position but no GZmax, θv or range: "-".
+      const bool gz = compartments::has_gz_figures(r.status);
+      fmt::print("{:<10} {:<22} {:>22} {:9.4f} {:8.3f} {:8.4f} {:8.4f} {:>8} {:>7} {:>7}\n", r.name, names,
+                 compartments::to_string(r.status), r.equilibrium.waterplane.draft_m,
                  shown(r.equilibrium.attitude.heel_rad * kDegPerRad, 3),
-                 shown(r.equilibrium.waterplane.trim_m, 4), r.equilibrium.gm_m, r.gz_max_m,
-                 r.theta_v_rad * kDegPerRad, r.range_rad * kDegPerRad);
+                 shown(r.equilibrium.waterplane.trim_m, 4), r.equilibrium.gm_m,
+                 gz ? fmt::format("{:.4f}", r.gz_max_m) : "-",
+                 gz ? fmt::format("{:.2f}", r.theta_v_rad * kDegPerRad) : "-",
+                 gz ? fmt::format("{:.2f}", r.range_rad * kDegPerRad) : "-");
     }
   }
   for (const auto& r : results)

@@ -40,12 +40,13 @@ void print_damage(const compartments::DamageResult& r) {
       "  GM {:.4f} m (lost buoyancy), {:.4f} m (added weight), {:.4f} m (on the intact displacement);"
       " flood water {:.1f} t\n",
       e.gm_m, r.gm_added_weight_m, r.gm_intact_displacement_m, r.flood_water_t);
-  fmt::print("  GZmax {:.4f} m at {:.1f}°, θv {:.2f}° ({}), range {:.2f}°\n", r.gz_max_m,
-             r.heel_at_gz_max_rad * kDegPerRad, r.theta_v_rad * kDegPerRad,
-             r.theta_v_by_opening
-                 ? "opening " + r.theta_v_opening
-                 : (r.vanishing_found ? std::string("GZ vanishes") : std::string("end of range")),
-             r.range_rad * kDegPerRad);
+  if (compartments::has_gz_figures(r.status))  // a capsize at an unstable heel has no GZ curve to describe
+    fmt::print("  GZmax {:.4f} m at {:.1f}°, θv {:.2f}° ({}), range {:.2f}°\n", r.gz_max_m,
+               r.heel_at_gz_max_rad * kDegPerRad, r.theta_v_rad * kDegPerRad,
+               r.theta_v_by_opening
+                   ? "opening " + r.theta_v_opening
+                   : (r.vanishing_found ? std::string("GZ vanishes") : std::string("end of range")),
+               r.range_rad * kDegPerRad);
   for (const auto& o : r.openings)
     if (o.immersed)
       fmt::print("  opening {} ({}) is under water at equilibrium\n", o.name,

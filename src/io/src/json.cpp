@@ -114,22 +114,30 @@ Json to_json(const compartments::DamageResult& r) {
   j["status"] = compartments::to_string(r.status);
   if (!r.message.empty()) j["message"] = r.message;
   j["method"] = r.method == compartments::FloodingMethod::lost_buoyancy ? "lost_buoyancy" : "added_weight";
-  j["draft_m"] = e.waterplane.draft_m;
-  j["draft_aft_m"] = e.draft_aft_m;
-  j["draft_fwd_m"] = e.draft_fwd_m;
-  j["heel_deg"] = e.attitude.heel_rad * kDegPerRad;
-  j["trim_m"] = e.waterplane.trim_m;
-  j["gm_m"] = r.method == compartments::FloodingMethod::added_weight ? r.gm_added_weight_m : e.gm_m;
-  j["gm_lost_buoyancy_m"] = e.gm_m;
-  j["gm_added_weight_m"] = r.gm_added_weight_m;
-  j["gm_intact_displacement_m"] = r.gm_intact_displacement_m;
-  j["flood_water_t"] = r.flood_water_t;
-  j["gz_max_m"] = r.gz_max_m;
-  j["heel_at_gz_max_deg"] = r.heel_at_gz_max_rad * kDegPerRad;
-  j["theta_v_deg"] = r.theta_v_rad * kDegPerRad;
-  j["theta_v_by"] = r.theta_v_by_opening ? "opening " + r.theta_v_opening
-                                         : (r.vanishing_found ? "gz" : "end of computed range");
-  j["range_deg"] = r.range_rad * kDegPerRad;
+  // The keys are always there; the figures are null where the status has none: no floating position (sinks,
+  // no equilibrium) leaves no draft, heel, trim or GM, and without a stable one (capsizes too) there is no
+  // GZmax, θv or range. They used to be the placeholders or the heel where a failed iteration stopped.
+  const bool floats = compartments::has_floating_position(r);
+  const bool gz = compartments::has_gz_figures(r.status);
+  auto floating = [&](double v) { return floats ? Json(v) : Json(nullptr); };
+  auto stable = [&](double v) { return gz ? Json(v) : Json(nullptr); };
+  j["draft_m"] = floating(e.waterplane.draft_m);
+  j["draft_aft_m"] = floating(e.draft_aft_m);
+  j["draft_fwd_m"] = floating(e.draft_fwd_m);
+  j["heel_deg"] = floating(e.attitude.heel_rad * kDegPerRad);
+  j["trim_m"] = floating(e.waterplane.trim_m);
+  j["gm_m"] = floating(r.method == compartments::FloodingMethod::added_weight ? r.gm_added_weight_m : e.gm_m);
+  j["gm_lost_buoyancy_m"] = floating(e.gm_m);
+  j["gm_added_weight_m"] = floating(r.gm_added_weight_m);
+  j["gm_intact_displacement_m"] = floating(r.gm_intact_displacement_m);
+  j["flood_water_t"] = floating(r.flood_water_t);
+  j["gz_max_m"] = stable(r.gz_max_m);
+  j["heel_at_gz_max_deg"] = stable(r.heel_at_gz_max_rad * kDegPerRad);
+  j["theta_v_deg"] = stable(r.theta_v_rad * kDegPerRad);
+  j["theta_v_by"] = !gz ? Json(nullptr)
+                        : Json(r.theta_v_by_opening ? "opening " + r.theta_v_opening
+                                                    : (r.vanishing_found ? "gz" : "end of computed range"));
+  j["range_deg"] = stable(r.range_rad * kDegPerRad);
   Json ops = Json::array();
   for (const auto& o : r.openings) {
     Json oj;
@@ -221,10 +229,15 @@ std::string damage_csv(const std::vector<compartments::DamageResult>& results) {
   for (const auto& r : results) {
     std::string names;
     for (const auto& c : r.compartments) names += (names.empty() ? "" : ";") + c;
-    csv += fmt::format("{},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", r.name, names,
-                       compartments::to_string(r.status), r.equilibrium.waterplane.draft_m,
-                       r.equilibrium.attitude.heel_rad * kDegPerRad, r.equilibrium.waterplane.trim_m,
-                       r.equilibrium.gm_m, r.gz_max_m, r.theta_v_rad * kDegPerRad, r.range_rad * kDegPerRad);
+    // Empty fields where the status has no such figure (as in to_json above).
+    const bool floats = compartments::has_floating_position(r), gz = compartments::has_gz_figures(r.status);
+    auto field = [](bool has, double v) { return has ? fmt::format("{:.10g}", v) : std::string(); };
+    csv += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", r.name, names, compartments::to_string(r.status),
+                       field(floats, r.equilibrium.waterplane.draft_m),
+                       field(floats, r.equilibrium.attitude.heel_rad * kDegPerRad),
+                       field(floats, r.equilibrium.waterplane.trim_m), field(floats, r.equilibrium.gm_m),
+                       field(gz, r.gz_max_m), field(gz, r.theta_v_rad * kDegPerRad),
+                       field(gz, r.range_rad * kDegPerRad));
   }
   return csv;
 }
