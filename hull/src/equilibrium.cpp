@@ -72,7 +72,8 @@ struct Evaluation {
   Eigen::Matrix3d jac_solid = Eigen::Matrix3d::Zero();  // same with the liquids frozen
   double waterplane_area = 0;
   Eigen::Vector3d waterplane_centroid = Eigen::Vector3d::Zero();
-  Eigen::Vector3d g = Eigen::Vector3d::Zero();  // centre of gravity at this attitude
+  Eigen::Vector3d g = Eigen::Vector3d::Zero();      // centre of gravity at this attitude
+  Eigen::Vector3d dg_dt = Eigen::Vector3d::Zero();  // its derivative in trim (the liquids moving)
   double free_surface_moment_tm = 0;
   bool exact = true;           // every liquid levelled to its volume tolerance (not one linearised step)
   ImmersedIntegrals buoyancy;  // of the hull less its flooded spaces at this plane
@@ -196,6 +197,7 @@ Evaluation evaluate(const System& s, double c, double t, double h, bool linearis
   e.waterplane_area = a;
   if (a > 0) e.waterplane_centroid = m / a;
   e.g = g;
+  e.dg_dt = dg_dt;
   e.free_surface_moment_tm = et.dot(free_surface * et);
   e.f << v - s.target_volume_m3, d.dot(el), d.dot(et);
   auto fill = [&](Eigen::Matrix3d& j, const Eigen::Vector3d& ddt, const Eigen::Vector3d& ddh) {
@@ -278,6 +280,32 @@ bool converged(const System& s, const EquilibriumOptions& o, const Eigen::Vector
          (!with_heel || std::abs(f[2]) <= lever_tol);
 }
 
+// The last Newton step of a fixed-heel solve, when it is this small (in trim angle, and in offset per metre
+// of the hull's length), is taken to first order from the evaluation it starts at instead of by a new
+// evaluation: the same rule as a liquid's level within kExactStepFraction of its volume. The neglected
+// terms are second order in the step: ½ (dA/dc) δc² for the volume, with δc ≤ 10⁻⁹·L (1.7·10⁻⁷ m on the
+// Ro-Ro) and dA/dc (the waterline's length over its wall slopes) of order 10² m, 10⁻¹² m³, four orders
+// below the 10⁻¹² volume tolerance's 2·10⁻⁸ m³; the moments alike with one more length.
+constexpr double kFirstOrderStep = 1e-9;
+
+// The evaluation at (c + dc, t + dt, h) to first order from `e` at (c, t, h), whose liquids are levelled
+// exactly: the residual f + J·(dc, dt); the volume and its moment by their exact derivatives (waterplane
+// area and moments, −cap·e_L for the moment in trim); G by the liquids' −F·e_L/Δ (F the free-surface
+// tensor). The waterplane's own integrals and the Jacobian stay those of `e` (their change is first order
+// in the step, 10⁻⁹ of their size: the next point's guess and the curve's slopes take them).
+Evaluation first_order_step(const Evaluation& e, double dc, double dt, double t, double h) {
+  Evaluation x = e;
+  const Eigen::Vector3d el(std::cos(t), -std::sin(t) * std::sin(h), -std::sin(t) * std::cos(h));
+  x.f += e.jac.col(0) * dc + e.jac.col(1) * dt;
+  const double dv = e.jac(0, 0) * dc + e.jac(0, 1) * dt;
+  x.volume += dv;
+  x.buoyancy.volume_m3 += dv;
+  x.buoyancy.volume_moment_m4 +=
+      e.buoyancy.waterplane_moment_m3 * dc - (e.buoyancy.waterplane_second_m4 * el) * dt;
+  x.g += e.dg_dt * dt;
+  return x;
+}
+
 struct Solution {
   bool ok = false;
   double c = 0, t = 0, h = 0;
@@ -289,7 +317,8 @@ struct Solution {
 Solution newton(const System& s, const EquilibriumOptions& o, double c, double t, double h, bool free_heel) {
   Solution sol;
   // Intermediate evaluations may linearise the liquids' levels; the one converged on is exact: a converged
-  // but inexact evaluation is repeated at the same point with every liquid levelled, and checked again.
+  // but inexact evaluation is repeated at the same point with every liquid levelled, and checked again. At a
+  // fixed heel, a last step within kFirstOrderStep is taken to first order from an exact evaluation.
   Evaluation e = evaluate(s, c, t, h, true);
   for (int it = 0; it < o.max_iterations; ++it) {
     sol.iterations = it + 1;
@@ -306,6 +335,21 @@ Solution newton(const System& s, const EquilibriumOptions& o, double c, double t
       step.head<2>() = j2.fullPivLu().solve(-e.f.head<2>());
     }
     if (!step.allFinite()) break;
+    auto small = [&](const Eigen::Vector3d& d) {
+      return std::abs(d[0]) <= kFirstOrderStep * s.length_m && std::abs(d[1]) <= kFirstOrderStep;
+    };
+    if (!free_heel && small(step)) {
+      if (!e.exact) {  // the first-order step starts from liquids levelled exactly
+        e = evaluate(s, c, t, h, false, &e);
+        if (converged(s, o, e.f, free_heel)) return {true, c, t, h, e, it + 1};
+        step.head<2>() = e.jac.topLeftCorner<2, 2>().fullPivLu().solve(-e.f.head<2>());
+      }
+      if (step.allFinite() && small(step)) {
+        const Evaluation x = first_order_step(e, step[0], step[1], t, h);
+        if (converged(s, o, x.f, free_heel)) return {true, c + step[0], t + step[1], h, x, it + 1};
+      }
+      if (!step.allFinite()) break;
+    }
     const double angle = std::max(std::abs(step[1]), std::abs(step[2]));
     if (angle > kMaxAngleStep_rad) step *= kMaxAngleStep_rad / angle;
     const double m0 = merit(s, e.f, free_heel);

@@ -155,3 +155,43 @@ TEST(GzCurve, HermiteGuessIsCloserThanTheTurnedPlane) {
   }
   EXPECT_LT(sum, sum_turned / 300);  // 1/1500 measured: the points between kinks are far better
 }
+
+TEST(GzPoint, EveryPointBalancesExactlyAtItsAttitude) {
+  // The transom hull (it trims as it heels) with two partly filled tanks, a GZ curve of 1° steps: most
+  // points end on a last Newton step of ≤ 10⁻⁹ taken to first order instead of by a new evaluation
+  // (equilibrium.cpp, kFirstOrderStep). Integrated afresh at each returned attitude, the body must balance
+  // to the solver's tolerances and give the returned GZ. The GZ differs from the fresh one only by the
+  // step's second-order terms (~10⁻¹⁵ m) and by the liquids' levels, each within 10⁻¹³ of its tank's
+  // volume (a moment of 10⁻¹³·V_tank·(tank extent), over Δ): that is the bound asserted.
+  const fh::Hull hull = ft::transom_hull();
+  const fh::Hull wing(ft::grid_box({40, 1, 3}, {70, 4.5, 10}, {3, 2, 2}), {30, 3.5, 7, 15});
+  const fh::Hull fore(ft::grid_box({75, -3.5, 2}, {90, 3.5, 5}, {2, 2, 1}), {15, 7, 3, 7.5});
+  const fh::Hydrostatics h = fh::hydrostatics(hull, {6.0, 0.0, 0.0}, {});
+  const double wing_t = 0.4 * wing.total_volume_m3() * 1.025, fore_t = 0.7 * fore.total_volume_m3() * 0.85;
+  fh::FloatingBody body;
+  body.hull = &hull;
+  body.liquids = {{&wing, 0.4 * wing.total_volume_m3(), 1.025}, {&fore, 0.7 * fore.total_volume_m3(), 0.85}};
+  body.fixed = {h.displacement_t - wing_t - fore_t, {h.lcb_m, -0.3, 5.0}};
+  const fh::Environment env;
+  const fh::EquilibriumOptions o;
+  const fh::GzCurve c = fh::gz_curve(body, heels(0, 1, 50), env, o);
+  ASSERT_EQ(c.status, fh::EquilibriumStatus::converged);
+  const double vt = body.displacement_t() / env.water_density_t_per_m3;
+  const double length = hull.particulars().length_m;
+  const double gz_bound = 1e-13 * (1.025 * wing.total_volume_m3() * 30 + 0.85 * fore.total_volume_m3() * 15) /
+                              body.displacement_t() +
+                          1e-14;
+  for (const fh::GzPoint& p : c.points) {
+    ASSERT_EQ(p.status, fh::EquilibriumStatus::converged) << p.heel_rad / kDeg;
+    const double st = std::sin(p.attitude.trim_angle_rad), ct = std::cos(p.attitude.trim_angle_rad);
+    const double sh = std::sin(p.heel_rad), ch = std::cos(p.heel_rad);
+    const Eigen::Vector3d n = fh::attitude_normal(p.heel_rad, p.attitude.trim_angle_rad);
+    const Eigen::Vector3d el(ct, -st * sh, -st * ch), et(0.0, ch, -sh);
+    const fh::ImmersedIntegrals in = fh::integrate_immersed(hull, n, p.attitude.offset_m);
+    const Eigen::Vector3d g = body.centre_of_gravity_m(n);
+    const Eigen::Vector3d d = in.volume_moment_m4 - in.volume_m3 * g;
+    EXPECT_LE(std::abs(in.volume_m3 - vt), o.volume_tolerance * vt) << p.heel_rad / kDeg;
+    EXPECT_LE(std::abs(d.dot(el)), o.lever_tolerance_m * length * vt) << p.heel_rad / kDeg;
+    EXPECT_NEAR(p.gz_m, -d.dot(et) / in.volume_m3, gz_bound) << p.heel_rad / kDeg;
+  }
+}
