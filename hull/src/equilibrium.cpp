@@ -284,9 +284,13 @@ bool converged(const System& s, const EquilibriumOptions& o, const Eigen::Vector
 // of the hull's length), is taken to first order from the evaluation it starts at instead of by a new
 // evaluation: the same rule as a liquid's level within kExactStepFraction of its volume. The neglected
 // terms are second order in the step: ½ (dA/dc) δc² for the volume, with δc ≤ 10⁻⁹·L (1.7·10⁻⁷ m on the
-// Ro-Ro) and dA/dc (the waterline's length over its wall slopes) of order 10² m, 10⁻¹² m³, four orders
-// below the 10⁻¹² volume tolerance's 2·10⁻⁸ m³; the moments alike with one more length.
+// Ro-Ro) and dA/dc the waterline's length over the slopes of the faces it crosses. A face at an angle α to
+// the waterplane adds its width over tan α to dA/dc, so the rule holds where no face is nearly parallel to
+// the plane: the heel is kept kMinTilt_rad away from upright and from the beam ends, where decks, tank tops,
+// bottoms and sides are (a 20 m wide deck at 10⁻³ rad adds 2·10⁴ m: 3·10⁻¹⁰ m³, against the 10⁻¹² volume
+// tolerance's 2·10⁻⁸ m³ on the Ro-Ro; a shell of 10² m gives 10⁻¹²). The moments alike, with one more length.
 constexpr double kFirstOrderStep = 1e-9;
+constexpr double kMinTilt_rad = 1e-3;
 
 // The evaluation at (c + dc, t + dt, h) to first order from `e` at (c, t, h), whose liquids are levelled
 // exactly: the residual f + J·(dc, dt); the volume and its moment by their exact derivatives (waterplane
@@ -320,6 +324,7 @@ Solution newton(const System& s, const EquilibriumOptions& o, double c, double t
   // but inexact evaluation is repeated at the same point with every liquid levelled, and checked again. At a
   // fixed heel, a last step within kFirstOrderStep is taken to first order from an exact evaluation.
   Evaluation e = evaluate(s, c, t, h, true);
+  const bool first_order = !free_heel && std::abs(std::sin(2.0 * h)) >= std::sin(2.0 * kMinTilt_rad);
   for (int it = 0; it < o.max_iterations; ++it) {
     sol.iterations = it + 1;
     if (converged(s, o, e.f, free_heel) && !e.exact) e = evaluate(s, c, t, h, false, &e);
@@ -338,7 +343,7 @@ Solution newton(const System& s, const EquilibriumOptions& o, double c, double t
     auto small = [&](const Eigen::Vector3d& d) {
       return std::abs(d[0]) <= kFirstOrderStep * s.length_m && std::abs(d[1]) <= kFirstOrderStep;
     };
-    if (!free_heel && small(step)) {
+    if (first_order && small(step)) {
       if (!e.exact) {  // the first-order step starts from liquids levelled exactly
         e = evaluate(s, c, t, h, false, &e);
         if (converged(s, o, e.f, free_heel)) return {true, c, t, h, e, it + 1};
@@ -518,8 +523,9 @@ Equilibrium make_result(const System& s, const Solution& sol) {
   const double slope = r.waterplane.trim_m / hp.length_m;
   r.draft_aft_m = r.waterplane.draft_m + slope * hp.x_reference_m;
   r.draft_fwd_m = r.waterplane.draft_m - slope * (hp.length_m - hp.x_reference_m);
-  // Every solve returns the evaluation at its (c, t, h), whose normal is attitude_normal(h, t) to the bit:
-  // its buoyancy integrals are this attitude's, and integrating them again would give the same numbers.
+  // A free-heel solve returns the evaluation at its (c, t, h) (never a first-order step, which only
+  // fixed-heel solves take), whose normal is attitude_normal(h, t) to the bit: its buoyancy integrals are
+  // this attitude's, and integrating them again would give the same numbers.
   const ImmersedIntegrals& in = sol.eval.buoyancy;
   r.centre_of_buoyancy_m = in.volume_moment_m4 / in.volume_m3;
   r.gm_m = gz_slope(sol.eval.jac, in.volume_m3);
