@@ -325,6 +325,19 @@ Solution newton(const System& s, const EquilibriumOptions& o, double c, double t
   // fixed heel, a last step within kFirstOrderStep is taken to first order from an exact evaluation.
   Evaluation e = evaluate(s, c, t, h, true);
   const bool first_order = !free_heel && std::abs(std::sin(2.0 * h)) >= std::sin(2.0 * kMinTilt_rad);
+  auto newton_step = [&](const Evaluation& ev) {
+    Eigen::Vector3d d = Eigen::Vector3d::Zero();
+    if (free_heel) {
+      d = ev.jac.fullPivLu().solve(-ev.f);
+    } else {
+      const Eigen::Matrix2d j2 = ev.jac.topLeftCorner<2, 2>();
+      d.head<2>() = j2.fullPivLu().solve(-ev.f.head<2>());
+    }
+    return d;
+  };
+  auto small = [&](const Eigen::Vector3d& d) {
+    return std::abs(d[0]) <= kFirstOrderStep * s.length_m && std::abs(d[1]) <= kFirstOrderStep;
+  };
   for (int it = 0; it < o.max_iterations; ++it) {
     sol.iterations = it + 1;
     if (converged(s, o, e.f, free_heel) && !e.exact) e = evaluate(s, c, t, h, false, &e);
@@ -332,28 +345,19 @@ Solution newton(const System& s, const EquilibriumOptions& o, double c, double t
       sol = {true, c, t, h, e, it + 1};
       return sol;
     }
-    Eigen::Vector3d step = Eigen::Vector3d::Zero();
-    if (free_heel) {
-      step = e.jac.fullPivLu().solve(-e.f);
-    } else {
-      const Eigen::Matrix2d j2 = e.jac.topLeftCorner<2, 2>();
-      step.head<2>() = j2.fullPivLu().solve(-e.f.head<2>());
-    }
+    Eigen::Vector3d step = newton_step(e);
     if (!step.allFinite()) break;
-    auto small = [&](const Eigen::Vector3d& d) {
-      return std::abs(d[0]) <= kFirstOrderStep * s.length_m && std::abs(d[1]) <= kFirstOrderStep;
-    };
     if (first_order && small(step)) {
       if (!e.exact) {  // the first-order step starts from liquids levelled exactly
         e = evaluate(s, c, t, h, false, &e);
         if (converged(s, o, e.f, free_heel)) return {true, c, t, h, e, it + 1};
-        step.head<2>() = e.jac.topLeftCorner<2, 2>().fullPivLu().solve(-e.f.head<2>());
+        step = newton_step(e);
+        if (!step.allFinite()) break;
       }
-      if (step.allFinite() && small(step)) {
+      if (small(step)) {
         const Evaluation x = first_order_step(e, step[0], step[1], t, h);
         if (converged(s, o, x.f, free_heel)) return {true, c + step[0], t + step[1], h, x, it + 1};
       }
-      if (!step.allFinite()) break;
     }
     const double angle = std::max(std::abs(step[1]), std::abs(step[2]));
     if (angle > kMaxAngleStep_rad) step *= kMaxAngleStep_rad / angle;
