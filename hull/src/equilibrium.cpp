@@ -11,6 +11,7 @@
 // The derivatives follow from moving the plane: dV = ∫cap (dc - dn·p) dA, d∫p dV = ∫cap p (dc - dn·p) dA,
 // so the Jacobian needs only the waterplane area, first and second moments (ImmersedIntegrals).
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -43,6 +44,25 @@ const char* to_string(EquilibriumStatus s) {
 namespace {
 
 constexpr double kMaxAngleStep_rad = 0.15;
+
+// The value at `at` of the polynomial of degree 2m − 1 with the values f[i] and slopes df[i] at the m
+// distinct nodes x[i] (Hermite interpolation, Newton's divided differences with each node taken twice).
+double hermite_at(const double* x, const double* f, const double* df, std::size_t m, double at) {
+  constexpr std::size_t kMax = 6;
+  double z[kMax], q[kMax][kMax];
+  const std::size_t n = 2 * m;
+  for (std::size_t i = 0; i < m; ++i) {
+    z[2 * i] = z[2 * i + 1] = x[i];
+    q[2 * i][0] = q[2 * i + 1][0] = f[i];
+    q[2 * i + 1][1] = df[i];
+    if (i > 0) q[2 * i][1] = (f[i] - f[i - 1]) / (x[i] - x[i - 1]);
+  }
+  for (std::size_t k = 2; k < n; ++k)
+    for (std::size_t r = k; r < n; ++r) q[r][k] = (q[r][k - 1] - q[r - 1][k - 1]) / (z[r] - z[r - k]);
+  double value = q[n - 1][n - 1];
+  for (std::size_t r = n - 1; r-- > 0;) value = q[r][r] + (at - z[r]) * value;
+  return value;
+}
 
 struct System {
   const FloatingBody& body;
@@ -516,6 +536,85 @@ std::string sinks_message(const System& s) {
   return m.str();
 }
 
+// How many points of a curve the liquids' starting levels are extrapolated from (as next_gz_guess's).
+constexpr std::size_t kCurveLevelPoints = 3;
+
+// The first level of each liquid at the GZ point (heel, guessed trim) starts on the offset the Hermite
+// polynomial through the last points' offsets and slopes gives (LiquidLevelHints::along_curve), as a
+// surface centre moved along the new normal: the plane through it with that normal has that offset. With
+// fewer than two usable points, or out of order, the centres stay as they are (the plane through the last
+// centre, right to second order in the heel step).
+void start_levels_along_curve(const System& s, const LiquidLevelHints& hints, double heel, double trim) {
+  const std::vector<LiquidLevelHints::CurvePoint>& pts = hints.along_curve;
+  const std::size_t nl = s.body.liquids.size();
+  std::size_t m = 0;
+  const LiquidLevelHints::CurvePoint* p[kCurveLevelPoints];
+  for (std::size_t k = pts.size(); k-- > 0 && m < kCurveLevelPoints;) {
+    const LiquidLevelHints::CurvePoint& q = pts[k];
+    if (q.offset_m.size() != nl || q.offset_slope_m_per_rad.size() != nl || std::abs(heel - q.heel_rad) > 0.2)
+      break;
+    const double last = m == 0 ? heel : p[m - 1]->heel_rad;
+    if (!((q.heel_rad < last && heel > pts.back().heel_rad) ||
+          (q.heel_rad > last && heel < pts.back().heel_rad)))
+      break;
+    p[m++] = &q;
+  }
+  if (m < 2 || s.surface_centres.size() != nl) return;
+  const Eigen::Vector3d n = attitude_normal(heel, trim);
+  double x[kCurveLevelPoints], f[kCurveLevelPoints], df[kCurveLevelPoints];
+  for (std::size_t i = 0; i < nl; ++i) {
+    Eigen::Vector3d& centre = s.surface_centres[i];
+    if (!centre.allFinite()) continue;
+    bool usable = true;
+    for (std::size_t a = 0; a < m; ++a) {
+      x[a] = p[a]->heel_rad;
+      f[a] = p[a]->offset_m[i];
+      df[a] = p[a]->offset_slope_m_per_rad[i];
+      usable = usable && std::isfinite(f[a]) && std::isfinite(df[a]);
+    }
+    if (!usable) continue;
+    const double offset = hermite_at(x, f, df, m, heel);
+    if (std::isfinite(offset)) centre += (offset - n.dot(centre)) * n;
+  }
+}
+
+// After a GZ point: each liquid's offset at the point's attitude (the plane through its surface centre with
+// the final normal, which a first-order last step moved by 10⁻⁹ at most) and its slope along the curve,
+// x̄·dn/dφ with dn/dφ = ∂n/∂h + ∂n/∂t · dt/dφ. A point that did not converge ends the extrapolation.
+void record_levels_along_curve(const System& s, const GzPoint& p, LiquidLevelHints& hints) {
+  if (p.status != EquilibriumStatus::converged || !std::isfinite(p.trim_slope)) {
+    hints.along_curve.clear();
+    return;
+  }
+  const double h = p.attitude.heel_rad, t = p.attitude.trim_angle_rad;
+  const Eigen::Vector3d n = attitude_normal(h, t);
+  const Eigen::Vector3d dn_dh(0.0, std::cos(t) * std::cos(h), -std::cos(t) * std::sin(h));
+  const Eigen::Vector3d dn_dt(std::cos(t), -std::sin(t) * std::sin(h), -std::sin(t) * std::cos(h));
+  const Eigen::Vector3d dn = dn_dh + dn_dt * p.trim_slope;
+  // The oldest record is reused once there are three (its vectors keep their storage: no allocation along
+  // a curve after its third point).
+  std::vector<LiquidLevelHints::CurvePoint>& kept = hints.along_curve;
+  if (kept.size() >= kCurveLevelPoints)
+    std::rotate(kept.begin(), kept.begin() + 1, kept.end());
+  else
+    kept.emplace_back();
+  LiquidLevelHints::CurvePoint& c = kept.back();
+  c.heel_rad = h;
+  const std::size_t nl = s.surface_centres.size();
+  c.offset_m.assign(nl, std::numeric_limits<double>::quiet_NaN());
+  c.offset_slope_m_per_rad.assign(nl, std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t i = 0; i < nl; ++i) {
+    const Eigen::Vector3d& centre = s.surface_centres[i];
+    const LiquidLoad& l = s.body.liquids[i];
+    // Only a liquid with a free surface at this point: an empty or pressed-full one has no level to follow.
+    if (!centre.allFinite() || !(l.volume_m3 > 0.0) ||
+        !(s.liquids[i].state.integrals.waterplane_area_m2 > 0.0))
+      continue;
+    c.offset_m[i] = n.dot(centre);
+    c.offset_slope_m_per_rad[i] = centre.dot(dn);
+  }
+}
+
 Equilibrium make_result(const System& s, const Solution& sol) {
   Equilibrium r;
   r.status = sol.ok ? EquilibriumStatus::converged : EquilibriumStatus::no_equilibrium;
@@ -708,6 +807,7 @@ GzPoint gz_at_heel(const FloatingBody& body, double heel_rad, const Environment&
     return p;
   }
   const double t = guess ? guess->trim_angle_rad : 0.0;
+  if (hints && guess) start_levels_along_curve(s, *hints, heel_rad, t);
   int evals = 0;
   // With a guess (the previous point of a curve, its plane turned about the old waterplane centroid) Newton
   // starts from it directly: the volume there is already right to second order in the heel step.
@@ -730,6 +830,7 @@ GzPoint gz_at_heel(const FloatingBody& body, double heel_rad, const Environment&
       p.trim_slope = slope[1];
     }
   }
+  if (hints) record_levels_along_curve(s, p, *hints);
   p.keel_draft_m = deepest_point_depth_m(
       *body.hull, attitude_normal(p.attitude.heel_rad, p.attitude.trim_angle_rad), p.attitude.offset_m);
   return p;
@@ -746,9 +847,10 @@ GzCurve gz_curve(const FloatingBody& body, const std::vector<double>& heels_rad,
   curve.status = EquilibriumStatus::converged;
   curve.points.reserve(heels_rad.size());
   const GzPoint* prev = nullptr;
+  LiquidLevelHints hints;  // each point's levels start from the last points'
   for (double heel : heels_rad) {
     const std::optional<Attitude> guess = prev ? next_gz_guess(curve.points, heel) : std::nullopt;
-    GzPoint p = gz_at_heel(body, heel, env, options, guess ? &*guess : nullptr);
+    GzPoint p = gz_at_heel(body, heel, env, options, guess ? &*guess : nullptr, &hints);
     if (p.status != EquilibriumStatus::converged && curve.status == EquilibriumStatus::converged) {
       curve.status = p.status;
       curve.message = std::string("GZ not found at heel ") + std::to_string(heel * 180.0 / kPi) + "°";
@@ -812,29 +914,6 @@ std::optional<Attitude> next_gz_guess(const GzPoint& prev, double heel) {
   guess.offset_m = attitude_normal(heel, guess.trim_angle_rad).dot(prev.waterplane_centroid_m);
   return guess;
 }
-
-namespace {
-
-// The value at `at` of the polynomial of degree 2m − 1 with the values f[i] and slopes df[i] at the m
-// distinct nodes x[i] (Hermite interpolation, Newton's divided differences with each node taken twice).
-double hermite_at(const double* x, const double* f, const double* df, std::size_t m, double at) {
-  constexpr std::size_t kMax = 6;
-  double z[kMax], q[kMax][kMax];
-  const std::size_t n = 2 * m;
-  for (std::size_t i = 0; i < m; ++i) {
-    z[2 * i] = z[2 * i + 1] = x[i];
-    q[2 * i][0] = q[2 * i + 1][0] = f[i];
-    q[2 * i + 1][1] = df[i];
-    if (i > 0) q[2 * i][1] = (f[i] - f[i - 1]) / (x[i] - x[i - 1]);
-  }
-  for (std::size_t k = 2; k < n; ++k)
-    for (std::size_t r = k; r < n; ++r) q[r][k] = (q[r][k - 1] - q[r - 1][k - 1]) / (z[r] - z[r - k]);
-  double value = q[n - 1][n - 1];
-  for (std::size_t r = n - 1; r-- > 0;) value = q[r][r] + (at - z[r]) * value;
-  return value;
-}
-
-}  // namespace
 
 std::optional<Attitude> next_gz_guess(const std::vector<GzPoint>& curve, double heel) {
   if (curve.empty()) return std::nullopt;

@@ -195,3 +195,59 @@ TEST(GzPoint, EveryPointBalancesExactlyAtItsAttitude) {
     EXPECT_NEAR(p.gz_m, -d.dot(et) / in.volume_m3, gz_bound) << p.heel_rad / kDeg;
   }
 }
+
+TEST(GzCurve, LiquidLevelsAlongTheCurveAreTheLevelsAndTheirSlopes) {
+  // What gz_at_heel keeps of each liquid along a curve (LiquidLevelHints::along_curve), from which the next
+  // point's first levels start: the level's offset at the point's attitude and its slope in heel along the
+  // curve. Checked against level_liquid afresh at the attitude and against central differences along the
+  // curve; and the curve with those starts against points computed without any (each level converges to
+  // its tolerance wherever it starts, so the GZ agree to the liquids' level tolerance).
+  const fh::Hull hull = ft::transom_hull();
+  const fh::Hull wing(ft::grid_box({40, 1, 3}, {70, 4.5, 10}, {3, 2, 2}), {30, 3.5, 7, 15});
+  const fh::Hull fore(ft::grid_box({75, -3.5, 2}, {90, 3.5, 5}, {2, 2, 1}), {15, 7, 3, 7.5});
+  const fh::Hydrostatics h = fh::hydrostatics(hull, {6.0, 0.0, 0.0}, {});
+  const double wing_t = 0.4 * wing.total_volume_m3() * 1.025, fore_t = 0.7 * fore.total_volume_m3() * 0.85;
+  fh::FloatingBody body;
+  body.hull = &hull;
+  body.liquids = {{&wing, 0.4 * wing.total_volume_m3(), 1.025}, {&fore, 0.7 * fore.total_volume_m3(), 0.85}};
+  body.fixed = {h.displacement_t - wing_t - fore_t, {h.lcb_m, -0.3, 5.0}};
+  const fh::Environment env;
+  const fh::GzCurve c = fh::gz_curve(body, heels(0, 1, 30), env);
+  ASSERT_EQ(c.status, fh::EquilibriumStatus::converged);
+  const double gz_bound = 1e-13 * (1.025 * wing.total_volume_m3() * 30 + 0.85 * fore.total_volume_m3() * 15) /
+                              body.displacement_t() +
+                          1e-14;
+  fh::LiquidLevelHints hints;
+  std::vector<fh::GzPoint> curve;
+  int checked = 0;
+  for (const double heel : heels(0, 1, 30)) {
+    const std::optional<fh::Attitude> guess = fh::next_gz_guess(curve, heel);
+    curve.push_back(fh::gz_at_heel(body, heel, env, {}, guess ? &*guess : nullptr, &hints));
+    const fh::GzPoint& p = curve.back();
+    ASSERT_EQ(p.status, fh::EquilibriumStatus::converged) << heel / kDeg;
+    // The same curve as gz_curve's (which keeps its hints the same way), and a point without any start.
+    EXPECT_EQ(p.gz_m, c.points[curve.size() - 1].gz_m) << heel / kDeg;
+    const fh::GzPoint cold = fh::gz_at_heel(body, heel, env, {}, guess ? &*guess : nullptr);
+    EXPECT_NEAR(p.gz_m, cold.gz_m, gz_bound + 1e-10 * hull.particulars().length_m) << heel / kDeg;
+    ASSERT_FALSE(hints.along_curve.empty());
+    const fh::LiquidLevelHints::CurvePoint& kept = hints.along_curve.back();
+    EXPECT_EQ(kept.heel_rad, heel);
+    ASSERT_LE(hints.along_curve.size(), 3u);
+    auto level_at = [&](std::size_t i, double dh) {
+      const double t = p.attitude.trim_angle_rad + p.trim_slope * dh;
+      return fh::level_liquid(body.liquids[i], fh::attitude_normal(heel + dh, t), 0.0).offset_m;
+    };
+    for (std::size_t i = 0; i < body.liquids.size(); ++i) {
+      // The level to its 10⁻¹³ volume tolerance: offsets within 10⁻¹³·V/A of each other (A ≥ 30 m²).
+      EXPECT_NEAR(kept.offset_m[i], level_at(i, 0.0), 1e-12) << heel / kDeg << " liquid " << i;
+      if (heel < 1.5 * kDeg) continue;  // the slope at upright, where the central difference crosses it
+      const double d = 1e-5;
+      const double slope = (level_at(i, d) - level_at(i, -d)) / (2 * d);
+      // The difference's error: d²/6 times the third derivative (~1 m per rad³ here) plus the levels' 10⁻¹²
+      // m over 2·10⁻⁵; where a vertex lies within d the difference straddles a kink in the curvature.
+      EXPECT_NEAR(kept.offset_slope_m_per_rad[i], slope, 1e-6 + 1e-4 * std::abs(slope)) << heel / kDeg;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 50);
+}

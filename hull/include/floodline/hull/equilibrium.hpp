@@ -67,6 +67,17 @@ const char* to_string(EquilibriumStatus s);
 // holds.
 struct LiquidLevelHints {
   std::vector<Eigen::Vector3d> surface_centres_m;  // per liquid of the body; empty: no hint yet
+  // Along a GZ curve (gz_at_heel keeps it): each liquid's level offset at the last converged points (up to
+  // three, in the order computed) and its slope in heel along the curve, d(offset)/d(heel) = x̄·dn/dφ with
+  // x̄ its free surface's centre and dn/dφ the normal's change with the heel and the trim that follows it.
+  // From two points on, a point's first level starts where the polynomial through those values and slopes
+  // puts it (as next_gz_guess does for the attitude): right to the fourth order in the heel step instead of
+  // the second, so the first evaluation's one-integration levels are close enough for Newton's next step.
+  struct CurvePoint {
+    double heel_rad = 0.0;
+    std::vector<double> offset_m, offset_slope_m_per_rad;  // per liquid; NaN where it has no free surface
+  };
+  std::vector<CurvePoint> along_curve;
 };
 
 struct Equilibrium {
