@@ -6,9 +6,12 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <string>
+#include <system_error>
+#include <vector>
 
 #include "floodline/hull/hull.hpp"
 #include "floodline/hull/mesh.hpp"
@@ -146,10 +149,25 @@ inline hull::TriangleMesh joined(const hull::TriangleMesh& a, const hull::Triang
 
 // A folder of this test process's own: CTest runs the tests of one binary as separate processes in
 // parallel, and two of them writing the same file was a race (a test read another's half-written ship).
+// Removed with everything in it when the process ends (one folder per test process had left thousands in
+// /tmp after a few runs); FLOODLINE_KEEP_TEST_FILES=1 keeps them, to look at what a failing test wrote.
 inline std::filesystem::path temp_dir(const std::string& name) {
+  struct Created {
+    std::vector<std::filesystem::path> dirs;
+    ~Created() {
+      const char* keep = std::getenv("FLOODLINE_KEEP_TEST_FILES");
+      if (keep && *keep && std::string(keep) != "0") return;
+      for (const auto& d : dirs) {
+        std::error_code ec;  // a folder already gone is not an error at exit
+        std::filesystem::remove_all(d, ec);
+      }
+    }
+  };
+  static Created created;
   auto d = std::filesystem::temp_directory_path() /
            ("floodline-test-" + name + "-" + std::to_string(static_cast<long>(::getpid())));
   std::filesystem::create_directories(d);
+  if (std::find(created.dirs.begin(), created.dirs.end(), d) == created.dirs.end()) created.dirs.push_back(d);
   return d;
 }
 
