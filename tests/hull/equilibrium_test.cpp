@@ -19,6 +19,24 @@ std::vector<double> heels(double a, double step, double b) {
   for (double x = a; x <= b + 1e-9; x += step) h.push_back(x * kDeg);
   return h;
 }
+
+// The transom hull (it trims as it heels) with two partly filled tanks: a wing tank 40 % full of sea water
+// and a forward tank 70 % full of oil, G off the centreline.
+struct TransomWithTanks {
+  fh::Hull hull = ft::transom_hull();
+  fh::Hull wing{ft::grid_box({40, 1, 3}, {70, 4.5, 10}, {3, 2, 2}), {30, 3.5, 7, 15}};
+  fh::Hull fore{ft::grid_box({75, -3.5, 2}, {90, 3.5, 5}, {2, 2, 1}), {15, 7, 3, 7.5}};
+  fh::FloatingBody body;
+  TransomWithTanks() {
+    const fh::Hydrostatics h = fh::hydrostatics(hull, {6.0, 0.0, 0.0}, {});
+    const double wing_t = 0.4 * wing.total_volume_m3() * 1.025, fore_t = 0.7 * fore.total_volume_m3() * 0.85;
+    body.hull = &hull;
+    body.liquids = {{&wing, 0.4 * wing.total_volume_m3(), 1.025},
+                    {&fore, 0.7 * fore.total_volume_m3(), 0.85}};
+    body.fixed = {h.displacement_t - wing_t - fore_t, {h.lcb_m, -0.3, 5.0}};
+  }
+  TransomWithTanks(const TransomWithTanks&) = delete;  // the body points into this object
+};
 }  // namespace
 
 TEST(GzCurve, BoxBargeSummary) {
@@ -163,15 +181,9 @@ TEST(GzPoint, EveryPointBalancesExactlyAtItsAttitude) {
   // to the solver's tolerances and give the returned GZ. The GZ differs from the fresh one only by the
   // step's second-order terms (~10⁻¹⁵ m) and by the liquids' levels, each within 10⁻¹³ of its tank's
   // volume (a moment of 10⁻¹³·V_tank·(tank extent), over Δ): that is the bound asserted.
-  const fh::Hull hull = ft::transom_hull();
-  const fh::Hull wing(ft::grid_box({40, 1, 3}, {70, 4.5, 10}, {3, 2, 2}), {30, 3.5, 7, 15});
-  const fh::Hull fore(ft::grid_box({75, -3.5, 2}, {90, 3.5, 5}, {2, 2, 1}), {15, 7, 3, 7.5});
-  const fh::Hydrostatics h = fh::hydrostatics(hull, {6.0, 0.0, 0.0}, {});
-  const double wing_t = 0.4 * wing.total_volume_m3() * 1.025, fore_t = 0.7 * fore.total_volume_m3() * 0.85;
-  fh::FloatingBody body;
-  body.hull = &hull;
-  body.liquids = {{&wing, 0.4 * wing.total_volume_m3(), 1.025}, {&fore, 0.7 * fore.total_volume_m3(), 0.85}};
-  body.fixed = {h.displacement_t - wing_t - fore_t, {h.lcb_m, -0.3, 5.0}};
+  const TransomWithTanks ship;
+  const fh::FloatingBody& body = ship.body;
+  const fh::Hull &hull = ship.hull, &wing = ship.wing, &fore = ship.fore;
   const fh::Environment env;
   const fh::EquilibriumOptions o;
   const fh::GzCurve c = fh::gz_curve(body, heels(0, 1, 50), env, o);
@@ -202,15 +214,9 @@ TEST(GzCurve, LiquidLevelsAlongTheCurveAreTheLevelsAndTheirSlopes) {
   // curve. Checked against level_liquid afresh at the attitude and against central differences along the
   // curve; and the curve with those starts against points computed without any (each level converges to
   // its tolerance wherever it starts, so the GZ agree to the liquids' level tolerance).
-  const fh::Hull hull = ft::transom_hull();
-  const fh::Hull wing(ft::grid_box({40, 1, 3}, {70, 4.5, 10}, {3, 2, 2}), {30, 3.5, 7, 15});
-  const fh::Hull fore(ft::grid_box({75, -3.5, 2}, {90, 3.5, 5}, {2, 2, 1}), {15, 7, 3, 7.5});
-  const fh::Hydrostatics h = fh::hydrostatics(hull, {6.0, 0.0, 0.0}, {});
-  const double wing_t = 0.4 * wing.total_volume_m3() * 1.025, fore_t = 0.7 * fore.total_volume_m3() * 0.85;
-  fh::FloatingBody body;
-  body.hull = &hull;
-  body.liquids = {{&wing, 0.4 * wing.total_volume_m3(), 1.025}, {&fore, 0.7 * fore.total_volume_m3(), 0.85}};
-  body.fixed = {h.displacement_t - wing_t - fore_t, {h.lcb_m, -0.3, 5.0}};
+  const TransomWithTanks ship;
+  const fh::FloatingBody& body = ship.body;
+  const fh::Hull &hull = ship.hull, &wing = ship.wing, &fore = ship.fore;
   const fh::Environment env;
   const fh::GzCurve c = fh::gz_curve(body, heels(0, 1, 30), env);
   ASSERT_EQ(c.status, fh::EquilibriumStatus::converged);
