@@ -64,6 +64,24 @@ double hermite_at(const double* x, const double* f, const double* df, std::size_
   return value;
 }
 
+// The last points of a curve (up to `max`, the latest first) that `usable` accepts, lying within 0.2 rad of
+// `heel` on one side of it and in order: the nodes a polynomial may extrapolate from to `heel`.
+template <class Point, class Usable>
+std::size_t nodes_before(const std::vector<Point>& curve, double heel, Usable usable, const Point** out,
+                         std::size_t max) {
+  std::size_t m = 0;
+  for (std::size_t k = curve.size(); k-- > 0 && m < max;) {
+    const Point& q = curve[k];
+    if (!usable(q) || std::abs(heel - q.heel_rad) > 0.2) break;
+    const double last = m == 0 ? heel : out[m - 1]->heel_rad;
+    if (!((q.heel_rad < last && heel > curve.back().heel_rad) ||
+          (q.heel_rad > last && heel < curve.back().heel_rad)))
+      break;  // not on one side, in order
+    out[m++] = &q;
+  }
+  return m;
+}
+
 struct System {
   const FloatingBody& body;
   double target_volume_m3;       // ∇ = Δ/ρ
@@ -545,20 +563,14 @@ constexpr std::size_t kCurveLevelPoints = 3;
 // fewer than two usable points, or out of order, the centres stay as they are (the plane through the last
 // centre, right to second order in the heel step).
 void start_levels_along_curve(const System& s, const LiquidLevelHints& hints, double heel, double trim) {
-  const std::vector<LiquidLevelHints::CurvePoint>& pts = hints.along_curve;
   const std::size_t nl = s.body.liquids.size();
-  std::size_t m = 0;
   const LiquidLevelHints::CurvePoint* p[kCurveLevelPoints];
-  for (std::size_t k = pts.size(); k-- > 0 && m < kCurveLevelPoints;) {
-    const LiquidLevelHints::CurvePoint& q = pts[k];
-    if (q.offset_m.size() != nl || q.offset_slope_m_per_rad.size() != nl || std::abs(heel - q.heel_rad) > 0.2)
-      break;
-    const double last = m == 0 ? heel : p[m - 1]->heel_rad;
-    if (!((q.heel_rad < last && heel > pts.back().heel_rad) ||
-          (q.heel_rad > last && heel < pts.back().heel_rad)))
-      break;
-    p[m++] = &q;
-  }
+  const std::size_t m = nodes_before(
+      hints.along_curve, heel,
+      [&](const LiquidLevelHints::CurvePoint& q) {
+        return q.offset_m.size() == nl && q.offset_slope_m_per_rad.size() == nl;
+      },
+      p, kCurveLevelPoints);
   if (m < 2 || s.surface_centres.size() != nl) return;
   const Eigen::Vector3d n = attitude_normal(heel, trim);
   double x[kCurveLevelPoints], f[kCurveLevelPoints], df[kCurveLevelPoints];
@@ -927,19 +939,14 @@ std::optional<Attitude> next_gz_guess(const std::vector<GzPoint>& curve, double 
   // its GZ points after the first take 2.74 evaluations on average instead of 2.90 with the cubic through
   // four values.
   constexpr std::size_t kMaxPoints = 3;
-  std::size_t m = 0;
   const GzPoint* p[kMaxPoints];
-  for (std::size_t k = curve.size(); k-- > 0 && m < kMaxPoints;) {
-    const GzPoint& q = curve[k];
-    if (q.status != EquilibriumStatus::converged || std::abs(heel - q.heel_rad) > 0.2 ||
-        !std::isfinite(q.offset_slope_m_per_rad) || !std::isfinite(q.trim_slope))
-      break;
-    const double last = m == 0 ? heel : p[m - 1]->heel_rad;
-    if (!((q.heel_rad < last && heel > curve.back().heel_rad) ||
-          (q.heel_rad > last && heel < curve.back().heel_rad)))
-      break;  // not on one side, in order
-    p[m++] = &q;
-  }
+  const std::size_t m = nodes_before(
+      curve, heel,
+      [](const GzPoint& q) {
+        return q.status == EquilibriumStatus::converged && std::isfinite(q.offset_slope_m_per_rad) &&
+               std::isfinite(q.trim_slope);
+      },
+      p, kMaxPoints);
   if (!guess || m < 2) return guess;
   double x[kMaxPoints], trim[kMaxPoints], dtrim[kMaxPoints], offset[kMaxPoints], doffset[kMaxPoints];
   for (std::size_t a = 0; a < m; ++a) {
