@@ -287,12 +287,18 @@ DamageResult assess_stability(DamageResult r, const hull::FloatingBody& body, co
   // Each point's liquid levels start from the previous point's, the first from the equilibrium's own.
   hull::LiquidLevelHints hints = e.liquid_levels;
   for (std::size_t k = 0; k < heels.size(); ++k) {
-    // The first point is the equilibrium itself (heel θe): Newton starts on its plane, where the volume and
-    // the trimming moment already meet the tolerances, instead of searching the volume from scratch.
-    const std::optional<hull::Attitude> guess =
-        k > 0 ? hull::next_gz_guess(r.gz, heels[k]) : std::optional<hull::Attitude>(e.attitude);
-    r.gz.push_back(
-        hull::gz_at_heel(body, heels[k], env, options.equilibrium, guess ? &*guess : nullptr, &hints));
+    // The first point is the equilibrium itself (heel θe): the point its solve ended on (converged, at this
+    // very attitude), or where that is not at hand, Newton from its plane, where the volume and the trimming
+    // moment already meet the tolerances.
+    if (k == 0 && e.gz_point.status == hull::EquilibriumStatus::converged &&
+        e.gz_point.heel_rad == heels[0]) {
+      r.gz.push_back(e.gz_point);
+    } else {
+      const std::optional<hull::Attitude> guess =
+          k > 0 ? hull::next_gz_guess(r.gz, heels[k]) : std::optional<hull::Attitude>(e.attitude);
+      r.gz.push_back(
+          hull::gz_at_heel(body, heels[k], env, options.equilibrium, guess ? &*guess : nullptr, &hints));
+    }
     const hull::GzPoint& p = r.gz.back();
     const bool stopping = options.stop_range_deg > 0;
     if (p.status != hull::EquilibriumStatus::converged) break;

@@ -554,6 +554,32 @@ std::string sinks_message(const System& s) {
   return m.str();
 }
 
+// The GZ point at `heel_rad` that a solve ended on (a fixed-heel one, or a free one whose heel it is): GZ
+// from its heel residual, the attitude, and the slopes of the free-trim curve there.
+GzPoint gz_point_of(const System& s, const Solution& sol, double heel_rad) {
+  GzPoint p;
+  p.heel_rad = heel_rad;
+  p.status = sol.ok ? EquilibriumStatus::converged : EquilibriumStatus::no_equilibrium;
+  p.gz_m = -sol.eval.f[2] / sol.eval.volume;
+  p.attitude = {heel_rad, sol.t, sol.c};
+  const std::optional<Waterplane> wp = to_waterplane(p.attitude, s.body.hull->particulars());
+  p.waterplane_defined = wp.has_value();
+  p.waterplane = wp.value_or(Waterplane{0.0, heel_rad, 0.0});
+  p.waterplane_centroid_m = sol.eval.waterplane_centroid;
+  if (sol.ok) {
+    // d(c, t)/dh with f1 = f2 = 0 held: J2·(dc, dt) = −(∂f1/∂h, ∂f2/∂h), J2 the (c, t) block.
+    const Eigen::Vector2d slope =
+        sol.eval.jac.topLeftCorner<2, 2>().fullPivLu().solve(-sol.eval.jac.block<2, 1>(0, 2));
+    if (slope.allFinite()) {
+      p.offset_slope_m_per_rad = slope[0];
+      p.trim_slope = slope[1];
+    }
+  }
+  p.keel_draft_m = deepest_point_depth_m(
+      *s.body.hull, attitude_normal(p.attitude.heel_rad, p.attitude.trim_angle_rad), p.attitude.offset_m);
+  return p;
+}
+
 // How many points of a curve the liquids' starting levels are extrapolated from (as next_gz_guess's).
 constexpr std::size_t kCurveLevelPoints = 3;
 
@@ -653,7 +679,11 @@ Equilibrium make_result(const System& s, const Solution& sol) {
   r.gml_m = j(0, 0) > 0 ? -(j(1, 1) - j(1, 0) * j(0, 1) / j(0, 0)) / in.volume_m3 : 0.0;
   // A converged solve ends on its evaluation at the solution (newton() and reduced_newton() return right
   // after it), so the levels it left are this attitude's.
-  if (sol.ok) r.liquid_levels.surface_centres_m = s.surface_centres;
+  if (sol.ok) {
+    r.liquid_levels.surface_centres_m = s.surface_centres;
+    r.gz_point = gz_point_of(s, sol, r.attitude.heel_rad);
+    record_levels_along_curve(s, r.gz_point, r.liquid_levels);
+  }
   if (!sol.ok) {
     std::ostringstream m;
     m << "no floating position found: residual volume " << sol.eval.f[0] << " m³, lever "
@@ -826,25 +856,8 @@ GzPoint gz_at_heel(const FloatingBody& body, double heel_rad, const Environment&
   const double c = guess ? guess->offset_m
                          : solve_offset(s, t, heel_rad, std::numeric_limits<double>::quiet_NaN(), &evals);
   const Solution sol = solve(s, options, c, t, heel_rad, false);
-  p.status = sol.ok ? EquilibriumStatus::converged : EquilibriumStatus::no_equilibrium;
-  p.gz_m = -sol.eval.f[2] / sol.eval.volume;
-  p.attitude = {heel_rad, sol.t, sol.c};
-  const std::optional<Waterplane> wp = to_waterplane(p.attitude, body.hull->particulars());
-  p.waterplane_defined = wp.has_value();
-  p.waterplane = wp.value_or(Waterplane{0.0, heel_rad, 0.0});
-  p.waterplane_centroid_m = sol.eval.waterplane_centroid;
-  if (sol.ok) {
-    // d(c, t)/dh with f1 = f2 = 0 held: J2·(dc, dt) = −(∂f1/∂h, ∂f2/∂h), J2 the (c, t) block.
-    const Eigen::Vector2d slope =
-        sol.eval.jac.topLeftCorner<2, 2>().fullPivLu().solve(-sol.eval.jac.block<2, 1>(0, 2));
-    if (slope.allFinite()) {
-      p.offset_slope_m_per_rad = slope[0];
-      p.trim_slope = slope[1];
-    }
-  }
+  p = gz_point_of(s, sol, heel_rad);
   if (hints) record_levels_along_curve(s, p, *hints);
-  p.keel_draft_m = deepest_point_depth_m(
-      *body.hull, attitude_normal(p.attitude.heel_rad, p.attitude.trim_angle_rad), p.attitude.offset_m);
   return p;
 }
 

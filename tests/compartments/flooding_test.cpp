@@ -92,6 +92,10 @@ TEST(LostBuoyancy, WingCompartmentHeelsToItsSideAndItsMirrorTheOtherWay) {
   // GZ starts at zero at θe and rises, positive = against the heel.
   EXPECT_NEAR(port.gz.front().gz_m, 0.0, 1e-9);
   EXPECT_GT(port.heel_direction * port.gz[5].gz_m, 0.0);
+  // The curve's first point is the equilibrium's own (not solved again).
+  EXPECT_EQ(port.gz.front().gz_m, port.equilibrium.gz_point.gz_m);
+  EXPECT_EQ(port.gz.front().attitude.offset_m, port.equilibrium.attitude.offset_m);
+  EXPECT_EQ(port.gz.front().heel_rad, port.equilibrium.attitude.heel_rad);
 }
 
 TEST(LostBuoyancy, ZeroPermeabilityOrAboveTheWaterlineChangesNothing) {

@@ -257,3 +257,37 @@ TEST(GzCurve, LiquidLevelsAlongTheCurveAreTheLevelsAndTheirSlopes) {
   }
   EXPECT_GT(checked, 50);
 }
+
+TEST(Equilibrium, ItsGzPointIsTheCurvesFirstPoint) {
+  // A damaged-style equilibrium (G off the centreline, two slack tanks): the GZ point it carries is the one a
+  // fixed-heel solve at its heel, started on its plane, finds: GZ 0 to the lever tolerance, the same plane,
+  // slopes and keel draft. flood() takes it as the first point of the curve from θe instead of solving it
+  // again.
+  const TransomWithTanks ship;
+  const fh::Environment env;
+  const fh::EquilibriumOptions o;
+  const fh::Equilibrium e = fh::solve_equilibrium(ship.body, env, o);
+  ASSERT_EQ(e.status, fh::EquilibriumStatus::converged);
+  ASSERT_GT(std::abs(e.attitude.heel_rad), 0.5 * kDeg);  // heeled, and trimmed by the transom
+  const fh::GzPoint& q = e.gz_point;
+  ASSERT_EQ(q.status, fh::EquilibriumStatus::converged);
+  EXPECT_EQ(q.heel_rad, e.attitude.heel_rad);
+  EXPECT_EQ(q.attitude.offset_m, e.attitude.offset_m);
+  EXPECT_EQ(q.attitude.trim_angle_rad, e.attitude.trim_angle_rad);
+  const double length = ship.hull.particulars().length_m;
+  EXPECT_LE(std::abs(q.gz_m), o.lever_tolerance_m * length);
+  fh::LiquidLevelHints hints = e.liquid_levels;
+  const fh::GzPoint p = fh::gz_at_heel(ship.body, e.attitude.heel_rad, env, o, &e.attitude, &hints);
+  ASSERT_EQ(p.status, fh::EquilibriumStatus::converged);
+  EXPECT_NEAR(q.gz_m, p.gz_m, 2 * o.lever_tolerance_m * length);
+  EXPECT_NEAR(q.attitude.offset_m, p.attitude.offset_m, 1e-9);
+  EXPECT_NEAR(q.attitude.trim_angle_rad, p.attitude.trim_angle_rad, 1e-10);
+  EXPECT_NEAR(q.offset_slope_m_per_rad, p.offset_slope_m_per_rad, 1e-6 * std::abs(p.offset_slope_m_per_rad));
+  EXPECT_NEAR(q.trim_slope, p.trim_slope, 1e-6 * std::abs(p.trim_slope) + 1e-12);
+  EXPECT_NEAR(q.keel_draft_m, p.keel_draft_m, 1e-9);
+  // And the liquids' levels there, as a curve's first point records them for the next.
+  ASSERT_EQ(e.liquid_levels.along_curve.size(), 1u);
+  ASSERT_EQ(hints.along_curve.size(), 2u);
+  for (std::size_t i = 0; i < ship.body.liquids.size(); ++i)
+    EXPECT_NEAR(e.liquid_levels.along_curve[0].offset_m[i], hints.along_curve[1].offset_m[i], 1e-9);
+}

@@ -80,33 +80,6 @@ struct LiquidLevelHints {
   std::vector<CurvePoint> along_curve;
 };
 
-struct Equilibrium {
-  EquilibriumStatus status = EquilibriumStatus::no_equilibrium;
-  std::string message;
-  Attitude attitude;      // the plane itself, valid at any heel
-  Waterplane waterplane;  // draft amidships, heel, trim (draft/trim 0 where heel is ±90°)
-  double draft_aft_m = 0.0, draft_fwd_m = 0.0;
-  double gm_m = 0.0;        // transverse GM: slope of the free-trim GZ curve at the equilibrium heel (fluid)
-  double gm_solid_m = 0.0;  // the same with the liquids frozen (no free-surface effect)
-  double free_surface_moment_tm = 0.0;  // Σ ρ·i of the liquids' free surfaces about their transverse axes
-  double displacement_t = 0.0;          // liquids included
-  Eigen::Vector3d centre_of_gravity_m = Eigen::Vector3d::Zero();  // liquids levelled at this attitude
-  double gml_m = 0.0;  // longitudinal GM: KB + BMl - KG at the equilibrium
-  Eigen::Vector3d centre_of_buoyancy_m = Eigen::Vector3d::Zero();
-  int iterations = 0;
-  // Where the liquids' free surfaces are at this equilibrium (converged only; else empty): the start of the
-  // levels at the first point of a GZ curve from here, which is this very attitude.
-  LiquidLevelHints liquid_levels;
-};
-
-// Free floating: draft, heel and trim such that the volume is Δ/ρ and B lies on the vertical through G.
-// Newton with the analytic Jacobian (waterplane area, moments and inertia); a safeguarded fallback
-// (bracketed sinkage plus damped angle steps) when Newton stalls.
-Equilibrium solve_equilibrium(const Hull& hull, const MassProperties& mass, const Environment& env,
-                              const EquilibriumOptions& options = {});
-Equilibrium solve_equilibrium(const FloatingBody& body, const Environment& env,
-                              const EquilibriumOptions& options = {});
-
 // One point of a GZ curve: the ship held at `heel_rad`, free to sink and trim at constant displacement.
 struct GzPoint {
   EquilibriumStatus status = EquilibriumStatus::no_equilibrium;
@@ -126,6 +99,37 @@ struct GzPoint {
   double offset_slope_m_per_rad = std::numeric_limits<double>::quiet_NaN();
   double trim_slope = std::numeric_limits<double>::quiet_NaN();  // rad of trim angle per rad of heel
 };
+
+struct Equilibrium {
+  EquilibriumStatus status = EquilibriumStatus::no_equilibrium;
+  std::string message;
+  Attitude attitude;      // the plane itself, valid at any heel
+  Waterplane waterplane;  // draft amidships, heel, trim (draft/trim 0 where heel is ±90°)
+  double draft_aft_m = 0.0, draft_fwd_m = 0.0;
+  double gm_m = 0.0;        // transverse GM: slope of the free-trim GZ curve at the equilibrium heel (fluid)
+  double gm_solid_m = 0.0;  // the same with the liquids frozen (no free-surface effect)
+  double free_surface_moment_tm = 0.0;  // Σ ρ·i of the liquids' free surfaces about their transverse axes
+  double displacement_t = 0.0;          // liquids included
+  Eigen::Vector3d centre_of_gravity_m = Eigen::Vector3d::Zero();  // liquids levelled at this attitude
+  double gml_m = 0.0;  // longitudinal GM: KB + BMl - KG at the equilibrium
+  Eigen::Vector3d centre_of_buoyancy_m = Eigen::Vector3d::Zero();
+  int iterations = 0;
+  // Where the liquids' free surfaces are at this equilibrium (converged only; else empty): the start of the
+  // levels at the first point of a GZ curve from here, which is this very attitude.
+  LiquidLevelHints liquid_levels;
+  // The GZ curve's point at this heel (converged only; else status no_equilibrium): the evaluation the solve
+  // ended on, at this very attitude, so a curve from θe need not solve its first point again. Its GZ is the
+  // heel balance's residual (within the lever tolerance of 0), its slopes those of the free-trim curve.
+  GzPoint gz_point;
+};
+
+// Free floating: draft, heel and trim such that the volume is Δ/ρ and B lies on the vertical through G.
+// Newton with the analytic Jacobian (waterplane area, moments and inertia); a safeguarded fallback
+// (bracketed sinkage plus damped angle steps) when Newton stalls.
+Equilibrium solve_equilibrium(const Hull& hull, const MassProperties& mass, const Environment& env,
+                              const EquilibriumOptions& options = {});
+Equilibrium solve_equilibrium(const FloatingBody& body, const Environment& env,
+                              const EquilibriumOptions& options = {});
 
 // GZ at one heel. `guess` (offset and trim angle; e.g. the previous point's plane turned to this heel about
 // its waterplane centroid) is where Newton starts; nullptr starts from the level plane of the right volume.
