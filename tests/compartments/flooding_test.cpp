@@ -92,10 +92,32 @@ TEST(LostBuoyancy, WingCompartmentHeelsToItsSideAndItsMirrorTheOtherWay) {
   // GZ starts at zero at θe and rises, positive = against the heel.
   EXPECT_NEAR(port.gz.front().gz_m, 0.0, 1e-9);
   EXPECT_GT(port.heel_direction * port.gz[5].gz_m, 0.0);
-  // The curve's first point is the equilibrium's own (not solved again).
-  EXPECT_EQ(port.gz.front().gz_m, port.equilibrium.gz_point.gz_m);
-  EXPECT_EQ(port.gz.front().attitude.offset_m, port.equilibrium.attitude.offset_m);
-  EXPECT_EQ(port.gz.front().heel_rad, port.equilibrium.attitude.heel_rad);
+}
+
+TEST(LostBuoyancy, TheCurvesFirstPointIsTheEquilibriumsOwn) {
+  // assess_stability takes the GZ point at θe from the equilibrium's solve (Equilibrium::gz_point) instead of
+  // solving it again; marked with a GZ no solve gives here, the mark must come through. Without one at hand
+  // it solves the point from the equilibrium's plane, and the curves agree to the solver's tolerance.
+  const fh::Hull hull = ft::box_barge();
+  fc::LoadingCondition lc = barge_load();
+  lc.items[0].centre_m[1] = 0.4;  // heeled to starboard
+  const fh::FloatingBody body = fc::intact_body(hull, {}, lc);
+  const fh::Environment env;
+  fc::DamageResult r;
+  r.equilibrium = fh::solve_equilibrium(body, env);
+  ASSERT_EQ(r.equilibrium.status, fh::EquilibriumStatus::converged);
+  ASSERT_EQ(r.equilibrium.gz_point.status, fh::EquilibriumStatus::converged);
+  fc::DamageResult marked = r, none = r;
+  marked.equilibrium.gz_point.gz_m = 0.125;
+  none.equilibrium.gz_point = {};
+  const fc::DamageResult a = fc::assess_stability(marked, body, {"D", {}}, {}, env, {});
+  const fc::DamageResult b = fc::assess_stability(none, body, {"D", {}}, {}, env, {});
+  ASSERT_GT(a.gz.size(), 10u);
+  ASSERT_EQ(a.gz.size(), b.gz.size());
+  EXPECT_EQ(a.gz.front().gz_m, 0.125);
+  EXPECT_EQ(b.gz.front().status, fh::EquilibriumStatus::converged);
+  EXPECT_NEAR(b.gz.front().gz_m, r.equilibrium.gz_point.gz_m, 1e-9);
+  for (std::size_t k = 1; k < a.gz.size(); ++k) EXPECT_NEAR(a.gz[k].gz_m, b.gz[k].gz_m, 1e-8) << k;
 }
 
 TEST(LostBuoyancy, ZeroPermeabilityOrAboveTheWaterlineChangesNothing) {
