@@ -82,6 +82,18 @@ std::size_t nodes_before(const std::vector<Point>& curve, double heel, Usable us
   return m;
 }
 
+// The plane's upward normal at trim angle t and heel h (attitude_normal) with the axes its derivatives
+// follow: ∂n/∂t = e_L, the trimmed ship's longitudinal axis, and ∂n/∂h = cos t · e_T, e_T the heeled
+// transverse axis; and the sines and cosines they are made of.
+struct PlaneFrame {
+  double st, ct, sh, ch;
+  Eigen::Vector3d n, el, et;
+};
+PlaneFrame plane_frame(double t, double h) {
+  const double st = std::sin(t), ct = std::cos(t), sh = std::sin(h), ch = std::cos(h);
+  return {st, ct, sh, ch, {st, ct * sh, ct * ch}, {ct, -st * sh, -st * ch}, {0.0, ch, -sh}};
+}
+
 struct System {
   const FloatingBody& body;
   double target_volume_m3;       // ∇ = Δ/ρ
@@ -156,10 +168,9 @@ void accumulate_liquid(const LiquidLoad& l, const LiquidState& ls, Eigen::Vector
 // h) whose buoyancy integrals are reused (only the liquids are levelled again).
 Evaluation evaluate(const System& s, double c, double t, double h, bool linearise = false,
                     const Evaluation* same_point = nullptr) {
-  const double st = std::sin(t), ct = std::cos(t), sh = std::sin(h), ch = std::cos(h);
-  const Eigen::Vector3d n(st, ct * sh, ct * ch);
-  const Eigen::Vector3d el(ct, -st * sh, -st * ch);
-  const Eigen::Vector3d et(0.0, ch, -sh);
+  const PlaneFrame frame = plane_frame(t, h);
+  const double st = frame.st, ct = frame.ct, sh = frame.sh, ch = frame.ch;
+  const Eigen::Vector3d &n = frame.n, &el = frame.el, &et = frame.et;
   const Eigen::Vector3d et_h(0.0, -sh, -ch);
   const ImmersedIntegrals in = same_point ? same_point->buoyancy : buoyancy(s.body, n, c);
   const double v = in.volume_m3;
@@ -337,7 +348,7 @@ constexpr double kMinTilt_rad = 1e-3;
 // in the step, 10⁻⁹ of their size: the next point's guess and the curve's slopes take them).
 Evaluation first_order_step(const Evaluation& e, double dc, double dt, double t, double h) {
   Evaluation x = e;
-  const Eigen::Vector3d el(std::cos(t), -std::sin(t) * std::sin(h), -std::sin(t) * std::cos(h));
+  const Eigen::Vector3d el = plane_frame(t, h).el;
   x.f += e.jac.col(0) * dc + e.jac.col(1) * dt;
   const double dv = e.jac(0, 0) * dc + e.jac(0, 1) * dt;
   x.volume += dv;
@@ -597,7 +608,7 @@ void start_levels_along_curve(const System& s, const LiquidLevelHints& hints, do
         return q.offset_m.size() == nl && q.offset_slope_m_per_rad.size() == nl;
       },
       p, kCurveLevelPoints);
-  if (m < 2 || s.surface_centres.size() != nl) return;
+  if (m < 2) return;
   const Eigen::Vector3d n = attitude_normal(heel, trim);
   double x[kCurveLevelPoints], f[kCurveLevelPoints], df[kCurveLevelPoints];
   for (std::size_t i = 0; i < nl; ++i) {
@@ -624,11 +635,9 @@ void record_levels_along_curve(const System& s, const GzPoint& p, LiquidLevelHin
     hints.along_curve.clear();
     return;
   }
-  const double h = p.attitude.heel_rad, t = p.attitude.trim_angle_rad;
-  const Eigen::Vector3d n = attitude_normal(h, t);
-  const Eigen::Vector3d dn_dh(0.0, std::cos(t) * std::cos(h), -std::cos(t) * std::sin(h));
-  const Eigen::Vector3d dn_dt(std::cos(t), -std::sin(t) * std::sin(h), -std::sin(t) * std::cos(h));
-  const Eigen::Vector3d dn = dn_dh + dn_dt * p.trim_slope;
+  const PlaneFrame frame = plane_frame(p.attitude.trim_angle_rad, p.attitude.heel_rad);
+  const Eigen::Vector3d& n = frame.n;
+  const Eigen::Vector3d dn = frame.ct * frame.et + frame.el * p.trim_slope;
   // The oldest record is reused once there are three (its vectors keep their storage: no allocation along
   // a curve after its third point).
   std::vector<LiquidLevelHints::CurvePoint>& kept = hints.along_curve;
@@ -637,17 +646,14 @@ void record_levels_along_curve(const System& s, const GzPoint& p, LiquidLevelHin
   else
     kept.emplace_back();
   LiquidLevelHints::CurvePoint& c = kept.back();
-  c.heel_rad = h;
+  c.heel_rad = p.attitude.heel_rad;
   const std::size_t nl = s.surface_centres.size();
   c.offset_m.assign(nl, std::numeric_limits<double>::quiet_NaN());
   c.offset_slope_m_per_rad.assign(nl, std::numeric_limits<double>::quiet_NaN());
   for (std::size_t i = 0; i < nl; ++i) {
     const Eigen::Vector3d& centre = s.surface_centres[i];
-    const LiquidLoad& l = s.body.liquids[i];
     // Only a liquid with a free surface at this point: an empty or pressed-full one has no level to follow.
-    if (!centre.allFinite() || !(l.volume_m3 > 0.0) ||
-        !(s.liquids[i].state.integrals.waterplane_area_m2 > 0.0))
-      continue;
+    if (!centre.allFinite() || !(s.liquids[i].state.integrals.waterplane_area_m2 > 0.0)) continue;
     c.offset_m[i] = n.dot(centre);
     c.offset_slope_m_per_rad[i] = centre.dot(dn);
   }
