@@ -70,6 +70,14 @@ double height_above(const hull::Attitude& a, const Eigen::Vector3d& p) {
 
 }  // namespace
 
+bool is_tank(const std::vector<Compartment>& compartments, std::size_t room, const LoadingCondition& lc) {
+  const Compartment& c = compartments.at(room);
+  if (c.type == SpaceType::liquid || c.type == SpaceType::cargo_liquid) return true;
+  for (const TankFill& f : lc.tanks)
+    if (f.tank == room && f.volume_m3 > 0) return true;
+  return false;
+}
+
 hull::FloatingBody stage_body(const hull::Hull& hull, const std::vector<Compartment>& compartments,
                               const LoadingCondition& lc, const std::vector<StageFilling>& stage,
                               const hull::Environment& env, const FloodingOptions& options) {
@@ -93,9 +101,8 @@ hull::FloatingBody stage_body(const hull::Hull& hull, const std::vector<Compartm
   }
   for (std::size_t k = 0; k < stage.size(); ++k) {
     const Compartment& c = compartments.at(stage[k].compartment);
-    bool tank = c.type == SpaceType::liquid || c.type == SpaceType::cargo_liquid;
-    for (const TankFill& f : lc.tanks) tank |= f.tank == stage[k].compartment && f.volume_m3 > 0;
-    if (tank && options.breached_tanks_keep_liquid) continue;  // the tank is taken as intact (μ = 0)
+    if (options.breached_tanks_keep_liquid && is_tank(compartments, stage[k].compartment, lc))
+      continue;  // the tank is taken as intact (μ = 0)
     const double mu = c.permeability.at(options.draught);
     if (mu <= 0.0) continue;
     if (stage[k].open_to_sea) {

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <future>
 #include <limits>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <unordered_map>
 
@@ -357,21 +359,107 @@ double s_factor(const fc::DamageResult& r, const std::vector<fc::Opening>& openi
 
 bool holds_liquid(const std::vector<std::size_t>& set, const std::vector<fc::Compartment>& cs,
                   const fc::LoadingCondition& lc) {
-  for (std::size_t i : set) {
-    if (cs[i].type == fc::SpaceType::liquid || cs[i].type == fc::SpaceType::cargo_liquid) return true;
-    for (const auto& t : lc.tanks)
-      if (t.tank == i && t.volume_m3 > 0) return true;
+  return std::any_of(set.begin(), set.end(), [&](std::size_t i) { return fc::is_tank(cs, i, lc); });
+}
+
+// Final floods that several tasks of one index share. With its breached tanks kept (Reg. 7-3.1) a tank is
+// taken as intact, so the body is the condition's with the set's other rooms open to the sea, whichever tanks
+// the set held, and it is the body of a set without tanks flooded with the liquids lost: {AP, T1} with T1
+// kept is {AP}'s calculation. On the Ro-Ro 9 195 of the 9 219 calculations hold liquid, and their kept floods
+// are 4 479 bodies, 24 of them another calculation's lost one. flood() reads of its damage case, beyond the
+// body, only which openings lead into a breached room (they do not end the range) and the rooms' names, so a
+// shared result is the one each task would compute, bit for bit; the names are put back by the task. Only
+// for the lost-buoyancy method: the added-weight iteration runs over every room of the set, tanks included.
+// Each result is computed once, by the first task to need it; the others wait for it (a pure function of
+// the key, so the index does not depend on which thread that is).
+class SharedFloods {
+ public:
+  struct Key {
+    int condition = 0;
+    std::vector<std::size_t> open_rooms;  // the set's rooms open to the sea, in the set's order
+    std::vector<bool> opening_breached;   // per opening of the ship: it leads into a room of the set
+    auto operator<=>(const Key&) const = default;
+  };
+
+  // The key of `set` flooded in condition k, or nothing when its body is not the tanks-kept body (a tank in
+  // the set whose liquid is lost).
+  static std::optional<Key> key(int k, const std::vector<std::size_t>& set, const fc::Arrangement& ship,
+                                const fc::LoadingCondition& lc, const fc::FloodingOptions& fo) {
+    if (fo.method != fc::FloodingMethod::lost_buoyancy) return std::nullopt;
+    Key key;
+    key.condition = k;
+    for (std::size_t i : set) {
+      if (!fc::is_tank(ship.compartments, i, lc))
+        key.open_rooms.push_back(i);
+      else if (!fo.breached_tanks_keep_liquid)
+        return std::nullopt;
+    }
+    for (const fc::Opening& o : ship.openings)
+      key.opening_breached.push_back(
+          o.leads_to >= 0 &&
+          std::find(set.begin(), set.end(), static_cast<std::size_t>(o.leads_to)) != set.end());
+    return key;
   }
-  return false;
+
+  template <class Compute>
+  fc::DamageResult get(Key key, Compute compute) {
+    std::promise<fc::DamageResult> promise;
+    std::shared_future<fc::DamageResult> result;
+    bool mine = false;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      auto [it, inserted] = slots_.try_emplace(std::move(key));
+      if (inserted) {
+        it->second = promise.get_future().share();
+        mine = true;
+      } else {
+        ++shared_;
+      }
+      result = it->second;
+    }
+    if (mine) {
+      try {
+        promise.set_value(compute());
+      } catch (...) {
+        promise.set_exception(std::current_exception());
+      }
+    }
+    return result.get();
+  }
+
+  int shared() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return shared_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::map<Key, std::shared_future<fc::DamageResult>> slots_;
+  int shared_ = 0;
+};
+
+// flood() of `set`, through `shared` where its body is one several tasks may have.
+fc::DamageResult flood_set(const fc::Arrangement& ship, const fc::LoadingCondition& lc, int condition,
+                           const std::vector<std::size_t>& set, const fc::FloodingOptions& fo,
+                           SharedFloods* shared) {
+  const fc::DamageCase dc{"", set};
+  const std::optional<SharedFloods::Key> key =
+      shared ? SharedFloods::key(condition, set, ship, lc, fo) : std::nullopt;
+  if (!key) return fc::flood(ship, lc, dc, fo);
+  fc::DamageResult r = shared->get(*key, [&] { return fc::flood(ship, lc, dc, fo); });
+  r.compartments.clear();
+  for (std::size_t i : set) r.compartments.push_back(ship.compartments.at(i).name);
+  return r;
 }
 
 // One distinct flooding calculation of the index (Reg. 7-2): the set flooded from one initial condition,
 // in time first where flood openings lead from it (Reg. 7-2.2, MSC.362(92)), then to its final equilibrium
 // with the breached tanks' liquid lost and kept (Reg. 7-3.1), the worse s kept.
 // `liquid_surfaces`: upright_liquid_surfaces() of `lc`, where every calculation's liquid levels start.
-void evaluate_task(Task& task, const fc::Arrangement& ship, const fc::LoadingCondition& lc,
+void evaluate_task(Task& task, const fc::Arrangement& ship, const fc::LoadingCondition& lc, int condition,
                    double displacement_t, const SubdivisionData& d, const IndexOptions& options,
-                   bool intermediate_applies, const std::vector<Eigen::Vector3d>& liquid_surfaces) {
+                   bool intermediate_applies, const std::vector<Eigen::Vector3d>& liquid_surfaces,
+                   SharedFloods* shared) {
   const std::vector<fc::Compartment>& cs = ship.compartments;
   const std::vector<fc::Opening>& openings = ship.openings;
   fc::FloodingOptions fo;
@@ -411,13 +499,13 @@ void evaluate_task(Task& task, const fc::Arrangement& ship, const fc::LoadingCon
   }
   task.s_intermediate = s_int;
   task.final_set = final_set;
-  fc::DamageResult r = fc::flood(ship, lc, {"", final_set}, fo);
+  fc::DamageResult r = flood_set(ship, lc, condition, final_set, fo, shared);
   std::string why;
   double s = s_factor(r, openings, final_set, cs, d, displacement_t, why);
   // Reg. 7-3.1: liquids at 0 or 0.95, whichever is more severe: also the tanks taken intact.
   if (holds_liquid(task.set, cs, lc)) {
     fo.breached_tanks_keep_liquid = true;
-    fc::DamageResult kept = fc::flood(ship, lc, {"", final_set}, fo);
+    fc::DamageResult kept = flood_set(ship, lc, condition, final_set, fo, shared);
     std::string why_kept;
     const double s_kept = s_factor(kept, openings, final_set, cs, d, displacement_t, why_kept);
     if (s_kept < s) {
@@ -654,6 +742,7 @@ IndexResult attained_subdivision_index(const fc::Arrangement& ship, const Initia
   std::vector<Eigen::Vector3d> liquid_surfaces[3];
   for (int k = 0; k < 3; ++k) liquid_surfaces[k] = fc::upright_liquid_surfaces(cs, *lcs[k]);
   std::vector<char> reused(tasks.size(), 0);
+  SharedFloods shared;
   auto work = [&](std::size_t t) {
     if (options.cache) {
       if (std::optional<Task> stored = options.cache->impl().find(keys[t])) {
@@ -663,13 +752,14 @@ IndexResult attained_subdivision_index(const fc::Arrangement& ship, const Initia
       }
     }
     const int k = draught_index(tasks[t].draught);
-    evaluate_task(tasks[t], ship, *lcs[k], displacement[k], d, options, intermediate_applies,
-                  liquid_surfaces[k]);
+    evaluate_task(tasks[t], ship, *lcs[k], k, displacement[k], d, options, intermediate_applies,
+                  liquid_surfaces[k], options.share_calculations ? &shared : nullptr);
     if (options.cache) options.cache->impl().store(keys[t], tasks[t]);
   };
   parallel_for(tasks.size(), options.threads, work, options.progress, "flooding calculations");
   result.evaluations = static_cast<int>(tasks.size());
   result.evaluations_reused = static_cast<int>(std::count(reused.begin(), reused.end(), 1));
+  result.floods_shared = shared.shared();
 
   // Sums in case order (deterministic for any thread count).
   double partial_side[3][2] = {{0, 0}, {0, 0}, {0, 0}};

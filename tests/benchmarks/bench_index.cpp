@@ -21,6 +21,7 @@ static void BM_CargoShipIndex(benchmark::State& state) {
     const auto r = fe::subdivision_index(ship, {}, o);
     state.counters["cases"] = static_cast<double>(r.cases.size());
     state.counters["flooding_calculations"] = r.evaluations;
+    state.counters["floods_shared"] = r.floods_shared;
     benchmark::DoNotOptimize(r.attained_index);
   }
 }
@@ -33,6 +34,7 @@ static void BM_RoRoIndex(benchmark::State& state) {
   for (auto _ : state) {
     const auto r = fe::subdivision_index(ship, {}, o);
     state.counters["flooding_calculations"] = r.evaluations;
+    state.counters["floods_shared"] = r.floods_shared;
     benchmark::DoNotOptimize(r.attained_index);
   }
 }

@@ -234,3 +234,75 @@ TEST(Index, CrossFloodingBeyondTenMinutesGivesSZeroUnder2020) {
   EXPECT_GT(c2009.theta_e_deg, 5.0);
   EXPECT_GT(c2009.s, 0.9);
 }
+
+namespace {
+
+// Box 100 × 20 × 10 m at T 4 m, four 25 m zones; in zones 2 and 3 a starboard hold (H2, H3) beside a port
+// wing tank half full of fuel (WING2, WING3), and an air pipe of WING2 opening on the starboard deck at z 7
+// m.
+struct TankedShip {
+  fh::Hull hull{fh::make_box_mesh(100, 20, 10), {100, 20, 10, 50}};
+  std::vector<fc::Compartment> comps;
+  std::vector<fc::Opening> openings;
+  fc::LoadingCondition lc;
+  fr::SubdivisionData data;
+  TankedShip() {
+    std::vector<fc::CompartmentDefinition> defs = {
+        box_compartment("H1", {0, 25}, {-10, 10}, {0, 10}, 0.9),
+        box_compartment("H2", {25, 50}, {-10, 6}, {0, 10}, 0.9),
+        box_compartment("WING2", {25, 50}, {6, 10}, {0, 10}, 0.95),
+        box_compartment("H3", {50, 75}, {-10, 6}, {0, 10}, 0.9),
+        box_compartment("WING3", {50, 75}, {6, 10}, {0, 10}, 0.95)};
+    defs[2].type = defs[4].type = fc::SpaceType::liquid;
+    comps = fc::build_compartments(hull, defs);
+    lc.name = "LC";
+    const double fuel_t = 2 * 500.0 * 0.9;
+    lc.tanks.push_back({2, 500.0, 0.9});
+    lc.tanks.push_back({4, 500.0, 0.9});
+    lc.items.push_back({"ship", 8200.0 - fuel_t, {50, -8.0 * fuel_t / (8200.0 - fuel_t), 5}});
+    openings.push_back({"WING2 air pipe", {37.5, -9.5, 7.0}, fc::OpeningKind::unprotected, 2});
+    data.ls_m = 100;
+    data.breadth_m = 20;
+    data.zones_x_m = {0, 25, 50, 75, 100};
+  }
+  fr::IndexResult index(bool share) {
+    fr::IndexOptions o;
+    o.threads = 2;
+    o.share_calculations = share;
+    return fr::attained_subdivision_index({hull, comps, openings, {}}, {&lc, &lc, &lc}, data, o);
+  }
+};
+
+}  // namespace
+
+TEST(Index, SharedFloodsAreTheOnesEachCalculationComputes) {
+  // With the tanks kept (Reg. 7-3.1), {WING2} and {WING2, WING3} float as the intact ship does, and share a
+  // flood. {H2, WING2} floats as {H2} does, but the air pipe into WING2 ends {H2}'s range and not
+  // {H2, WING2}'s (an opening into a breached room does not count): a flood shared across that difference
+  // would give one of them the other's s.
+  TankedShip a, b;
+  const fr::IndexResult shared = a.index(true), alone = b.index(false);
+  EXPECT_GT(shared.floods_shared, 0);
+  EXPECT_EQ(alone.floods_shared, 0);
+  EXPECT_EQ(shared.evaluations, alone.evaluations);
+  EXPECT_EQ(shared.attained_index, alone.attained_index);
+  ASSERT_EQ(shared.results.size(), alone.results.size());
+  bool cut_by_the_pipe = false;
+  for (std::size_t i = 0; i < shared.results.size(); ++i) {
+    const fr::CaseResult &x = shared.results[i], &y = alone.results[i];
+    EXPECT_EQ(x.s, y.s) << i;
+    EXPECT_EQ(x.status, y.status) << i;
+    EXPECT_EQ(x.theta_e_deg, y.theta_e_deg) << i;
+    EXPECT_EQ(x.gz_max_m, y.gz_max_m) << i;
+    EXPECT_EQ(x.range_deg, y.range_deg) << i;
+    EXPECT_EQ(x.final_set, y.final_set) << i;
+    ASSERT_EQ(x.levels.size(), y.levels.size());
+    for (std::size_t l = 0; l < x.levels.size(); ++l) {
+      EXPECT_EQ(x.levels[l].s_min, y.levels[l].s_min) << i;
+      EXPECT_EQ(x.levels[l].governing, y.levels[l].governing) << i;
+      EXPECT_EQ(x.levels[l].s_reason, y.levels[l].s_reason) << i;
+    }
+    cut_by_the_pipe |= x.range_deg > 0.0 && x.range_deg < 16.0 - 1e-9;
+  }
+  EXPECT_TRUE(cut_by_the_pipe) << "the air pipe should end some range: the test needs it to mean anything";
+}

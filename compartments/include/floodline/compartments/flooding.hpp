@@ -111,6 +111,11 @@ struct DamageResult {
 // equilibrium converged (a ship found to capsize at a converged heel has one; the report draws no GZ for it).
 bool has_floating_position(const DamageResult& r);
 
+// Whether breached room `room` is a tank for SOLAS II-1/7-3.1 (liquids taken at 0 or at their fill): a
+// liquid or liquid-cargo space, or a room `lc` fills. With FloodingOptions::breached_tanks_keep_liquid such a
+// room is taken as intact (its liquid kept, no sea water in it); otherwise it floods and its liquid is lost.
+bool is_tank(const std::vector<Compartment>& compartments, std::size_t room, const LoadingCondition& lc);
+
 // The floating body of a stage: the intact body less the breached tanks' liquid, with the stage's spaces open
 // to the sea and its water held inside.
 hull::FloatingBody stage_body(const hull::Hull& hull, const std::vector<Compartment>& compartments,

@@ -96,6 +96,9 @@ struct IndexOptions {
   double flooding_time_s = 1200.0, flooding_dt_s = 1.0;  // the run of a set with flood openings
   ProgressCallback progress;       // told after each flooding calculation (task "flooding calculations")
   FloodingCache* cache = nullptr;  // reuse flooding calculations of earlier variants (nullptr: none)
+  // Final floods with the same body computed once per index (the tanks-kept variants of Reg. 7-3.1, see
+  // IndexResult::floods_shared); false computes each as its own, the same results more slowly (for tests).
+  bool share_calculations = true;
   void validate() const;
 };
 
@@ -151,6 +154,9 @@ struct IndexResult {
   std::vector<CaseResult> results;  // per draught and case, draught-major
   int evaluations = 0;              // distinct flooding calculations the index needs
   int evaluations_reused = 0;       // of them, taken from IndexOptions::cache
+  // Final floods (flood() calls: each calculation's, and its tanks-kept one where it breaches a tank) that
+  // were another calculation's: the same body, so the same result (IndexOptions::share_calculations).
+  int floods_shared = 0;
   // What the caller should know but that does not stop the index: dp off the draught SOLAS II-1/2.11
   // defines (dl + 0.6 (ds − dl)) by more than the tolerance of check_initial_draughts.
   std::vector<std::string> warnings;
