@@ -111,9 +111,10 @@ struct DamageResult {
 // equilibrium converged (a ship found to capsize at a converged heel has one; the report draws no GZ for it).
 bool has_floating_position(const DamageResult& r);
 
-// Whether breached room `room` is a tank for SOLAS II-1/7-3.1 (liquids taken at 0 or at their fill): a
-// liquid or liquid-cargo space, or a room `lc` fills. With FloodingOptions::breached_tanks_keep_liquid such a
-// room is taken as intact (its liquid kept, no sea water in it); otherwise it floods and its liquid is lost.
+// Whether breached room `room` is a tank for SOLAS II-1/7-3.1 (permeability 0 or 0.95, whichever is more
+// severe): a liquid or liquid-cargo space, or a room `lc` fills. With
+// FloodingOptions::breached_tanks_keep_liquid such a room is taken as intact (μ = 0, its liquid kept);
+// otherwise it floods and its liquid is lost.
 bool is_tank(const std::vector<Compartment>& compartments, std::size_t room, const LoadingCondition& lc);
 
 // The floating body of a stage: the intact body less the breached tanks' liquid, with the stage's spaces open
