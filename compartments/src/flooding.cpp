@@ -53,6 +53,11 @@ void FloodingOptions::validate() const {
 namespace {
 
 constexpr double kDeg = kRadPerDeg;
+// FloodingOptions::screen_gz_points: a screened point's lever is taken as within this many times the
+// corrections its first-order step made (hull::GzPoint::screen_gz_m). On the Ro-Ro's index the error was at
+// most 0.094 of those corrections over 214 315 points, typically 2·10⁻⁶ of them (docs/performance.md): the
+// factor leaves a hundredfold over the worst seen, for a step whose remainder Newton's rate does not bound.
+constexpr double kScreenMargin = 10.0;
 
 bool breached(const DamageCase& d, std::size_t i) {
   return std::find(d.compartments.begin(), d.compartments.end(), i) != d.compartments.end();
@@ -290,9 +295,48 @@ DamageResult assess_stability(DamageResult r, const hull::FloatingBody& body, co
     heels.push_back(theta_e + r.heel_direction * k * options.gz_step_deg * kDeg);
   const double d = r.heel_direction;
   r.gz.reserve(heels.size());
-  double best = 0.0;
   // Each point's liquid levels start from the previous point's, the first from the equilibrium's own.
   hull::LiquidLevelHints hints = e.liquid_levels;
+  const hull::GzAccuracy accuracy =
+      options.screen_gz_points ? hull::GzAccuracy::screened : hull::GzAccuracy::converged;
+  auto lever = [&](std::size_t k) { return d * r.gz[k].gz_m; };
+  // How far a screened point's lever may be from its converged value: kScreenMargin times the corrections
+  // its first-order step made (hull::GzPoint::screened); 0 for a converged point.
+  auto lever_margin = [&](std::size_t k) { return kScreenMargin * r.gz[k].screen_gz_m; };
+  auto height_margin = [&](std::size_t k, const Eigen::Vector3d& at) {
+    return kScreenMargin * (r.gz[k].screen_offset_m + r.gz[k].screen_trim_rad * at.norm());
+  };
+  // A screened point converged after all: from its own plane (one evaluation away), its levels from the
+  // last point's. Where that fails, from the level plane of the right volume, as a point without a guess.
+  auto converge = [&](std::size_t k) {
+    if (!r.gz[k].screened) return;
+    hull::LiquidLevelHints h;
+    h.surface_centres_m = hints.surface_centres_m;
+    const hull::Attitude at = r.gz[k].attitude;
+    hull::GzPoint q = hull::gz_at_heel(body, heels[k], env, options.equilibrium, &at, &h);
+    if (q.status != hull::EquilibriumStatus::converged)
+      q = hull::gz_at_heel(body, heels[k], env, options.equilibrium, nullptr, &h);
+    r.gz[k] = q;
+    if (k + 1 == r.gz.size()) hints.surface_centres_m = h.surface_centres_m;
+  };
+  // Whether the curve up to point k has reached `target`, decided as on converged points: where the screened
+  // points leave it open, the ones that could decide it are converged.
+  auto reached = [&](std::size_t upto, double target) {
+    double lo = -std::numeric_limits<double>::infinity(), hi = lo;
+    for (std::size_t j = 0; j <= upto; ++j) {
+      if (r.gz[j].status != hull::EquilibriumStatus::converged || lever(j) < 0.0) continue;
+      lo = std::max(lo, lever(j) - lever_margin(j));
+      hi = std::max(hi, lever(j) + lever_margin(j));
+    }
+    if (lo < target && hi >= target)
+      for (std::size_t j = 0; j <= upto; ++j)
+        if (r.gz[j].status == hull::EquilibriumStatus::converged && lever(j) >= 0.0 &&
+            lever(j) + lever_margin(j) >= target)
+          converge(j);
+    for (std::size_t j = 0; j <= upto; ++j)
+      if (r.gz[j].status == hull::EquilibriumStatus::converged && lever(j) >= target) return true;
+    return false;
+  };
   for (std::size_t k = 0; k < heels.size(); ++k) {
     // The first point is the equilibrium itself (heel θe): the point its solve ended on (converged, at this
     // very attitude), or where that is not at hand, Newton from its plane, where the volume and the trimming
@@ -303,9 +347,11 @@ DamageResult assess_stability(DamageResult r, const hull::FloatingBody& body, co
     } else {
       const std::optional<hull::Attitude> guess =
           k > 0 ? hull::next_gz_guess(r.gz, heels[k]) : std::optional<hull::Attitude>(e.attitude);
-      r.gz.push_back(
-          hull::gz_at_heel(body, heels[k], env, options.equilibrium, guess ? &*guess : nullptr, &hints));
+      r.gz.push_back(hull::gz_at_heel(body, heels[k], env, options.equilibrium, guess ? &*guess : nullptr,
+                                      &hints, k > 0 ? accuracy : hull::GzAccuracy::converged));
     }
+    if (r.gz.back().status != hull::EquilibriumStatus::converged) break;
+    if (std::abs(lever(k)) <= lever_margin(k)) converge(k);  // its sign is not certain
     const hull::GzPoint& p = r.gz.back();
     const bool stopping = options.stop_range_deg > 0;
     if (p.status != hull::EquilibriumStatus::converged) break;
@@ -313,79 +359,110 @@ DamageResult assess_stability(DamageResult r, const hull::FloatingBody& body, co
       if (k > 0 && stopping) break;  // vanished: nothing further counts for θv, and s no longer changes
       continue;
     }
-    best = std::max(best, d * p.gz_m);
     if (options.stop_range_deg > 0 &&
         static_cast<double>(k) * options.gz_step_deg >= options.stop_range_deg - 1e-9 &&
-        best >= options.stop_gz_m && k + 1 < heels.size()) {
+        k + 1 < heels.size() && reached(k, options.stop_gz_m)) {
       r.stopped_early = true;
       break;
     }
   }
 
-  auto lever = [&](std::size_t k) { return d * r.gz[k].gz_m; };
   // The angle from θe of point k, from its index as the heels were laid out: (θe + k·step) − θe would lose
   // the last bits, so a curve stopped at exactly 16° would count 15.999…° and give s = 0.9999999999999999,
   // and which flooding set governs a level would then hang on round-off.
   auto along = [&](std::size_t k) { return static_cast<double>(k) * options.gz_step_deg * kDeg; };
 
-  double end = along(r.gz.size() - 1);
-  for (std::size_t k = 1; k < r.gz.size(); ++k) {
-    if (r.gz[k].status != hull::EquilibriumStatus::converged) {
-      end = along(k - 1);
-      break;
+  // The figures from the curve. Where a screened point's value enters them (an end of an interpolation, a
+  // candidate for GZmax) or its margin leaves a sign open, that point is converged and the figures are taken
+  // again, until every value they use is a converged one: they are then the curve's own.
+  std::vector<std::size_t> needed;
+  auto need = [&](std::size_t k) {
+    if (r.gz[k].screened) needed.push_back(k);
+  };
+  double theta_v = 0.0;
+  for (;;) {
+    needed.clear();
+    r.vanishing_found = false;
+    r.theta_v_by_opening = false;
+    r.theta_v_opening.clear();
+    for (OpeningState& st : r.openings) {
+      st.immerses_in_range = false;
+      st.immersion_heel_rad = 0.0;
     }
-    if (lever(k) < 0.0 && lever(k - 1) >= 0.0) {
-      end = zero_crossing(along(k - 1), lever(k - 1), along(k), lever(k));
-      r.vanishing_found = true;
-      break;
-    }
-  }
-  // Openings along the curve; an unprotected one leading into a space already flooded does not count.
-  double theta_v = end;
-  for (std::size_t j = 0; j < openings.size(); ++j) {
-    const Opening& o = openings[j];
-    if (o.kind == OpeningKind::watertight) continue;
-    for (std::size_t k = 0; k < r.gz.size(); ++k) {
-      const double h = height_above(r.gz[k].attitude, o.position_m);
-      if (h >= 0.0) continue;
-      double at = along(k);
-      if (k > 0) {
-        const double h0 = height_above(r.gz[k - 1].attitude, o.position_m);
-        at = zero_crossing(along(k - 1), h0, along(k), h);
+    double end = along(r.gz.size() - 1);
+    for (std::size_t k = 1; k < r.gz.size(); ++k) {
+      if (r.gz[k].status != hull::EquilibriumStatus::converged) {
+        end = along(k - 1);
+        break;
       }
-      if (at <= end) {
-        r.openings[j].immerses_in_range = true;
-        r.openings[j].immersion_heel_rad = theta_e + d * at;
-        const bool counts = o.kind == OpeningKind::unprotected &&
-                            !(o.leads_to >= 0 && breached(damage, static_cast<std::size_t>(o.leads_to)));
-        if (counts && at < theta_v) {
-          theta_v = at;
-          r.theta_v_by_opening = true;
-          r.theta_v_opening = o.name;
+      if (lever(k) < 0.0 && lever(k - 1) >= 0.0) {
+        end = zero_crossing(along(k - 1), lever(k - 1), along(k), lever(k));
+        r.vanishing_found = true;
+        need(k - 1);
+        need(k);
+        break;
+      }
+    }
+    // Openings along the curve; an unprotected one leading into a space already flooded does not count.
+    theta_v = end;
+    for (std::size_t j = 0; j < openings.size(); ++j) {
+      const Opening& o = openings[j];
+      if (o.kind == OpeningKind::watertight) continue;
+      for (std::size_t k = 0; k < r.gz.size(); ++k) {
+        const double h = height_above(r.gz[k].attitude, o.position_m);
+        if (std::abs(h) <= height_margin(k, o.position_m)) need(k);
+        if (h >= 0.0) continue;
+        double at = along(k);
+        if (k > 0) {
+          const double h0 = height_above(r.gz[k - 1].attitude, o.position_m);
+          at = zero_crossing(along(k - 1), h0, along(k), h);
+          need(k - 1);
+          need(k);
         }
-      }
-      break;
-    }
-  }
-  // GZmax on [θe, θv], including the interpolated lever at θv when an opening cuts the curve short.
-  r.gz_max_m = 0.0;
-  r.heel_at_gz_max_rad = theta_e;
-  for (std::size_t k = 0; k < r.gz.size() && along(k) <= theta_v + 1e-12; ++k)
-    if (r.gz[k].status == hull::EquilibriumStatus::converged && lever(k) > r.gz_max_m) {
-      r.gz_max_m = lever(k);
-      r.heel_at_gz_max_rad = r.gz[k].heel_rad;
-    }
-  if (r.theta_v_by_opening) {
-    for (std::size_t k = 1; k < r.gz.size(); ++k)
-      if (along(k) >= theta_v) {
-        const double f = (theta_v - along(k - 1)) / (along(k) - along(k - 1));
-        const double g = lever(k - 1) + f * (lever(k) - lever(k - 1));
-        if (g > r.gz_max_m) {
-          r.gz_max_m = g;
-          r.heel_at_gz_max_rad = theta_e + d * theta_v;
+        if (at <= end) {
+          r.openings[j].immerses_in_range = true;
+          r.openings[j].immersion_heel_rad = theta_e + d * at;
+          const bool counts = o.kind == OpeningKind::unprotected &&
+                              !(o.leads_to >= 0 && breached(damage, static_cast<std::size_t>(o.leads_to)));
+          if (counts && at < theta_v) {
+            theta_v = at;
+            r.theta_v_by_opening = true;
+            r.theta_v_opening = o.name;
+          }
         }
         break;
       }
+    }
+    // GZmax on [θe, θv], including the interpolated lever at θv when an opening cuts the curve short.
+    r.gz_max_m = 0.0;
+    r.heel_at_gz_max_rad = theta_e;
+    double max_lo = 0.0;
+    for (std::size_t k = 0; k < r.gz.size() && along(k) <= theta_v + 1e-12; ++k)
+      if (r.gz[k].status == hull::EquilibriumStatus::converged) {
+        max_lo = std::max(max_lo, lever(k) - lever_margin(k));
+        if (lever(k) > r.gz_max_m) {
+          r.gz_max_m = lever(k);
+          r.heel_at_gz_max_rad = r.gz[k].heel_rad;
+        }
+      }
+    for (std::size_t k = 0; k < r.gz.size() && along(k) <= theta_v + 1e-12; ++k)
+      if (r.gz[k].status == hull::EquilibriumStatus::converged && lever(k) + lever_margin(k) >= max_lo &&
+          lever(k) + lever_margin(k) > 0.0)
+        need(k);
+    if (r.theta_v_by_opening) {
+      for (std::size_t k = 1; k < r.gz.size(); ++k)
+        if (along(k) >= theta_v) {
+          const double f = (theta_v - along(k - 1)) / (along(k) - along(k - 1));
+          const double g = lever(k - 1) + f * (lever(k) - lever(k - 1));
+          if (g > r.gz_max_m) {
+            r.gz_max_m = g;
+            r.heel_at_gz_max_rad = theta_e + d * theta_v;
+          }
+          break;
+        }
+    }
+    if (needed.empty()) break;
+    for (std::size_t k : needed) converge(k);
   }
   r.theta_v_rad = theta_e + d * theta_v;
   r.range_rad = theta_v;

@@ -110,6 +110,7 @@ struct System {
   struct LiquidTrack {
     LiquidState state{std::numeric_limits<double>::quiet_NaN(), {}};
     bool exact = false;
+    double step_fraction = 1.0;  // |δV| / tank volume its level's last (linearised) step made; 0 if converged
   };
   mutable std::vector<LiquidTrack> liquids = std::vector<LiquidTrack>(body.liquids.size());
   mutable double states_at[3] = {std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0};
@@ -125,7 +126,10 @@ struct Evaluation {
   Eigen::Vector3d g = Eigen::Vector3d::Zero();      // centre of gravity at this attitude
   Eigen::Vector3d dg_dt = Eigen::Vector3d::Zero();  // its derivative in trim (the liquids moving)
   double free_surface_moment_tm = 0;
-  bool exact = true;           // every liquid levelled to its volume tolerance (not one linearised step)
+  bool exact = true;  // every liquid levelled to its volume tolerance (not one linearised step)
+  // Σ ρ·|δM·e_T| over the liquids moved to first order here (a linearised level's dc·∫p dA, a turned
+  // level's −Cc·δn): the size of those corrections to the heeling moment, t·m (a screened point's bound).
+  double level_corrections_tm = 0;
   ImmersedIntegrals buoyancy;  // of the hull less its flooded spaces at this plane
 };
 
@@ -134,6 +138,10 @@ struct Evaluation {
 // first order, ∂M/∂c = ∫cap p dA.
 constexpr double kLinearisedLevelFraction = 1e-2;
 constexpr double kExactStepFraction = 1e-9;
+// A screened GZ point (evaluate's `turn`) turns a liquid's level from the guess's evaluation instead of
+// integrating it again where that level's one step was within this fraction of the tank's volume: its
+// error, second order in the step, is then below 10⁻¹² of the tank's volume.
+constexpr double kTurnedLevelFraction = 1e-6;
 
 // Buoyancy of the body: the hull less the flooded spaces (each times its permeability).
 ImmersedIntegrals buoyancy(const FloatingBody& b, const Eigen::Vector3d& n, double c) {
@@ -165,9 +173,13 @@ void accumulate_liquid(const LiquidLoad& l, const LiquidState& ls, Eigen::Vector
 // convergence but moved by one Newton step with its moment corrected to first order (one integration instead
 // of two or three), and the evaluation is marked inexact. Newton does that in its intermediate steps only:
 // the evaluation it converges on is always exact (newton()). `same_point`: an evaluation at this very (c, t,
-// h) whose buoyancy integrals are reused (only the liquids are levelled again).
+// h) whose buoyancy integrals are reused (only the liquids are levelled again). `turn`: with `same_point`
+// the buoyancy at a nearby plane (a screened GZ point's first-order step), and each liquid whose last
+// level's step was within kTurnedLevelFraction of its volume is not integrated again but turned to the new
+// normal about its free surface's centre (moment −Cc·δn, the volume kept: both right to second order in δn,
+// 10⁻⁵ here); the others are levelled as with `linearise`.
 Evaluation evaluate(const System& s, double c, double t, double h, bool linearise = false,
-                    const Evaluation* same_point = nullptr) {
+                    const Evaluation* same_point = nullptr, bool turn = false) {
   const PlaneFrame frame = plane_frame(t, h);
   const double st = frame.st, ct = frame.ct, sh = frame.sh, ch = frame.ch;
   const Eigen::Vector3d &n = frame.n, &el = frame.el, &et = frame.et;
@@ -186,10 +198,27 @@ Evaluation evaluate(const System& s, double c, double t, double h, bool linearis
   // Re-levelling at the point of the last evaluation: the liquids levelled exactly there keep their state.
   const bool keep_exact =
       same_point && !linearise && s.states_at[0] == c && s.states_at[1] == t && s.states_at[2] == h;
+  const Eigen::Vector3d n_before =
+      turn ? plane_frame(s.states_at[1], s.states_at[2]).n : Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < s.body.liquids.size(); ++i) {
     const LiquidLoad& l = s.body.liquids[i];
     if (keep_exact && s.liquids[i].exact) {
       accumulate_liquid(l, s.liquids[i].state, mass_moment, free_surface);
+      continue;
+    }
+    if (turn && s.liquids[i].step_fraction <= kTurnedLevelFraction &&
+        s.liquids[i].state.integrals.waterplane_area_m2 > 0 && s.surface_centres[i].allFinite()) {
+      LiquidState& ls = s.liquids[i].state;
+      const ImmersedIntegrals& fs = ls.integrals;
+      const Eigen::Vector3d ml = fs.waterplane_moment_m3;
+      const Eigen::Matrix3d cc = fs.waterplane_second_m4 - ml * ml.transpose() / fs.waterplane_area_m2;
+      const Eigen::Vector3d turned = cc * (n - n_before);
+      ls.integrals.volume_moment_m4 -= turned;
+      e.level_corrections_tm += l.density_t_per_m3 * std::abs(turned.dot(et));
+      ls.offset_m = n.dot(s.surface_centres[i]);
+      s.liquids[i].exact = false;
+      e.exact = false;
+      accumulate_liquid(l, ls, mass_moment, free_surface);
       continue;
     }
     const Eigen::Vector3d& centre = s.surface_centres[i];
@@ -197,7 +226,7 @@ Evaluation evaluate(const System& s, double c, double t, double h, bool linearis
     LiquidState ls;
     const double full = l.tank->total_volume_m3();
     bool levelled = false, liquid_exact = true;
-    double shifted_by = 0.0;
+    double shifted_by = 0.0, step_fraction = 0.0;
     if (linearise && std::isfinite(guess) && l.volume_m3 > 0.0 && l.volume_m3 < full * (1.0 - 1e-12)) {
       const ImmersedIntegrals at = integrate_immersed(*l.tank, n, guess);
       const double dv = l.volume_m3 - at.volume_m3, area = at.waterplane_area_m2;
@@ -210,6 +239,8 @@ Evaluation evaluate(const System& s, double c, double t, double h, bool linearis
         ls.integrals.volume_m3 = l.volume_m3;
         ls.integrals.volume_moment_m4 += dc * at.waterplane_moment_m3;
         shifted_by = dc;  // the next start is the moved plane: its centre shifted along n by the step
+        step_fraction = std::abs(dv) / full;
+        e.level_corrections_tm += l.density_t_per_m3 * std::abs(dc * at.waterplane_moment_m3.dot(et));
         // Within kExactStepFraction the corrected moment is as good as a converged level's (its error is
         // second order in the step, below the 10⁻¹³ volume tolerance's first-order one).
         if (std::abs(dv) > kExactStepFraction * full) e.exact = liquid_exact = false;
@@ -223,7 +254,7 @@ Evaluation evaluate(const System& s, double c, double t, double h, bool linearis
     if (ls.integrals.waterplane_area_m2 > 0)
       s.surface_centres[i] =
           ls.integrals.waterplane_moment_m3 / ls.integrals.waterplane_area_m2 + shifted_by * n;
-    s.liquids[i] = {ls, liquid_exact};
+    s.liquids[i] = {ls, liquid_exact, step_fraction};
     accumulate_liquid(l, ls, mass_moment, free_surface);
   }
   s.states_at[0] = c;
@@ -364,10 +395,17 @@ struct Solution {
   double c = 0, t = 0, h = 0;
   Evaluation eval;
   int iterations = 0;
+  bool screened = false;  // GzAccuracy::screened: the first step from the guess taken to first order
+  double screen_gz_m = 0, screen_offset_m = 0, screen_trim_rad = 0;  // the corrections it made (GzPoint)
 };
 
+// GzAccuracy::screened takes the first Newton step from the guess to first order when it is within this (in
+// trim angle, and in offset per metre of the hull's length): a GZ curve's guesses are 10⁻⁶–10⁻⁵ off.
+constexpr double kScreenStep = 1e-4;
+
 // Newton on (c, t) or (c, t, h) with step limits and backtracking; returns ok = false when it stalls.
-Solution newton(const System& s, const EquilibriumOptions& o, double c, double t, double h, bool free_heel) {
+Solution newton(const System& s, const EquilibriumOptions& o, double c, double t, double h, bool free_heel,
+                bool screen = false) {
   Solution sol;
   // Intermediate evaluations may linearise the liquids' levels; the one converged on is exact: a converged
   // but inexact evaluation is repeated at the same point with every liquid levelled, and checked again. At a
@@ -387,6 +425,26 @@ Solution newton(const System& s, const EquilibriumOptions& o, double c, double t
   auto small = [&](const Eigen::Vector3d& d) {
     return std::abs(d[0]) <= kFirstOrderStep * s.length_m && std::abs(d[1]) <= kFirstOrderStep;
   };
+  if (screen && first_order && !converged(s, o, e.f, free_heel)) {
+    // Screened: the buoyancy at the Newton step from the guess to first order (the guess's evaluation and
+    // its derivatives), the liquids turned or levelled at the step's attitude itself (evaluate's `turn`).
+    // What the step changed in GZ bounds what the first-order buoyancy leaves: GzPoint::screened.
+    const Eigen::Vector3d step = newton_step(e);
+    if (step.allFinite() && std::abs(step[0]) <= kScreenStep * s.length_m &&
+        std::abs(step[1]) <= kScreenStep) {
+      const double c1 = c + step[0], t1 = t + step[1];
+      const Evaluation x = first_order_step(e, step[0], step[1], t, h);
+      const Evaluation y = evaluate(s, c1, t1, h, true, &x, true);
+      sol = {true, c1, t1, h, y, 1};
+      sol.screened = true;
+      sol.screen_gz_m = std::abs(y.f[2] / y.volume - e.f[2] / e.volume) +
+                        (std::abs(e.jac(2, 0) * step[0]) + std::abs(e.jac(2, 1) * step[1])) / e.volume +
+                        y.level_corrections_tm / s.displacement_t;
+      sol.screen_offset_m = std::abs(step[0]);
+      sol.screen_trim_rad = std::abs(step[1]);
+      return sol;
+    }
+  }
   for (int it = 0; it < o.max_iterations; ++it) {
     sol.iterations = it + 1;
     if (converged(s, o, e.f, free_heel) && !e.exact) e = evaluate(s, c, t, h, false, &e);
@@ -484,8 +542,9 @@ Solution reduced_newton(const System& s, const EquilibriumOptions& o, double c, 
   return {converged(s, o, e.f, free_heel), c, t, h, e, sol.iterations};
 }
 
-Solution solve(const System& s, const EquilibriumOptions& o, double c, double t, double h, bool free_heel) {
-  Solution sol = newton(s, o, c, t, h, free_heel);
+Solution solve(const System& s, const EquilibriumOptions& o, double c, double t, double h, bool free_heel,
+               bool screen = false) {
+  Solution sol = newton(s, o, c, t, h, free_heel, screen);
   if (sol.ok) return sol;
   Solution fb = reduced_newton(s, o, c, t, h, free_heel);
   fb.iterations += sol.iterations;
@@ -586,6 +645,10 @@ GzPoint gz_point_of(const System& s, const Solution& sol, double heel_rad) {
       p.trim_slope = slope[1];
     }
   }
+  p.screened = sol.screened;
+  p.screen_gz_m = sol.screen_gz_m;
+  p.screen_offset_m = sol.screen_offset_m;
+  p.screen_trim_rad = sol.screen_trim_rad;
   p.keel_draft_m = deepest_point_depth_m(
       *s.body.hull, attitude_normal(p.attitude.heel_rad, p.attitude.trim_angle_rad), p.attitude.offset_m);
   return p;
@@ -836,7 +899,8 @@ GzPoint gz_at_heel(const Hull& hull, const MassProperties& mass, double heel_rad
 }
 
 GzPoint gz_at_heel(const FloatingBody& body, double heel_rad, const Environment& env,
-                   const EquilibriumOptions& options, const Attitude* guess, LiquidLevelHints* hints) {
+                   const EquilibriumOptions& options, const Attitude* guess, LiquidLevelHints* hints,
+                   GzAccuracy accuracy) {
   options.validate();
   const System s = make_system(body, env);
   if (hints && hints->surface_centres_m.size() == s.surface_centres.size())
@@ -861,7 +925,7 @@ GzPoint gz_at_heel(const FloatingBody& body, double heel_rad, const Environment&
   // starts from it directly: the volume there is already right to second order in the heel step.
   const double c = guess ? guess->offset_m
                          : solve_offset(s, t, heel_rad, std::numeric_limits<double>::quiet_NaN(), &evals);
-  const Solution sol = solve(s, options, c, t, heel_rad, false);
+  const Solution sol = solve(s, options, c, t, heel_rad, false, guess && accuracy == GzAccuracy::screened);
   p = gz_point_of(s, sol, heel_rad);
   if (hints) record_levels_along_curve(s, p, *hints);
   return p;

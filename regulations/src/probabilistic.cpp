@@ -467,6 +467,7 @@ void evaluate_task(Task& task, const fc::Arrangement& ship, const fc::LoadingCon
   fo.draught = task.draught;
   fo.gz_step_deg = options.gz_step_deg;
   fo.gz_extent_deg = options.gz_extent_deg;
+  fo.screen_gz_points = options.screen_gz_points;
   // s cannot change once GZ has stayed positive over the Range target and reached the GZmax target
   // (Reg. 7-2.3 caps both); passenger ships also need GZmax for s_mom, so their curves run in full.
   if (d.type == ShipType::cargo) {
@@ -682,6 +683,7 @@ IndexResult attained_subdivision_index(const fc::Arrangement& ship, const Initia
     context.word(static_cast<std::uint64_t>(d.edition));
     context.word(d.passengers ? static_cast<std::uint64_t>(*d.passengers) + 1 : 0);
     context.word(intermediate_applies ? 1 : 0);
+    context.word(options.screen_gz_points ? 1 : 0);
     context.combine(geometry_fingerprint(hull));
     context.word(ship.openings.size());
     for (const fc::Opening& o : ship.openings) {

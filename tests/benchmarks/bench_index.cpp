@@ -27,10 +27,13 @@ static void BM_CargoShipIndex(benchmark::State& state) {
 }
 BENCHMARK(BM_CargoShipIndex)->Arg(2)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
+// Arg 1: the index as it runs (GZ points screened where only their sign counts); Arg 0: every point
+// converged (IndexOptions::screen_gz_points = false), the same figures to the solver's tolerances.
 static void BM_RoRoIndex(benchmark::State& state) {
   const fe::Ship ship = floodline::io::load_ship(FLOODLINE_EXAMPLES "/ro-ro/ship.yaml");
   fr::IndexOptions o;
   o.threads = 2;
+  o.screen_gz_points = state.range(0) == 1;
   for (auto _ : state) {
     const auto r = fe::subdivision_index(ship, {}, o);
     state.counters["flooding_calculations"] = r.evaluations;
@@ -38,7 +41,7 @@ static void BM_RoRoIndex(benchmark::State& state) {
     benchmark::DoNotOptimize(r.attained_index);
   }
 }
-BENCHMARK(BM_RoRoIndex)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_RoRoIndex)->Arg(1)->Arg(0)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 // One call of the integration kernel on the Ro-Ro's own geometry, at the planes its index spends its time on:
 // heels 0–16° (the damaged GZ curves run θe to θe + 16°), trims within ±0.5°, offsets across 5–9 m of draft

@@ -208,6 +208,47 @@ TEST(GzPoint, EveryPointBalancesExactlyAtItsAttitude) {
   }
 }
 
+TEST(GzPoint, ScreenedPointsAreWithinTheirCorrections) {
+  // A screened point (GzAccuracy::screened) is the guess's evaluation and Newton's step from it to first
+  // order, the liquids levelled (or turned) at the step's attitude. Along a curve screened point by point,
+  // each is compared with the point converged from the same guess and the same level starts: their GZ must
+  // differ by less than the corrections the screened step made (GzPoint::screen_gz_m — FloodingOptions takes
+  // ten times that as its margin), and the screened plane must lie within its step of the converged one.
+  const TransomWithTanks ship;
+  const fh::FloatingBody& body = ship.body;
+  const fh::Environment env;
+  fh::LiquidLevelHints hints;
+  std::vector<fh::GzPoint> curve;
+  int screened = 0;
+  double worst = 0.0;  // the largest |GZ difference| / screen_gz_m seen
+  for (const double heel : heels(0, 1, 40)) {
+    const std::optional<fh::Attitude> guess = fh::next_gz_guess(curve, heel);
+    fh::LiquidLevelHints same = hints;
+    curve.push_back(
+        fh::gz_at_heel(body, heel, env, {}, guess ? &*guess : nullptr, &hints, fh::GzAccuracy::screened));
+    const fh::GzPoint& p = curve.back();
+    ASSERT_EQ(p.status, fh::EquilibriumStatus::converged) << heel / kDeg;
+    const fh::GzPoint q = fh::gz_at_heel(body, heel, env, {}, guess ? &*guess : nullptr, &same);
+    ASSERT_EQ(q.status, fh::EquilibriumStatus::converged) << heel / kDeg;
+    EXPECT_FALSE(q.screened);
+    EXPECT_EQ(q.screen_gz_m, 0.0);
+    if (!p.screened) {
+      EXPECT_EQ(p.gz_m, q.gz_m) << heel / kDeg;  // not screened: the converged point itself
+      continue;
+    }
+    ++screened;
+    EXPECT_GT(p.screen_gz_m, 0.0) << heel / kDeg;
+    EXPECT_LE(std::abs(p.gz_m - q.gz_m), p.screen_gz_m) << heel / kDeg;
+    EXPECT_LE(std::abs(p.attitude.offset_m - q.attitude.offset_m), p.screen_offset_m) << heel / kDeg;
+    EXPECT_LE(std::abs(p.attitude.trim_angle_rad - q.attitude.trim_angle_rad), p.screen_trim_rad)
+        << heel / kDeg;
+    worst = std::max(worst, std::abs(p.gz_m - q.gz_m) / p.screen_gz_m);
+  }
+  // Upright (no guess) and the first point after it are converged; the rest of the curve is screened.
+  EXPECT_GE(screened, 35);
+  EXPECT_LT(worst, 0.1);
+}
+
 TEST(GzCurve, LiquidLevelsAlongTheCurveAreTheLevelsAndTheirSlopes) {
   // What gz_at_heel keeps of each liquid along a curve (LiquidLevelHints::along_curve), from which the next
   // point's first levels start: the level's offset at the point's attitude and its slope in heel along the

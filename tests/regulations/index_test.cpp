@@ -265,8 +265,9 @@ struct TankedShip {
     data.breadth_m = 20;
     data.zones_x_m = {0, 25, 50, 75, 100};
   }
-  fr::IndexResult index(bool share) {
+  fr::IndexResult index(bool share, bool screen = true) {
     fr::IndexOptions o;
+    o.screen_gz_points = screen;
     o.threads = 2;
     o.share_calculations = share;
     return fr::attained_subdivision_index({hull, comps, openings, {}}, {&lc, &lc, &lc}, data, o);
@@ -305,4 +306,71 @@ TEST(Index, SharedFloodsAreTheOnesEachCalculationComputes) {
     cut_by_the_pipe |= x.range_deg > 0.0 && x.range_deg < 16.0 - 1e-9;
   }
   EXPECT_TRUE(cut_by_the_pipe) << "the air pipe should end some range: the test needs it to mean anything";
+}
+
+TEST(Index, ScreenedCurvesGiveTheFiguresOfConvergedOnes) {
+  // The index screens its GZ points and converges only those whose value a figure takes (GZmax, the ends
+  // of an interpolation) or whose sign the screening leaves open (FloodingOptions::screen_gz_points). The
+  // figures must be those of curves converged everywhere: θe and the range the same (the equilibrium is
+  // untouched, the range is capped or ends where the pipe immerses), GZmax within twice the solver's lever
+  // tolerance (two converged points at the same heel from different guesses), s and A to round-off.
+  TankedShip a, b;
+  const fr::IndexResult screened = a.index(true, true), converged = b.index(true, false);
+  const double lever_tol = 2.0 * fh::EquilibriumOptions{}.lever_tolerance_m * a.hull.particulars().length_m;
+  ASSERT_EQ(screened.results.size(), converged.results.size());
+  EXPECT_NEAR(screened.attained_index, converged.attained_index, 1e-12);
+  bool cut_by_the_pipe = false;
+  for (std::size_t i = 0; i < screened.results.size(); ++i) {
+    const fr::CaseResult &x = screened.results[i], &y = converged.results[i];
+    EXPECT_EQ(x.status, y.status) << i;
+    EXPECT_EQ(x.theta_e_deg, y.theta_e_deg) << i;
+    EXPECT_NEAR(x.gz_max_m, y.gz_max_m, lever_tol) << i;
+    EXPECT_NEAR(x.range_deg, y.range_deg, 1e-6) << i;
+    EXPECT_NEAR(x.s, y.s, 1e-9) << i;
+    EXPECT_EQ(x.gz_stopped_at_targets, y.gz_stopped_at_targets) << i;
+    EXPECT_EQ(x.final_set, y.final_set) << i;
+    cut_by_the_pipe |= x.range_deg > 0.0 && x.range_deg < 16.0 - 1e-9;
+  }
+  EXPECT_TRUE(cut_by_the_pipe) << "the air pipe should end some range: its crossing is interpolated";
+}
+
+TEST(Index, ScreenedCurveConvergesThePointsItsFiguresTake) {
+  // {H2} flooded: the air pipe into the intact WING2 immerses along the curve and ends the range there, so
+  // θv is interpolated between two points and GZmax may be the lever interpolated at θv. Those points and
+  // the GZmax point must be converged ones; the rest of the curve screened.
+  TankedShip ship;
+  fc::FloodingOptions fo;
+  fo.stop_range_deg = 16.0;
+  fo.stop_gz_m = 0.12;
+  fo.screen_gz_points = true;
+  const fc::Arrangement arr{ship.hull, ship.comps, ship.openings, {}};
+  const fc::DamageResult r = fc::flood(arr, ship.lc, {"H2", {1}}, fo);
+  fo.screen_gz_points = false;
+  const fc::DamageResult c = fc::flood(arr, ship.lc, {"H2", {1}}, fo);
+  ASSERT_EQ(r.status, fc::DamageStatus::survives);
+  ASSERT_TRUE(r.theta_v_by_opening);
+  ASSERT_EQ(c.status, fc::DamageStatus::survives);
+  int screened = 0;
+  bool at_theta_v = false;
+  for (std::size_t k = 0; k < r.gz.size(); ++k) {
+    screened += r.gz[k].screened ? 1 : 0;
+    const double heel = std::abs(r.gz[k].heel_rad);
+    if (heel == std::abs(r.heel_at_gz_max_rad)) {
+      EXPECT_FALSE(r.gz[k].screened) << k;  // the GZmax point
+    }
+    if (k > 0 && std::abs(r.gz[k - 1].heel_rad) < std::abs(r.theta_v_rad) &&
+        heel >= std::abs(r.theta_v_rad)) {  // the two points θv is interpolated between
+      EXPECT_FALSE(r.gz[k - 1].screened) << k;
+      EXPECT_FALSE(r.gz[k].screened) << k;
+      at_theta_v = true;
+    }
+  }
+  EXPECT_TRUE(at_theta_v);
+  EXPECT_GT(screened, 3);
+  const double tol = fh::EquilibriumOptions{}.lever_tolerance_m * ship.hull.particulars().length_m;
+  EXPECT_EQ(r.equilibrium.attitude.heel_rad, c.equilibrium.attitude.heel_rad);
+  EXPECT_NEAR(r.gz_max_m, c.gz_max_m, 2 * tol);
+  EXPECT_NEAR(r.theta_v_rad, c.theta_v_rad, 1e-9);
+  EXPECT_EQ(r.theta_v_opening, c.theta_v_opening);
+  EXPECT_EQ(r.gz.size(), c.gz.size());
 }

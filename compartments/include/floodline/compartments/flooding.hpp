@@ -47,6 +47,14 @@ struct FloodingOptions {
   // Stop the GZ curve once GZ has stayed positive over `stop_range_deg` from θe and reached `stop_gz_m`: what
   // the index does when s can no longer change (SOLAS s_final caps GZmax and Range). 0 = the whole extent.
   double stop_range_deg = 0.0, stop_gz_m = 0.0;
+  // The points of the GZ curve after θe screened (hull::GzAccuracy::screened: one evaluation each instead of
+  // two) and converged only where a figure of the result takes their value: GZmax and its candidates, the
+  // ends of the vanishing angle's and an opening's interpolation, and any point whose sign or threshold
+  // test the screening leaves open. θe, GZmax, θv, the range and s are then those of converged points
+  // (within the solver's tolerances of a curve converged everywhere; the points' guesses come from
+  // screened neighbours), while the other points of `gz` are screened values (flagged in each GzPoint).
+  // For the index, which shows no curve; a result whose curve is shown or written keeps this false.
+  bool screen_gz_points = false;
   hull::EquilibriumOptions equilibrium;
   // Optional, kept alive by the caller: upright_liquid_surfaces() of the loading condition the calculation
   // uses (one point per entry of its tanks). The equilibrium's liquid levels start there; only a starting

@@ -98,7 +98,22 @@ struct GzPoint {
   // where the point did not converge. The next points' guesses extrapolate with them (next_gz_guess).
   double offset_slope_m_per_rad = std::numeric_limits<double>::quiet_NaN();
   double trim_slope = std::numeric_limits<double>::quiet_NaN();  // rad of trim angle per rad of heel
+  // A screened point (GzAccuracy::screened): the buoyancy at Newton's first step from the guess taken to
+  // first order from the guess's evaluation, not integrated again (the liquids levelled, or turned, at the
+  // step's attitude itself), so GZ and the plane carry the error that step leaves, second order in it.
+  // screen_gz_m is the size of the first-order corrections that went into its GZ (the change from the
+  // guess, each term of the step's, and each liquid level's): over the Ro-Ro's index (214 315 points) the
+  // error against the point converged from the same guess was at most 0.094 of it, 2·10⁻⁶ of it typically
+  // (docs/performance.md). screen_offset_m, screen_trim_rad: the step. All 0 for a converged point.
+  bool screened = false;
+  double screen_gz_m = 0.0, screen_offset_m = 0.0, screen_trim_rad = 0.0;
 };
+
+// How far gz_at_heel takes a point: to the solver's tolerances, or screened — one evaluation of the buoyancy
+// at the guess and the Newton step from it to first order — where only the sign of GZ (or whether it clears
+// a threshold) is wanted and the guess is close (the step within 10⁻⁴ in trim angle and 10⁻⁴·L in offset, the
+// heel away from upright and the beam ends). A point that does not qualify is converged as usual.
+enum class GzAccuracy { converged, screened };
 
 struct Equilibrium {
   EquilibriumStatus status = EquilibriumStatus::no_equilibrium;
@@ -137,7 +152,8 @@ GzPoint gz_at_heel(const Hull& hull, const MassProperties& mass, double heel_rad
                    const EquilibriumOptions& options = {}, const Attitude* guess = nullptr);
 GzPoint gz_at_heel(const FloatingBody& body, double heel_rad, const Environment& env,
                    const EquilibriumOptions& options = {}, const Attitude* guess = nullptr,
-                   LiquidLevelHints* hints = nullptr);  // read and updated when given
+                   LiquidLevelHints* hints = nullptr,  // read and updated when given
+                   GzAccuracy accuracy = GzAccuracy::converged);
 
 struct GzCurve {
   EquilibriumStatus status = EquilibriumStatus::no_equilibrium;  // worst status over the points

@@ -99,6 +99,10 @@ struct IndexOptions {
   // Final floods with the same body computed once per index (the tanks-kept variants of Reg. 7-3.1, see
   // IndexResult::floods_shared); false computes each as its own, the same results more slowly (for tests).
   bool share_calculations = true;
+  // The GZ curves' points screened and converged only where θe, GZmax, θv or the range take their value
+  // (compartments::FloodingOptions::screen_gz_points): the same figures to the solver's tolerances, each
+  // curve in about half the evaluations. false converges every point (for tests).
+  bool screen_gz_points = true;
   void validate() const;
 };
 
