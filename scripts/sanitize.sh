@@ -36,9 +36,12 @@ for job in "${jobs[@]}"; do
       # 20 s a command under ASan; its regression runs in the main job): under 10 minutes on 2 cores. Not
       # cli.index_is_deterministic either: eight cargo-ship indexes, 23 s in the release build, 230–300 s
       # under ASan (it timed out once on a loaded machine); it tests the release binary's bit-identity, which
-      # the main job runs, and the threads are TSan's job below.
+      # the main job runs, and the threads are TSan's job below. Nor two of the four WaveRollStudy cases:
+      # each CTest case is its own process and builds the same wave study (1.5 s released, 100–130 s under
+      # ASan, the cargo ship carved again); TheTableIs… and GrowthAtSmallAmplitude… keep the study and the
+      # simulation under ASan, and the other two check numbers the main job checks on the release build.
       (cd "$asan_build" && ctest --output-on-failure -j 2 -L 'unit|example|fuzz' \
-        -E "${SANITIZE_EXCLUDE:-^package\\.|^example\\.ro-ro|^cli\\.index_is_deterministic$}")
+        -E "${SANITIZE_EXCLUDE:-^package\\.|^example\\.ro-ro|^cli\\.index_is_deterministic$|^WaveRollStudy\\.(TheLinearTable|ParametricRoll)}")
       FLOODLINE_FUZZ_BUILD="$asan_build" scripts/fuzz.sh smoke
       ;;
     thread)

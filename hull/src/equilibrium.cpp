@@ -649,8 +649,12 @@ GzPoint gz_point_of(const System& s, const Solution& sol, double heel_rad) {
   p.screen_gz_m = sol.screen_gz_m;
   p.screen_offset_m = sol.screen_offset_m;
   p.screen_trim_rad = sol.screen_trim_rad;
-  p.keel_draft_m = deepest_point_depth_m(
-      *s.body.hull, attitude_normal(p.attitude.heel_rad, p.attitude.trim_angle_rad), p.attitude.offset_m);
+  // Not for a screened point (its caller wants GZ's sign; the search is 4 % of the Ro-Ro's index).
+  p.keel_draft_m =
+      sol.screened ? std::numeric_limits<double>::quiet_NaN()
+                   : deepest_point_depth_m(*s.body.hull,
+                                           attitude_normal(p.attitude.heel_rad, p.attitude.trim_angle_rad),
+                                           p.attitude.offset_m);
   return p;
 }
 

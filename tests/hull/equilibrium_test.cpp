@@ -238,6 +238,7 @@ TEST(GzPoint, ScreenedPointsAreWithinTheirCorrections) {
     }
     ++screened;
     EXPECT_GT(p.screen_gz_m, 0.0) << heel / kDeg;
+    EXPECT_TRUE(std::isnan(p.keel_draft_m)) << heel / kDeg;  // not searched for a screened point
     EXPECT_LE(std::abs(p.gz_m - q.gz_m), p.screen_gz_m) << heel / kDeg;
     EXPECT_LE(std::abs(p.attitude.offset_m - q.attitude.offset_m), p.screen_offset_m) << heel / kDeg;
     EXPECT_LE(std::abs(p.attitude.trim_angle_rad - q.attitude.trim_angle_rad), p.screen_trim_rad)

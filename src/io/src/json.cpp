@@ -100,7 +100,9 @@ Json gz_points_json(const std::vector<hull::GzPoint>& points, double sign) {
     j["gz_m"] = sign * p.gz_m;
     j["draft_m"] = p.waterplane_defined ? Json(p.waterplane.draft_m) : Json(nullptr);
     j["trim_m"] = p.waterplane_defined ? Json(p.waterplane.trim_m) : Json(nullptr);
-    j["keel_draft_m"] = p.status == hull::EquilibriumStatus::converged ? Json(p.keel_draft_m) : Json(nullptr);
+    j["keel_draft_m"] = p.status == hull::EquilibriumStatus::converged && std::isfinite(p.keel_draft_m)
+                            ? Json(p.keel_draft_m)
+                            : Json(nullptr);
     pts.push_back(j);
   }
   return pts;
@@ -216,11 +218,13 @@ std::string hydrostatics_csv(const std::vector<hull::Hydrostatics>& table,
 std::string gz_points_csv(const std::vector<hull::GzPoint>& points, double sign) {
   std::string csv = "heel_deg,gz_m,draft_m,trim_m,status,keel_draft_m\n";
   for (const auto& p : points)
-    csv += fmt::format(
-        "{:.10g},{:.10g},{},{},{},{}\n", p.heel_rad * kDegPerRad, sign * p.gz_m,
-        p.waterplane_defined ? fmt::format("{:.10g}", p.waterplane.draft_m) : "",
-        p.waterplane_defined ? fmt::format("{:.10g}", p.waterplane.trim_m) : "", hull::to_string(p.status),
-        p.status == hull::EquilibriumStatus::converged ? fmt::format("{:.10g}", p.keel_draft_m) : "");
+    csv += fmt::format("{:.10g},{:.10g},{},{},{},{}\n", p.heel_rad * kDegPerRad, sign * p.gz_m,
+                       p.waterplane_defined ? fmt::format("{:.10g}", p.waterplane.draft_m) : "",
+                       p.waterplane_defined ? fmt::format("{:.10g}", p.waterplane.trim_m) : "",
+                       hull::to_string(p.status),
+                       p.status == hull::EquilibriumStatus::converged && std::isfinite(p.keel_draft_m)
+                           ? fmt::format("{:.10g}", p.keel_draft_m)
+                           : "");
   return csv;
 }
 

@@ -90,7 +90,7 @@ struct GzPoint {
   bool waterplane_defined = false;  // false at heel ±90° (no draft or trim there)
   // The depth of the hull's lowest point under the waterplane, square to it: the draft that means
   // something at large heel (waterplane.draft_m is the plane's height at the centreline amidships, which
-  // goes negative once the centreline leaves the water).
+  // goes negative once the centreline leaves the water). NaN for a screened point (not computed).
   double keel_draft_m = 0.0;
   Eigen::Vector3d waterplane_centroid_m = Eigen::Vector3d::Zero();  // pivot for the next point's guess
   // How the free-trim attitude moves with the heel here, d(offset_m)/d(heel) and d(trim angle)/d(heel): from
