@@ -40,8 +40,10 @@ for job in "${jobs[@]}"; do
       # each CTest case is its own process and builds the same wave study (1.5 s released, 100–130 s under
       # ASan, the cargo ship carved again); TheTableIs… and GrowthAtSmallAmplitude… keep the study and the
       # simulation under ASan, and the other two check numbers the main job checks on the release build.
+      # IndexOfTheCargoShip.* likewise: two cargo-ship indexes compared (the screened GZ points); the same
+      # code runs under ASan in Index.Screened* on a box ship.
       (cd "$asan_build" && ctest --output-on-failure -j 2 -L 'unit|example|fuzz' \
-        -E "${SANITIZE_EXCLUDE:-^package\\.|^example\\.ro-ro|^cli\\.index_is_deterministic$|^WaveRollStudy\\.(TheLinearTable|ParametricRoll)}")
+        -E "${SANITIZE_EXCLUDE:-^package\\.|^example\\.ro-ro|^cli\\.index_is_deterministic$|^WaveRollStudy\\.(TheLinearTable|ParametricRoll)|^IndexOfTheCargoShip\\.}")
       FLOODLINE_FUZZ_BUILD="$asan_build" scripts/fuzz.sh smoke
       ;;
     thread)

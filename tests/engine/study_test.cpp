@@ -336,3 +336,35 @@ TEST_F(StudyBarge, OptimiserStaysInBoundsAndIsDeterministic) {
     EXPECT_EQ(a.history[k].attained_index, b.history[k].attained_index);
   }
 }
+
+TEST(IndexOfTheCargoShip, ScreenedCurvesGiveTheFiguresOfConvergedOnes) {
+  // The example cargo ship (hull mesh, 61 compartments, slack tanks, openings that end ranges): the index
+  // with its GZ points screened (IndexOptions::screen_gz_points, the default) against every point
+  // converged. θe comes from the same equilibrium; GZmax is a converged point's in both, so within twice
+  // the solver's lever tolerance; a range that an opening ends is interpolated between converged points'
+  // heights (their planes within the tolerances: 10⁻⁷° covers it); A and s to round-off. Measured
+  // 2026-12-17: A identical, GZmax 9.2·10⁻¹² m, range 1.8·10⁻¹¹°, s 3.2·10⁻¹⁴.
+  const fe::Ship ship = floodline::io::load_ship(FLOODLINE_EXAMPLES "/cargo-ship/ship.yaml");
+  fr::IndexOptions screened, converged;
+  converged.screen_gz_points = false;
+  const fr::IndexResult a = fe::subdivision_index(ship, std::nullopt, screened);
+  const fr::IndexResult b = fe::subdivision_index(ship, std::nullopt, converged);
+  const double lever_tol =
+      floodline::hull::EquilibriumOptions{}.lever_tolerance_m * ship.hull.particulars().length_m;
+  EXPECT_NEAR(a.attained_index, b.attained_index, 1e-12);
+  ASSERT_EQ(a.results.size(), b.results.size());
+  int short_ranges = 0;
+  for (std::size_t i = 0; i < a.results.size(); ++i) {
+    const fr::CaseResult &x = a.results[i], &y = b.results[i];
+    EXPECT_EQ(x.status, y.status) << i;
+    EXPECT_EQ(x.theta_e_deg, y.theta_e_deg) << i;
+    EXPECT_EQ(x.gz_stopped_at_targets, y.gz_stopped_at_targets) << i;
+    EXPECT_EQ(x.final_set, y.final_set) << i;
+    EXPECT_NEAR(x.gz_max_m, y.gz_max_m, 2 * lever_tol) << i;
+    EXPECT_NEAR(x.range_deg, y.range_deg, 1e-7) << i;
+    EXPECT_NEAR(x.s, y.s, 1e-12) << i;
+    short_ranges += x.range_deg > 0.0 && x.range_deg < 16.0 - 1e-9 && x.s > 0.0 ? 1 : 0;
+  }
+  EXPECT_GT(short_ranges, 0)
+      << "some range should end before 16° (an opening or GZ vanishing) for the comparison to mean much";
+}
