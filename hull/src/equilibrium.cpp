@@ -336,15 +336,20 @@ double bracketed_offset(double lo, double hi, double target, double tol, double 
 }
 
 // The offset giving the body's target buoyancy at fixed angles.
-double solve_offset(const System& s, double t, double h, double guess, int* evaluations) {
+// `at_root`, `have_root`: as bracketed_offset's (the buoyancy at the returned offset, where it was the last
+// computed), so the Newton that starts there need not integrate that plane again.
+double solve_offset(const System& s, double t, double h, double guess, int* evaluations,
+                    ImmersedIntegrals* at_root = nullptr, bool* have_root = nullptr) {
   const Eigen::Vector3d n = attitude_normal(h, t);
   double lo, hi;
   offset_bracket(*s.body.hull, n, &lo, &hi);
-  return bracketed_offset(lo, hi, s.target_volume_m3, 1e-13 * s.target_volume_m3, s.length_m, guess,
-                          [&](double c) {
-                            ++*evaluations;
-                            return buoyancy(s.body, n, c);
-                          });
+  return bracketed_offset(
+      lo, hi, s.target_volume_m3, 1e-13 * s.target_volume_m3, s.length_m, guess,
+      [&](double c) {
+        ++*evaluations;
+        return buoyancy(s.body, n, c);
+      },
+      at_root, have_root);
 }
 
 double merit(const System& s, const Eigen::Vector3d& f, bool with_heel) {
@@ -404,13 +409,21 @@ struct Solution {
 constexpr double kScreenStep = 1e-4;
 
 // Newton on (c, t) or (c, t, h) with step limits and backtracking; returns ok = false when it stalls.
+// `start_buoyancy`: the buoyancy integrals at (c, t, h) when the caller has them (solve_offset's last plane).
 Solution newton(const System& s, const EquilibriumOptions& o, double c, double t, double h, bool free_heel,
-                bool screen = false) {
+                bool screen = false, const ImmersedIntegrals* start_buoyancy = nullptr) {
   Solution sol;
   // Intermediate evaluations may linearise the liquids' levels; the one converged on is exact: a converged
   // but inexact evaluation is repeated at the same point with every liquid levelled, and checked again. At a
   // fixed heel, a last step within kFirstOrderStep is taken to first order from an exact evaluation.
-  Evaluation e = evaluate(s, c, t, h, true);
+  Evaluation e;
+  if (start_buoyancy) {
+    Evaluation at;
+    at.buoyancy = *start_buoyancy;
+    e = evaluate(s, c, t, h, true, &at);
+  } else {
+    e = evaluate(s, c, t, h, true);
+  }
   const bool first_order = !free_heel && std::abs(std::sin(2.0 * h)) >= std::sin(2.0 * kMinTilt_rad);
   auto newton_step = [&](const Evaluation& ev) {
     Eigen::Vector3d d = Eigen::Vector3d::Zero();
@@ -543,8 +556,8 @@ Solution reduced_newton(const System& s, const EquilibriumOptions& o, double c, 
 }
 
 Solution solve(const System& s, const EquilibriumOptions& o, double c, double t, double h, bool free_heel,
-               bool screen = false) {
-  Solution sol = newton(s, o, c, t, h, free_heel, screen);
+               bool screen = false, const ImmersedIntegrals* start_buoyancy = nullptr) {
+  Solution sol = newton(s, o, c, t, h, free_heel, screen, start_buoyancy);
   if (sol.ok) return sol;
   Solution fb = reduced_newton(s, o, c, t, h, free_heel);
   fb.iterations += sol.iterations;
@@ -834,12 +847,15 @@ Equilibrium solve_equilibrium(const FloatingBody& body, const Environment& env,
     return r;
   }
   int evals = 0;
-  const double c0 = solve_offset(s, 0.0, 0.0, std::numeric_limits<double>::quiet_NaN(), &evals);
+  ImmersedIntegrals upright;
+  bool have_upright = false;
+  const double c0 =
+      solve_offset(s, 0.0, 0.0, std::numeric_limits<double>::quiet_NaN(), &evals, &upright, &have_upright);
   // Newton alone from upright: where it fails (a heeling moment too large for it, e.g. a flooded wing with
   // the deck edge in) the walk below finds the floating position, and the reduced fallback of solve() would
   // only delay it — on the cargo ship's index it ran 2 236 iterations for the 14 damage cases that need the
   // walk and converged in none of them (a quarter of the index's time).
-  Solution sol = newton(s, options, c0, 0.0, 0.0, true);
+  Solution sol = newton(s, options, c0, 0.0, 0.0, true, false, have_upright ? &upright : nullptr);
   Equilibrium best = make_result(s, sol);
   const bool failed = best.status != EquilibriumStatus::converged;
   if (!failed && best.gm_m >= 0.0) return best;
@@ -855,7 +871,7 @@ Equilibrium solve_equilibrium(const FloatingBody& body, const Environment& env,
   const double h0 = failed ? 0.0 : sol.h, c_start = failed ? c0 : sol.c, t_start = failed ? 0.0 : sol.t;
   double gz0 = 0.0;  // GZ at the start, towards upright positive for a positive heel
   if (failed) {
-    const Solution p = solve(s, options, c0, 0.0, 0.0, false);
+    const Solution p = solve(s, options, c0, 0.0, 0.0, false, false, have_upright ? &upright : nullptr);
     if (!p.ok) return best;
     gz0 = -p.eval.f[2] / p.eval.volume;
   }
@@ -927,9 +943,13 @@ GzPoint gz_at_heel(const FloatingBody& body, double heel_rad, const Environment&
   int evals = 0;
   // With a guess (the previous point of a curve, its plane turned about the old waterplane centroid) Newton
   // starts from it directly: the volume there is already right to second order in the heel step.
+  ImmersedIntegrals level;  // without a guess: the level plane's buoyancy, where Newton starts
+  bool have_level = false;
   const double c = guess ? guess->offset_m
-                         : solve_offset(s, t, heel_rad, std::numeric_limits<double>::quiet_NaN(), &evals);
-  const Solution sol = solve(s, options, c, t, heel_rad, false, guess && accuracy == GzAccuracy::screened);
+                         : solve_offset(s, t, heel_rad, std::numeric_limits<double>::quiet_NaN(), &evals,
+                                        &level, &have_level);
+  const Solution sol = solve(s, options, c, t, heel_rad, false, guess && accuracy == GzAccuracy::screened,
+                             have_level ? &level : nullptr);
   p = gz_point_of(s, sol, heel_rad);
   if (hints) record_levels_along_curve(s, p, *hints);
   return p;
