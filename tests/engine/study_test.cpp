@@ -12,6 +12,7 @@
 #include "floodline/engine/study.hpp"
 #include "floodline/io/ship_file.hpp"
 #include "floodline/io/study_file.hpp"
+#include "index_figures.hpp"
 #include "test_hulls.hpp"
 
 namespace fe = floodline::engine;
@@ -352,19 +353,7 @@ TEST(IndexOfTheCargoShip, ScreenedCurvesGiveTheFiguresOfConvergedOnes) {
   const double lever_tol =
       floodline::hull::EquilibriumOptions{}.lever_tolerance_m * ship.hull.particulars().length_m;
   EXPECT_NEAR(a.attained_index, b.attained_index, 1e-12);
-  ASSERT_EQ(a.results.size(), b.results.size());
-  int short_ranges = 0;
-  for (std::size_t i = 0; i < a.results.size(); ++i) {
-    const fr::CaseResult &x = a.results[i], &y = b.results[i];
-    EXPECT_EQ(x.status, y.status) << i;
-    EXPECT_EQ(x.theta_e_deg, y.theta_e_deg) << i;
-    EXPECT_EQ(x.gz_stopped_at_targets, y.gz_stopped_at_targets) << i;
-    EXPECT_EQ(x.final_set, y.final_set) << i;
-    EXPECT_NEAR(x.gz_max_m, y.gz_max_m, 2 * lever_tol) << i;
-    EXPECT_NEAR(x.range_deg, y.range_deg, 1e-7) << i;
-    EXPECT_NEAR(x.s, y.s, 1e-12) << i;
-    short_ranges += x.range_deg > 0.0 && x.range_deg < 16.0 - 1e-9 && x.s > 0.0 ? 1 : 0;
-  }
+  const int short_ranges = ft::expect_same_figures(a, b, 2 * lever_tol, 1e-7, 1e-12);
   EXPECT_GT(short_ranges, 0)
       << "some range should end before 16° (an opening or GZ vanishing) for the comparison to mean much";
 }

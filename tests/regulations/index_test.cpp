@@ -3,6 +3,7 @@
 
 #include "floodline/base/error.hpp"
 #include "floodline/regulations/probabilistic.hpp"
+#include "index_figures.hpp"
 #include "test_compartments.hpp"
 #include "test_hulls.hpp"
 
@@ -311,27 +312,16 @@ TEST(Index, SharedFloodsAreTheOnesEachCalculationComputes) {
 TEST(Index, ScreenedCurvesGiveTheFiguresOfConvergedOnes) {
   // The index screens its GZ points and converges only those whose value a figure takes (GZmax, the ends
   // of an interpolation) or whose sign the screening leaves open (FloodingOptions::screen_gz_points). The
-  // figures must be those of curves converged everywhere: θe and the range the same (the equilibrium is
-  // untouched, the range is capped or ends where the pipe immerses), GZmax within twice the solver's lever
-  // tolerance (two converged points at the same heel from different guesses), s and A to round-off.
+  // figures must be those of curves converged everywhere: θe the same (the equilibrium is untouched), the
+  // range capped or interpolated where the pipe immerses between converged points (10⁻⁶°), GZmax within
+  // twice the solver's lever tolerance (two converged points at the same heel from different guesses).
   TankedShip a, b;
   const fr::IndexResult screened = a.index(true, true), converged = b.index(true, false);
   const double lever_tol = 2.0 * fh::EquilibriumOptions{}.lever_tolerance_m * a.hull.particulars().length_m;
-  ASSERT_EQ(screened.results.size(), converged.results.size());
   EXPECT_NEAR(screened.attained_index, converged.attained_index, 1e-12);
-  bool cut_by_the_pipe = false;
-  for (std::size_t i = 0; i < screened.results.size(); ++i) {
-    const fr::CaseResult &x = screened.results[i], &y = converged.results[i];
-    EXPECT_EQ(x.status, y.status) << i;
-    EXPECT_EQ(x.theta_e_deg, y.theta_e_deg) << i;
-    EXPECT_NEAR(x.gz_max_m, y.gz_max_m, lever_tol) << i;
-    EXPECT_NEAR(x.range_deg, y.range_deg, 1e-6) << i;
-    EXPECT_NEAR(x.s, y.s, 1e-9) << i;
-    EXPECT_EQ(x.gz_stopped_at_targets, y.gz_stopped_at_targets) << i;
-    EXPECT_EQ(x.final_set, y.final_set) << i;
-    cut_by_the_pipe |= x.range_deg > 0.0 && x.range_deg < 16.0 - 1e-9;
-  }
-  EXPECT_TRUE(cut_by_the_pipe) << "the air pipe should end some range: its crossing is interpolated";
+  const int short_ranges =
+      floodline::testing::expect_same_figures(screened, converged, lever_tol, 1e-6, 1e-9);
+  EXPECT_GT(short_ranges, 0) << "the air pipe should end some range: its crossing is interpolated";
 }
 
 TEST(Index, ScreenedCurveConvergesThePointsItsFiguresTake) {
