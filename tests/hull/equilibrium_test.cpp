@@ -247,7 +247,10 @@ TEST(GzPoint, ScreenedPointsAreWithinTheirCorrections) {
   }
   // Upright (no guess) and the first point after it are converged; the rest of the curve is screened.
   EXPECT_GE(screened, 35);
-  EXPECT_LT(worst, 0.1);
+  // On the Ro-Ro's mesh the worst point reached 0.094 of its corrections (waterlines crossing vertices);
+  // on this hull, where a 1° step crosses few, the remainder is second order: 4·10⁻⁶ of them measured, so
+  // 10⁻⁴ fails when a first-order term is left out (without the turned liquids' −Cc·δn: 7·10⁻⁴).
+  EXPECT_LT(worst, 1e-4);
 }
 
 TEST(GzCurve, LiquidLevelsAlongTheCurveAreTheLevelsAndTheirSlopes) {
