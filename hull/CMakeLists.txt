@@ -16,7 +16,9 @@ add_library(floodline::hull ALIAS floodline_hull)
 set_target_properties(floodline_hull PROPERTIES EXPORT_NAME hull OUTPUT_NAME floodline_hull)
 target_include_directories(floodline_hull PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(floodline_hull PUBLIC floodline::base Eigen3::Eigen PRIVATE CGAL::CGAL $<BUILD_INTERFACE:floodline_warnings>)
+find_package(Boost REQUIRED)
+target_link_libraries(floodline_hull PUBLIC floodline::base Eigen3::Eigen
+                      PRIVATE CGAL::CGAL Boost::boost $<BUILD_INTERFACE:floodline_warnings>)
 # CGAL's headers would otherwise trip our warning flags.
 set_source_files_properties(src/mesh_cgal.cpp src/mesh_repair_cgal.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic")
 install(TARGETS floodline_hull EXPORT floodlineTargets)

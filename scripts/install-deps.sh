@@ -10,7 +10,7 @@ packages=(
   libcgal-dev          # mesh validation: closed, oriented, self-intersections (built-once geometry)
   libgmp-dev libmpfr-dev   # CGAL's exact number types
   libsuitesparse-dev   # sparse factorisations (flooding network)
-  libboost-dev         # Boost.Odeint for adaptive roll integration (header-only)
+  libboost-dev         # Boost.Odeint for adaptive roll integration, Boost.Container in the solver (header-only)
   libgtest-dev libgmock-dev   # unit and property tests
   libbenchmark-dev     # Google Benchmark binaries
   libyaml-cpp-dev      # ship files

@@ -12,6 +12,7 @@
 // so the Jacobian needs only the waterplane area, first and second moments (ImmersedIntegrals).
 #include <Eigen/Dense>
 #include <algorithm>
+#include <boost/container/small_vector.hpp>
 #include <cmath>
 #include <sstream>
 
@@ -94,6 +95,13 @@ PlaneFrame plane_frame(double t, double h) {
   return {st, ct, sh, ch, {st, ct * sh, ct * ch}, {ct, -st * sh, -st * ch}, {0.0, ch, -sh}};
 }
 
+// The per-liquid state of one solve, held inline up to kInlineLiquids liquids (a condition's partly filled
+// tanks: 14 on the Ro-Ro), so that a GZ point or an equilibrium allocates nothing on the heap; a body with
+// more liquids spills to the heap and works the same.
+constexpr std::size_t kInlineLiquids = 16;
+template <class T>
+using SmallVector = boost::container::small_vector<T, kInlineLiquids>;
+
 struct System {
   const FloatingBody& body;
   double target_volume_m3;       // ∇ = Δ/ρ
@@ -103,7 +111,7 @@ struct System {
   // The centre of each liquid's free surface at its last level (NaN before the first): the plane through it
   // with the new normal is the next level to second order in the change of normal, which is where the
   // level's Newton search starts (one or two integrations instead of three or more from the old offset).
-  mutable std::vector<Eigen::Vector3d> surface_centres;
+  mutable SmallVector<Eigen::Vector3d> surface_centres;
   // Each liquid's state at the last evaluation, at (c, t, h) = `states_at` (its offset the warm start of the
   // next level where there is no surface centre yet), and whether it was levelled to its tolerance there:
   // the exact re-level of a linearised evaluation at that point keeps those.
@@ -112,7 +120,7 @@ struct System {
     bool exact = false;
     double step_fraction = 1.0;  // |δV| / tank volume its level's last (linearised) step made; 0 if converged
   };
-  mutable std::vector<LiquidTrack> liquids = std::vector<LiquidTrack>(body.liquids.size());
+  mutable SmallVector<LiquidTrack> liquids = SmallVector<LiquidTrack>(body.liquids.size());
   mutable double states_at[3] = {std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0};
 };
 
@@ -580,8 +588,8 @@ double gz_slope(const Eigen::Matrix3d& j, double volume) {
 }
 
 // Each liquid's start for its first level: the point its load gives (LiquidLoad::surface_hint_m), or NaN.
-std::vector<Eigen::Vector3d> surface_hints(const FloatingBody& body) {
-  std::vector<Eigen::Vector3d> centres;
+SmallVector<Eigen::Vector3d> surface_hints(const FloatingBody& body) {
+  SmallVector<Eigen::Vector3d> centres;
   centres.reserve(body.liquids.size());
   for (const LiquidLoad& l : body.liquids)
     centres.push_back(l.surface_hint_m.allFinite()
@@ -766,7 +774,7 @@ Equilibrium make_result(const System& s, const Solution& sol) {
   // A converged solve ends on its evaluation at the solution (newton() and reduced_newton() return right
   // after it), so the levels it left are this attitude's.
   if (sol.ok) {
-    r.liquid_levels.surface_centres_m = s.surface_centres;
+    r.liquid_levels.surface_centres_m.assign(s.surface_centres.begin(), s.surface_centres.end());
     r.gz_point = gz_point_of(s, sol, r.attitude.heel_rad);
     record_levels_along_curve(s, r.gz_point, r.liquid_levels);
   }
@@ -924,12 +932,12 @@ GzPoint gz_at_heel(const FloatingBody& body, double heel_rad, const Environment&
   options.validate();
   const System s = make_system(body, env);
   if (hints && hints->surface_centres_m.size() == s.surface_centres.size())
-    s.surface_centres = hints->surface_centres_m;
+    s.surface_centres.assign(hints->surface_centres_m.begin(), hints->surface_centres_m.end());
   struct Keep {  // the levels found here are the next point's hints, however this point ends
     const System& s;
     LiquidLevelHints* h;
     ~Keep() {
-      if (h) h->surface_centres_m = s.surface_centres;
+      if (h) h->surface_centres_m.assign(s.surface_centres.begin(), s.surface_centres.end());
     }
   } keep{s, hints};
   GzPoint p;
