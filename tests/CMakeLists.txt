@@ -17,6 +17,12 @@ add_executable(test_hull hull/waves_test.cpp
 target_link_libraries(test_hull PRIVATE floodline::hull floodline_test_support GTest::gtest_main floodline_warnings)
 gtest_discover_tests(test_hull PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
+# Its own executable: it replaces the global operator new to count the hot path's allocations.
+add_executable(test_hull_allocations hull/allocations_test.cpp)
+target_link_libraries(test_hull_allocations PRIVATE floodline::hull floodline_test_support GTest::gtest_main
+                      floodline_warnings)
+gtest_discover_tests(test_hull_allocations PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
 add_executable(test_compartments compartments/flooding_test.cpp compartments/progressive_test.cpp
                                  compartments/progressive_floating_test.cpp)
 target_link_libraries(test_compartments PRIVATE floodline::compartments floodline_test_support GTest::gtest_main

@@ -11,6 +11,7 @@
 
 namespace fh = floodline::hull;
 namespace ft = floodline::testing;
+using ft::TransomWithTanks;
 
 namespace {
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
@@ -20,23 +21,6 @@ std::vector<double> heels(double a, double step, double b) {
   return h;
 }
 
-// The transom hull (it trims as it heels) with two partly filled tanks: a wing tank 40 % full of sea water
-// and a forward tank 70 % full of oil, G off the centreline.
-struct TransomWithTanks {
-  fh::Hull hull = ft::transom_hull();
-  fh::Hull wing{ft::grid_box({40, 1, 3}, {70, 4.5, 10}, {3, 2, 2}), {30, 3.5, 7, 15}};
-  fh::Hull fore{ft::grid_box({75, -3.5, 2}, {90, 3.5, 5}, {2, 2, 1}), {15, 7, 3, 7.5}};
-  fh::FloatingBody body;
-  TransomWithTanks() {
-    const fh::Hydrostatics h = fh::hydrostatics(hull, {6.0, 0.0, 0.0}, {});
-    const double wing_t = 0.4 * wing.total_volume_m3() * 1.025, fore_t = 0.7 * fore.total_volume_m3() * 0.85;
-    body.hull = &hull;
-    body.liquids = {{&wing, 0.4 * wing.total_volume_m3(), 1.025},
-                    {&fore, 0.7 * fore.total_volume_m3(), 0.85}};
-    body.fixed = {h.displacement_t - wing_t - fore_t, {h.lcb_m, -0.3, 5.0}};
-  }
-  TransomWithTanks(const TransomWithTanks&) = delete;  // the body points into this object
-};
 }  // namespace
 
 TEST(GzCurve, BoxBargeSummary) {

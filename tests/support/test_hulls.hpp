@@ -13,7 +13,9 @@
 #include <system_error>
 #include <vector>
 
+#include "floodline/hull/equilibrium.hpp"
 #include "floodline/hull/hull.hpp"
+#include "floodline/hull/hydrostatics.hpp"
 #include "floodline/hull/mesh.hpp"
 
 namespace floodline::testing {
@@ -146,6 +148,24 @@ inline hull::TriangleMesh joined(const hull::TriangleMesh& a, const hull::Triang
   for (auto t : b.triangles) m.triangles.push_back({t[0] + off, t[1] + off, t[2] + off});
   return m;
 }
+
+// The transom hull (it trims as it heels) with two partly filled tanks: a wing tank 40 % full of sea water
+// and a forward tank 70 % full of oil, G off the centreline.
+struct TransomWithTanks {
+  ::floodline::hull::Hull hull = transom_hull();
+  ::floodline::hull::Hull wing{grid_box({40, 1, 3}, {70, 4.5, 10}, {3, 2, 2}), {30, 3.5, 7, 15}};
+  ::floodline::hull::Hull fore{grid_box({75, -3.5, 2}, {90, 3.5, 5}, {2, 2, 1}), {15, 7, 3, 7.5}};
+  ::floodline::hull::FloatingBody body;
+  TransomWithTanks() {
+    const ::floodline::hull::Hydrostatics h = ::floodline::hull::hydrostatics(hull, {6.0, 0.0, 0.0}, {});
+    const double wing_t = 0.4 * wing.total_volume_m3() * 1.025, fore_t = 0.7 * fore.total_volume_m3() * 0.85;
+    body.hull = &hull;
+    body.liquids = {{&wing, 0.4 * wing.total_volume_m3(), 1.025},
+                    {&fore, 0.7 * fore.total_volume_m3(), 0.85}};
+    body.fixed = {h.displacement_t - wing_t - fore_t, {h.lcb_m, -0.3, 5.0}};
+  }
+  TransomWithTanks(const TransomWithTanks&) = delete;  // the body points into this object
+};
 
 // A folder of this test process's own: CTest runs the tests of one binary as separate processes in
 // parallel, and two of them writing the same file was a race (a test read another's half-written ship).
