@@ -166,6 +166,42 @@ TEST_F(StudyBarge, DeckMovesEveryFaceOnIt) {
   EXPECT_EQ(moved.loadcases[1].condition.tanks[0].volume_m3, 0.5 * moved.compartments[2].volume_m3);
 }
 
+TEST_F(StudyBarge, OnlyCompartmentsWithAMovedFaceAreCarvedAgain) {
+  // Two parameters, the deck at its base value: the compartments on the tank top keep the base ship's
+  // carving (carving them again would give the same mesh at the cost of a corefinement each), those on the
+  // moved bulkhead are carved afresh. Each compartment's capacity is marked in the base ship (an eighth of a
+  // cubic metre more than its geometry holds), so what was carved again shows.
+  fe::Ship marked = *ship_;
+  for (auto& c : marked.compartments) c.volume_m3 += 0.125;
+  auto is_marked = [&](const fe::Ship& s, std::size_t i) {
+    return s.compartments[i].volume_m3 == ship_->compartments[i].volume_m3 + 0.125;
+  };
+  const std::vector<fe::StudyParameter> ps = {plane("bhd50", fe::PlaneKind::transverse_bulkhead, 50, 40, 60),
+                                              plane("tanktop", fe::PlaneKind::deck, 1.2, 0.8, 1.6)};
+  const fe::Ship v = fe::apply_study(marked, ps, {54.0, 1.2});
+  for (std::size_t i = 0; i < v.compartments.size(); ++i) {
+    const auto& x = v.compartments[i].region.x_m;
+    // On the moved bulkhead (zones 2 and 3: DB2, WP2, WS2, H2, DB3, WP3, WS3, H3): carved again; the others
+    // (DB1, H1, H4) have a face on the tank top or none on either plane, and nothing of theirs moved.
+    EXPECT_EQ(is_marked(v, i), !(x[0] == 54.0 || x[1] == 54.0)) << v.compartments[i].name;
+  }
+  // At the base values nothing is carved again.
+  const fe::Ship same = fe::apply_study(marked, ps, {50.0, 1.2});
+  for (std::size_t i = 0; i < same.compartments.size(); ++i)
+    EXPECT_TRUE(is_marked(same, i)) << same.compartments[i].name;
+  // Carving again gives the same geometry bit for bit (the carving is deterministic), so skipping it changes
+  // no result: the variant equals one whose tank-top compartments were carved again (deck moved and back;
+  // tank contents kept as volumes, so the round trip leaves them exactly as they were).
+  const auto keep = fe::KeepTanks::volume;
+  const fe::Ship back = fe::apply_study(fe::apply_study(*ship_, ps, {54.0, 1.5}, keep),
+                                        {plane("tanktop", fe::PlaneKind::deck, 1.5, 0.8, 1.6)}, {1.2}, keep);
+  const fe::Ship direct = fe::apply_study(*ship_, ps, {54.0, 1.2}, keep);
+  for (std::size_t i = 0; i < direct.compartments.size(); ++i)
+    EXPECT_EQ(direct.compartments[i].volume_m3, back.compartments[i].volume_m3)
+        << direct.compartments[i].name;
+  expect_same_index(index_of(direct), index_of(back));
+}
+
 TEST_F(StudyBarge, CacheGivesTheSameIndexAndReusesWhatDidNotChange) {
   const std::vector<fe::StudyParameter> ps = {plane("bhd75", fe::PlaneKind::transverse_bulkhead, 75, 65, 85)};
   fr::FloodingCache cache;

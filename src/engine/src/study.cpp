@@ -151,7 +151,11 @@ Ship apply_study(const Ship& base, const std::vector<StudyParameter>& parameters
       double& face = box_face(s.compartments[i].region, f);
       compartments::Box base_box = base.compartments[i].region;
       const double base_face = box_face(base_box, f);
-      face = p.kind == PlaneKind::longitudinal_bulkhead && base_face < 0 ? -v : v;
+      const double moved = p.kind == PlaneKind::longitudinal_bulkhead && base_face < 0 ? -v : v;
+      // A face that stays where the base ship has it changes nothing: the compartment keeps the base's
+      // carving (carving again would give the same mesh, bit for bit, at the cost of a CGAL corefinement).
+      if (moved == base_face) continue;
+      face = moved;
       changed[i] = 1;
       changed_by[i] = at_value(p, v);
     }
