@@ -1,5 +1,6 @@
 #include "mpi_session.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -66,6 +67,23 @@ std::vector<std::string> MpiSession::gather(const std::string& text) const {
       MPI_Send(text.data() + at, n, MPI_CHAR, 0, 7, MPI_COMM_WORLD);
       at += static_cast<std::size_t>(n);
     }
+  }
+#endif
+  return out;
+}
+
+std::string MpiSession::broadcast(const std::string& text) const {
+  if (size_ == 1) return text;
+  std::string out = rank_ == 0 ? text : std::string();
+#ifdef FLOODLINE_HAVE_MPI
+  long long size = static_cast<long long>(out.size());
+  MPI_Bcast(&size, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
+  out.resize(static_cast<std::size_t>(size));
+  std::size_t at = 0;  // in pieces below 2^31 bytes, as gather() sends
+  while (at < out.size()) {
+    const int n = static_cast<int>(std::min<std::size_t>(out.size() - at, 1u << 30));
+    MPI_Bcast(out.data() + at, n, MPI_CHAR, 0, MPI_COMM_WORLD);
+    at += static_cast<std::size_t>(n);
   }
 #endif
   return out;

@@ -17,6 +17,8 @@ class MpiSession {
   int size() const { return size_; }
   // Every rank's text, in rank order, on rank 0 (empty on the others).
   std::vector<std::string> gather(const std::string& text) const;
+  // Rank 0's text, on every rank (what the others pass is ignored).
+  std::string broadcast(const std::string& text) const;
 
  private:
   int rank_ = 0, size_ = 1;

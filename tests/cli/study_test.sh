@@ -39,6 +39,19 @@ if command -v mpirun >/dev/null 2>&1; then
     mpirun -np 2 --oversubscribe "$exe" study "$data/barge.yaml" "$data/study.yaml" --json --no-times \
     --threads 1 --no-progress >"$work/mpi.json"
   cmp -s "$work/t1.json" "$work/mpi.json" && echo "same: 1 and 2 MPI ranks" || { echo "DIFFERENT: MPI"; fail=1; }
+  # Each rank checks its own points' geometry; a bad point in rank 1's half is still every rank's error.
+  printf 'parameters:\n  - {name: bhd50, transverse_bulkhead: {x_m: 50}, range_m: [20, 80]}\nsweep: {list: [{bhd50: 50}, {bhd50: 52}, {bhd50: 54}, {bhd50: 76}]}\n' >"$work/late_bad.yaml"
+  set +e
+  ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
+  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_plm_rsh_agent= \
+    mpirun -np 2 --oversubscribe "$exe" study "$data/barge.yaml" "$work/late_bad.yaml" --no-progress \
+    >/dev/null 2>"$work/late_bad.err"; rc=$?
+  set -e
+  if [ $rc -eq 2 ] && [ "$(grep -c "'bhd50' = 76 m puts zone limit 4" "$work/late_bad.err")" -eq 2 ]; then
+    echo "bad point on rank 1: exit 2, both ranks name it"
+  else
+    echo "MPI BAD INPUT: rc $rc"; cat "$work/late_bad.err"; fail=1
+  fi
 else
   echo "mpirun not installed: the MPI comparison is skipped"
 fi

@@ -170,6 +170,32 @@ void write_text(const fs::path& p, const std::string& text) {
   if (!f) throw InputError(p.string(), "cannot write the file", "check the folder is writable");
 }
 
+// Every variant's geometry first: a parameter value that makes a compartment vanish, overlap or leave the
+// hull is bad input, found before any index is computed (nothing is lost to it later). Each rank builds the
+// variants of its own points [begin, end) (every rank carving all of a 10⁶-point sweep would cost more than
+// its share of the indices), and the first bad point in point order is every rank's error: the slices are
+// contiguous and in rank order, so that is the first error of the lowest rank that found one.
+void check_variants(const MpiSession& mpi, const engine::Ship& ship, const engine::Study& st,
+                    const std::vector<std::vector<double>>& values, std::size_t begin, std::size_t end) {
+  std::string error;  // [where, problem, fix] of this rank's first bad point, or empty
+  for (std::size_t k = begin; k < end && error.empty(); ++k) {
+    try {
+      engine::apply_study(ship, st.parameters, values[k], st.keep);
+    } catch (const InputError& e) {
+      if (mpi.size() == 1) throw;
+      error = json::array({e.where(), e.problem(), e.fix()}).dump();
+    }
+  }
+  if (mpi.size() == 1) return;
+  std::string first;
+  for (const std::string& e : mpi.gather(error))
+    if (first.empty()) first = e;
+  first = mpi.broadcast(first);
+  if (first.empty()) return;
+  const json e = json::parse(first);
+  throw InputError(e.at(0).get<std::string>(), e.at(1).get<std::string>(), e.at(2).get<std::string>());
+}
+
 int run_study(const StudyOptions& o) {
   check_threads(o.threads);
   MpiSession mpi;
@@ -179,18 +205,16 @@ int run_study(const StudyOptions& o) {
   if (!st.sweep)
     throw InputError(o.study, "the study has no `sweep:` section", "add one, or run floodline optimise");
   const std::vector<std::vector<double>> values = engine::sweep_points(st.parameters, *st.sweep);
-  // Every variant's geometry first: a parameter value that makes a compartment vanish, overlap or leave
-  // the hull is bad input, found before any index is computed (nothing is lost to it later).
-  for (const auto& v : values) engine::apply_study(ship, st.parameters, v, st.keep);
-
-  regulations::FloodingCache cache;
-  regulations::IndexOptions options;
-  options.threads = o.threads;
   const std::size_t n = values.size();
   const std::size_t size = static_cast<std::size_t>(mpi.size());
   const std::size_t rank = static_cast<std::size_t>(mpi.rank());
   const std::size_t begin = n * rank / size,
                     end = n * (rank + 1) / size;  // contiguous: neighbours share work
+  check_variants(mpi, ship, st, values, begin, end);
+
+  regulations::FloodingCache cache;
+  regulations::IndexOptions options;
+  options.threads = o.threads;
   ProgressBar bar(o.out.json || o.out.csv || !root, o.progress);
   const ProgressCallback tell = bar.callback();
   const engine::StudyPoint base = engine::evaluate_variant(
