@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 
 #include "../common.hpp"
 #include "../mpi_session.hpp"
@@ -177,13 +178,18 @@ void write_text(const fs::path& p, const std::string& text) {
 // contiguous and in rank order, so that is the first error of the lowest rank that found one.
 void check_variants(const MpiSession& mpi, const engine::Ship& ship, const engine::Study& st,
                     const std::vector<std::vector<double>>& values, std::size_t begin, std::size_t end) {
-  std::string error;  // [where, problem, fix] of this rank's first bad point, or empty
+  // This rank's first bad point: [where, problem, fix] for bad input, [what] for anything else (which must
+  // not leave the other ranks waiting in the gather below); empty if every point builds.
+  std::string error;
   for (std::size_t k = begin; k < end && error.empty(); ++k) {
     try {
       engine::apply_study(ship, st.parameters, values[k], st.keep);
     } catch (const InputError& e) {
       if (mpi.size() == 1) throw;
       error = json::array({e.where(), e.problem(), e.fix()}).dump();
+    } catch (const std::exception& e) {
+      if (mpi.size() == 1) throw;
+      error = json::array({e.what()}).dump();
     }
   }
   if (mpi.size() == 1) return;
@@ -193,6 +199,7 @@ void check_variants(const MpiSession& mpi, const engine::Ship& ship, const engin
   first = mpi.broadcast(first);
   if (first.empty()) return;
   const json e = json::parse(first);
+  if (e.size() != 3) throw std::runtime_error(e.at(0).get<std::string>());
   throw InputError(e.at(0).get<std::string>(), e.at(1).get<std::string>(), e.at(2).get<std::string>());
 }
 
