@@ -104,10 +104,12 @@ inline void add_moments(Contracted& acc, const double* p0, const double* p1, con
 typedef double Lanes __attribute__((vector_size(32)));
 
 // The batch's arithmetic is compiled twice where GCC can dispatch at load time (x86-64 Linux): for AVX2 (one
-// 256-bit operation per line; docs/performance.md has what each gives) and for baseline x86-64. Neither
-// enables FMA, so no multiply-add is contracted and both clones give the same bits (checked: the Ro-Ro
-// index's JSON byte-identical). Not under the sanitizers, whose runtime must start before any load-time
-// resolver runs, nor with Clang (the fuzzing build), which compile the single baseline version.
+// 256-bit operation per line; docs/performance.md has what each gives) and for baseline x86-64. So is the
+// tree walk (immersed_moments), whose scalar code gains from AVX's three-operand forms alone (the hull's call
+// 4.8 % faster, the rooms' 5.6 %). Neither enables FMA, so no multiply-add is contracted and both clones give
+// the same bits (checked: the Ro-Ro index's JSON byte-identical). Not under the sanitizers, whose runtime
+// must start before any load-time resolver runs, nor with Clang (the fuzzing build), which compile the single
+// baseline version.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
     !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
 #define FLOODLINE_LANE_CLONES __attribute__((target_clones("avx2", "default"), noinline))
@@ -267,8 +269,9 @@ inline void add_crossing_face_edge(Contracted& acc, const detail::FaceEdge& e, d
   add_flat_triangle(acc, e.o, x0, x, chord, nk);
 }
 
-// Immersed moments in local coordinates (relative to hull.origin()); plane n·p = c_local.
-Contracted immersed_moments(const Hull& hull, const double n[3], double c_local) {
+// Immersed moments in local coordinates (relative to hull.origin()); plane n·p = c_local. Compiled twice
+// (FLOODLINE_LANE_CLONES, above).
+FLOODLINE_LANE_CLONES Contracted immersed_moments(const Hull& hull, const double n[3], double c_local) {
   Contracted acc;
   const auto& nodes = hull.nodes();
   const auto& corners = hull.corners();
