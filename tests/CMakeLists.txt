@@ -17,6 +17,12 @@ add_executable(test_hull hull/waves_test.cpp
 target_link_libraries(test_hull PRIVATE floodline::hull floodline_test_support GTest::gtest_main floodline_warnings)
 gtest_discover_tests(test_hull PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
+# The kernel's instruction-set clones must round alike: no fused multiply-add in the hull library.
+add_test(NAME hull.no_fused_multiply_add
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hull/no_fused_multiply_add_test.sh ${CMAKE_OBJDUMP}
+                 $<TARGET_FILE:floodline_hull>)
+set_tests_properties(hull.no_fused_multiply_add PROPERTIES LABELS unit)
+
 # Its own executable: it replaces the global operator new to count the hot path's allocations.
 add_executable(test_hull_allocations hull/allocations_test.cpp)
 target_link_libraries(test_hull_allocations PRIVATE floodline::hull floodline_test_support GTest::gtest_main

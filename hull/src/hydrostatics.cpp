@@ -103,16 +103,18 @@ inline void add_moments(Contracted& acc, const double* p0, const double* p1, con
 // (No function takes or returns one: without AVX that would change the calling convention.)
 typedef double Lanes __attribute__((vector_size(32)));
 
-// The batch's arithmetic is compiled twice where GCC can dispatch at load time (x86-64 Linux): for AVX2 (one
-// 256-bit operation per line; docs/performance.md has what each gives) and for baseline x86-64. So is the
-// tree walk (immersed_moments), whose scalar code gains from AVX's three-operand forms alone (the hull's call
-// 4.8 % faster, the rooms' 5.6 %). Neither enables FMA, so no multiply-add is contracted and both clones give
-// the same bits (checked: the Ro-Ro index's JSON byte-identical). Not under the sanitizers, whose runtime
-// must start before any load-time resolver runs, nor with Clang (the fuzzing build), which compile the single
-// baseline version.
+// The batch's arithmetic and the tree walk (immersed_moments) are compiled three times where GCC can
+// dispatch at load time (x86-64 Linux): for AVX-512, for AVX2 and for baseline x86-64, the loader picking
+// the best the CPU has. The walk's scalar code gains from the VEX three-operand forms and, with AVX-512, from
+// 32 vector registers instead of 16 (fewer spills); docs/performance.md has what each gives. AVX-512 would
+// also allow fused multiply-adds, which round differently: this file is compiled with -ffp-contract=off
+// (hull/CMakeLists.txt), so no clone contracts a multiply and an add and all three give the same bits
+// (checked: the Ro-Ro and cargo-ship index JSON byte-identical, and no FMA instruction in the object). Not
+// under the sanitizers, whose runtime must start before any load-time resolver runs, nor with Clang (the
+// fuzzing build), which compile the single baseline version.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
     !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
-#define FLOODLINE_LANE_CLONES __attribute__((target_clones("avx2", "default"), noinline))
+#define FLOODLINE_LANE_CLONES __attribute__((target_clones("avx512f", "avx2", "default"), noinline))
 #else
 #define FLOODLINE_LANE_CLONES
 #endif
@@ -269,8 +271,8 @@ inline void add_crossing_face_edge(Contracted& acc, const detail::FaceEdge& e, d
   add_flat_triangle(acc, e.o, x0, x, chord, nk);
 }
 
-// Immersed moments in local coordinates (relative to hull.origin()); plane n·p = c_local. Compiled twice
-// (FLOODLINE_LANE_CLONES, above).
+// Immersed moments in local coordinates (relative to hull.origin()); plane n·p = c_local. Compiled once per
+// instruction set (FLOODLINE_LANE_CLONES, above).
 FLOODLINE_LANE_CLONES Contracted immersed_moments(const Hull& hull, const double n[3], double c_local) {
   Contracted acc;
   const auto& nodes = hull.nodes();
