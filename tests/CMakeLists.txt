@@ -17,7 +17,11 @@ add_executable(test_hull hull/waves_test.cpp
 target_link_libraries(test_hull PRIVATE floodline::hull floodline_test_support GTest::gtest_main floodline_warnings)
 gtest_discover_tests(test_hull PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
-# The kernel's instruction-set clones must round alike: no fused multiply-add in the hull library.
+# The kernel's instruction-set clones must round alike: no fused multiply-add in the hull library (objdump
+# comes with binutils, which the compiler needs; CMake finds it).
+if(NOT CMAKE_OBJDUMP)
+  message(FATAL_ERROR "objdump not found (binutils): the test hull.no_fused_multiply_add needs it")
+endif()
 add_test(NAME hull.no_fused_multiply_add
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hull/no_fused_multiply_add_test.sh ${CMAKE_OBJDUMP}
                  $<TARGET_FILE:floodline_hull>)
