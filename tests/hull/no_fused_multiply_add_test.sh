@@ -7,10 +7,11 @@
 # Usage: no_fused_multiply_add_test.sh OBJDUMP LIBRARY
 set -euo pipefail
 objdump=$1; lib=$2
-fused=$("$objdump" -d --no-show-raw-insn "$lib" | grep -cE '[[:space:]]v?f(n)?m(add|sub|addsub|subadd)[0-9]{3}[sp][sd][[:space:]]' || true)
-if [ "$fused" != "0" ]; then
-  echo "$lib: $fused fused multiply-add instructions (the clones would round differently):"
-  "$objdump" -d --no-show-raw-insn "$lib" | grep -E '[[:space:]]v?f(n)?m(add|sub|addsub|subadd)[0-9]{3}[sp][sd][[:space:]]' | head -5
+fma='[[:space:]]v?f(n)?m(add|sub|addsub|subadd)[0-9]{3}[sp][sd][[:space:]]'  # vfmadd231sd, vfnmsub132pd, …
+found=$("$objdump" -d --no-show-raw-insn "$lib" | grep -E "$fma" || true)
+if [ -n "$found" ]; then
+  echo "$lib: $(wc -l <<<"$found") fused multiply-add instructions (the clones would round differently):"
+  head -5 <<<"$found"
   exit 1
 fi
 echo "$lib: no fused multiply-add"
