@@ -21,9 +21,12 @@ target_link_libraries(floodline_hull PUBLIC floodline::base Eigen3::Eigen
                       PRIVATE CGAL::CGAL Boost::boost $<BUILD_INTERFACE:floodline_warnings>)
 # The kernel is compiled for AVX-512, AVX2 and baseline x86-64 (target_clones, src/hydrostatics.cpp); AVX-512
 # allows fused multiply-adds, and without this the clones would round differently and the results would
-# depend on the machine. Unrolling its loops (the leaves' triangles and edges) keeps every operation and its
-# order, so the same bits, and takes 3-5 % off the kernel (docs/performance.md).
-set_source_files_properties(src/hydrostatics.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-funroll-loops")
+# depend on the machine. Unrolling its loops (the leaves' triangles and edges) and leaving its scalar code
+# unpacked (GCC's straight-line vectoriser pairs the walk's doubles with more shuffles than it saves) keep
+# every operation and its order, so the same bits, and take 3-5 % off the kernel each (docs/performance.md).
+# The corner batch's lanes are explicit vector types, which neither flag touches.
+set_source_files_properties(src/hydrostatics.cpp PROPERTIES COMPILE_OPTIONS
+                            "-ffp-contract=off;-funroll-loops;-fno-tree-slp-vectorize")
 # CGAL's headers would otherwise trip our warning flags.
 set_source_files_properties(src/mesh_cgal.cpp src/mesh_repair_cgal.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic")
 install(TARGETS floodline_hull EXPORT floodlineTargets)
