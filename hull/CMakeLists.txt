@@ -23,7 +23,8 @@ target_link_libraries(floodline_hull PUBLIC floodline::base Eigen3::Eigen
 # allows fused multiply-adds, and without this the clones would round differently and the results would
 # depend on the machine. Unrolling its loops (the leaves' triangles and edges) and leaving its scalar code
 # unpacked (GCC's straight-line vectoriser pairs the walk's doubles with more shuffles than it saves) keep
-# every operation and its order, so the same bits, and take 3-5 % off the kernel each (docs/performance.md).
+# every operation and its order, so the same bits (measured: unrolling 1.5 % off the hull's kernel call and
+# 5 % off a room's, the vectoriser off 3-4 % more; docs/performance.md).
 # The corner batch's lanes are explicit vector types, which neither flag touches.
 set_source_files_properties(src/hydrostatics.cpp PROPERTIES COMPILE_OPTIONS
                             "-ffp-contract=off;-funroll-loops;-fno-tree-slp-vectorize")

@@ -114,9 +114,9 @@ typedef double Lanes __attribute__((vector_size(32)));
 // fuzzing build), which compile the single baseline version.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
     !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
-#define FLOODLINE_LANE_CLONES __attribute__((target_clones("avx512f", "avx2", "default"), noinline))
+#define FLOODLINE_KERNEL_CLONES __attribute__((target_clones("avx512f", "avx2", "default"), noinline))
 #else
-#define FLOODLINE_LANE_CLONES
+#define FLOODLINE_KERNEL_CLONES
 #endif
 
 typedef double LanesOfDoubles __attribute__((vector_size(32), may_alias));     // to read the arrays as lanes
@@ -149,7 +149,7 @@ class CornerBatch {
   }
 
   // Clips what is queued; the lanes past the last entry of a partial group add exact zeros.
-  FLOODLINE_LANE_CLONES void flush() {
+  FLOODLINE_KERNEL_CLONES void flush() {
     for (int i = count_; i % 4 != 0; ++i) {
       for (int k = 0; k < 3; ++k) a_[k][i] = b_[k][i] = c_[k][i] = 0.0;
       ha_[i] = -1.0;
@@ -272,8 +272,8 @@ inline void add_crossing_face_edge(Contracted& acc, const detail::FaceEdge& e, d
 }
 
 // Immersed moments in local coordinates (relative to hull.origin()); plane n·p = c_local. Compiled once per
-// instruction set (FLOODLINE_LANE_CLONES, above).
-FLOODLINE_LANE_CLONES Contracted immersed_moments(const Hull& hull, const double n[3], double c_local) {
+// instruction set (FLOODLINE_KERNEL_CLONES, above).
+FLOODLINE_KERNEL_CLONES Contracted immersed_moments(const Hull& hull, const double n[3], double c_local) {
   Contracted acc;
   const auto& nodes = hull.nodes();
   const auto& corners = hull.corners();
