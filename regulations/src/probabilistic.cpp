@@ -308,6 +308,23 @@ int draught_index(fc::Draught d) {
   return d == fc::Draught::ds ? 0 : d == fc::Draught::dp ? 1 : 2;
 }
 
+// Reg. 7-2.4.1.2: M_heel = max(M_passenger, M_wind, M_survivalcraft); the survival-craft moment (Reg.
+// 7-2.4.1.2.3: davit-launched craft on the side of the heel swung out, fully loaded) is the designer's figure
+// from the ship file. Passenger ships only.
+double heeling_moment_tm(const SubdivisionData& d) {
+  double m_heel = d.survival_craft_moment_tm;
+  if (d.passengers) m_heel = std::max(m_heel, moment_passengers_tm(*d.passengers, d.breadth_m));
+  if (d.lateral_area_m2 > 0)
+    m_heel = std::max(m_heel, moment_wind_tm(d.lateral_area_m2, d.lateral_area_lever_m));
+  return m_heel;
+}
+
+// Whether the set floods a ro-ro space (the SOLAS 2020 targets of a ro-ro passenger ship, Reg. 7-2.3).
+bool involves_roro_space(const std::vector<std::size_t>& set, const std::vector<fc::Compartment>& cs) {
+  return std::any_of(set.begin(), set.end(),
+                     [&](std::size_t i) { return cs[i].type == fc::SpaceType::ro_ro; });
+}
+
 // SOLAS II-1/7-2: s of one flooding set from one initial condition.
 // `why` is told what made s less than 1 (empty when s = 1), in the regulation's terms.
 double s_factor(const fc::DamageResult& r, const std::vector<fc::Opening>& openings,
@@ -328,29 +345,21 @@ double s_factor(const fc::DamageResult& r, const std::vector<fc::Opening>& openi
       why = "opening " + openings[k].name + " under the final waterline (7-2.5.2.1)";
       return 0.0;
     }
-  bool roro = false;
-  for (std::size_t i : set) roro |= cs[i].type == fc::SpaceType::ro_ro;
+  const bool roro = involves_roro_space(set, cs);
   const double theta_e = std::abs(r.equilibrium.attitude.heel_rad) * kDegPerRad;
   const double range = r.range_rad * kDegPerRad;
   double s = s_final(r.gz_max_m, range, theta_e, d.type, d.edition, roro);
   {
-    const bool big = d.edition == Edition::solas2020 && d.type == ShipType::passenger && roro;
-    const double tgz = big ? 0.20 : 0.12, tr = big ? 20.0 : 16.0;
+    const FinalTargets t = s_final_targets(d.type, d.edition, roro);
+    const bool big = t.range_deg > 16.0;  // MSC.421(98)'s 0.20 m / 20°
     std::vector<std::string> parts;
     if (heel_factor_k(theta_e, d.type) < 1.0) parts.push_back("heel (K < 1)");
-    if (r.gz_max_m < tgz) parts.push_back(std::string("GZmax < ") + (big ? "0.20" : "0.12") + " m");
-    if (range < tr) parts.push_back(std::string("range < ") + (big ? "20" : "16") + "°");
+    if (r.gz_max_m < t.gz_max_m) parts.push_back(std::string("GZmax < ") + (big ? "0.20" : "0.12") + " m");
+    if (range < t.range_deg) parts.push_back(std::string("range < ") + (big ? "20" : "16") + "°");
     for (const auto& p : parts) why += (why.empty() ? "" : ", ") + p;
   }
   if (d.type == ShipType::passenger) {
-    // Reg. 7-2.4.1.2: M_heel = max(M_passenger, M_wind, M_survivalcraft); the survival-craft moment
-    // (Reg. 7-2.4.1.2.3: davit-launched craft on the side of the heel swung out, fully loaded) is the
-    // designer's figure from the ship file.
-    double m_heel = d.survival_craft_moment_tm;
-    if (d.passengers) m_heel = std::max(m_heel, moment_passengers_tm(*d.passengers, d.breadth_m));
-    if (d.lateral_area_m2 > 0)
-      m_heel = std::max(m_heel, moment_wind_tm(d.lateral_area_m2, d.lateral_area_lever_m));
-    const double mom = s_mom(r.gz_max_m, displacement_t, m_heel);
+    const double mom = s_mom(r.gz_max_m, displacement_t, heeling_moment_tm(d));
     if (mom < 1.0) why += std::string(why.empty() ? "" : ", ") + "heeling moment (s_mom, 7-2.4)";
     s *= mom;  // Reg. 7-2.1: s = s_final · s_mom (s_int: flooding stages)
   }
@@ -367,17 +376,19 @@ bool holds_liquid(const std::vector<std::size_t>& set, const std::vector<fc::Com
 // the set held, and it is the body of a set without tanks flooded with the liquids lost: {AP, T1} with T1
 // kept is {AP}'s calculation. On the Ro-Ro 9 195 of the 9 219 calculations hold liquid, and their kept floods
 // are 4 479 bodies, 24 of them another calculation's lost one. flood() reads of its damage case, beyond the
-// body, only which openings lead into a breached room (they do not end the range) and the rooms' names, so a
-// shared result is the one each task would compute, bit for bit; the names are put back by the task. Only
-// for the lost-buoyancy method: the added-weight iteration runs over every room of the set, tanks included.
+// body, only which openings lead into a breached room (they do not end the range) and the rooms' names, and
+// of its options the curve's stop, which follows the set's targets (so it is in the key): a shared result is
+// the one each task would compute, bit for bit; the names are put back by the task. Only for the
+// lost-buoyancy method: the added-weight iteration runs over every room of the set, tanks included.
 // Each result is computed once, by the first task to need it; the others wait for it (a pure function of
 // the key, so the index does not depend on which thread that is).
 class SharedFloods {
  public:
   struct Key {
     int condition = 0;
-    std::vector<std::size_t> open_rooms;  // the set's rooms open to the sea, in the set's order
-    std::vector<bool> opening_breached;   // per opening of the ship: it leads into a room of the set
+    std::vector<std::size_t> open_rooms;           // the set's rooms open to the sea, in the set's order
+    std::vector<bool> opening_breached;            // per opening of the ship: it leads into a room of the set
+    double stop_range_deg = 0.0, stop_gz_m = 0.0;  // the curve's stop (a set's own targets, Reg. 7-2.3)
     auto operator<=>(const Key&) const = default;
   };
 
@@ -398,6 +409,8 @@ class SharedFloods {
       key.opening_breached.push_back(
           o.leads_to >= 0 &&
           std::find(set.begin(), set.end(), static_cast<std::size_t>(o.leads_to)) != set.end());
+    key.stop_range_deg = fo.stop_range_deg;
+    key.stop_gz_m = fo.stop_gz_m;
     return key;
   }
 
@@ -468,12 +481,6 @@ void evaluate_task(Task& task, const fc::Arrangement& ship, const fc::LoadingCon
   fo.gz_step_deg = options.gz_step_deg;
   fo.gz_extent_deg = options.gz_extent_deg;
   fo.screen_gz_points = options.screen_gz_points;
-  // s cannot change once GZ has stayed positive over the Range target and reached the GZmax target
-  // (Reg. 7-2.3 caps both); passenger ships also need GZmax for s_mom, so their curves run in full.
-  if (d.type == ShipType::cargo) {
-    fo.stop_range_deg = 16.0;
-    fo.stop_gz_m = 0.12;
-  }
   // Flooding in time through the flood openings the set leads to (Reg. 7-2.2, MSC.362(92)): the rooms
   // that end with water join the final set; the stages give s_intermediate where the rule applies.
   std::vector<std::size_t> final_set = task.set;
@@ -500,6 +507,16 @@ void evaluate_task(Task& task, const fc::Arrangement& ship, const fc::LoadingCon
   }
   task.s_intermediate = s_int;
   task.final_set = final_set;
+  // s cannot change once GZ has stayed positive over the Range target and reached the GZmax target (Reg.
+  // 7-2.3 caps both at them) and, on a passenger ship, the GZmax from which s_mom is 1 (Reg. 7-2.4.1.2 caps
+  // it there): the rest of the curve could only raise GZmax and the range, which s no longer reads.
+  if (options.stop_gz_curves_at_targets) {
+    const FinalTargets t = s_final_targets(d.type, d.edition, involves_roro_space(final_set, cs));
+    fo.stop_range_deg = t.range_deg;
+    fo.stop_gz_m = t.gz_max_m;
+    if (d.type == ShipType::passenger)
+      fo.stop_gz_m = std::max(fo.stop_gz_m, s_mom_capping_gz_m(displacement_t, heeling_moment_tm(d)));
+  }
   fc::DamageResult r = flood_set(ship, lc, condition, final_set, fo, shared);
   std::string why;
   double s = s_factor(r, openings, final_set, cs, d, displacement_t, why);
@@ -684,6 +701,7 @@ IndexResult attained_subdivision_index(const fc::Arrangement& ship, const Initia
     context.word(d.passengers ? static_cast<std::uint64_t>(*d.passengers) + 1 : 0);
     context.word(intermediate_applies ? 1 : 0);
     context.word(options.screen_gz_points ? 1 : 0);
+    context.word(options.stop_gz_curves_at_targets ? 1 : 0);
     context.combine(geometry_fingerprint(hull));
     context.word(ship.openings.size());
     for (const fc::Opening& o : ship.openings) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "floodline/base/error.hpp"
@@ -210,11 +211,15 @@ double heel_factor_k(double theta_e_deg, ShipType type) {
 }
 
 // SOLAS II-1/7-2.3 (targets 7-2.3.1; MSC.421(98) 0.20 m / 20° for ro-ro passenger ships' ro-ro cases).
+FinalTargets s_final_targets(ShipType type, Edition edition, bool roro) {
+  if (edition == Edition::solas2020 && type == ShipType::passenger && roro) return {0.20, 20.0};
+  return {0.12, 16.0};
+}
+
 double s_final(double gz_max, double range, double theta_e, ShipType type, Edition edition, bool roro) {
-  const bool big = edition == Edition::solas2020 && type == ShipType::passenger && roro;
-  const double tgz = big ? 0.20 : 0.12, tr = big ? 20.0 : 16.0;
+  const FinalTargets t = s_final_targets(type, edition, roro);
   if (!(gz_max > 0) || !(range > 0)) return 0.0;
-  const double g = std::min(gz_max, tgz) / tgz, r = std::min(range, tr) / tr;
+  const double g = std::min(gz_max, t.gz_max_m) / t.gz_max_m, r = std::min(range, t.range_deg) / t.range_deg;
   return heel_factor_k(theta_e, type) * std::pow(g * r, 0.25);
 }
 
@@ -229,6 +234,18 @@ double s_intermediate(double gz_max, double range, double heel, ShipType type) {
 double s_mom(double gz_max, double displacement, double m_heel) {
   if (!(m_heel > 0)) return 1.0;
   return std::clamp((gz_max - 0.04) * displacement / m_heel, 0.0, 1.0);
+}
+// SOLAS II-1/7-2.4.1.2: s_mom = 1 from (GZmax − 0.04)·Δ/M_heel = 1 on. 0.04 + M_heel/Δ is that point to
+// within its rounding; the steps to the next doubles make the clamp in s_mom give exactly 1 there. +∞ where
+// no finite GZmax caps it (no positive displacement).
+double s_mom_capping_gz_m(double displacement, double m_heel) {
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  if (!(m_heel > 0)) return -kInfinity;
+  if (!(displacement > 0)) return kInfinity;
+  double gz = 0.04 + m_heel / displacement;
+  for (int step = 0; step < 16 && std::isfinite(gz); ++step, gz = std::nextafter(gz, kInfinity))
+    if (s_mom(gz, displacement, m_heel) >= 1.0) return gz;
+  return kInfinity;
 }
 double moment_passengers_tm(int passengers, double breadth) {
   return 0.075 * passengers * 0.45 * breadth;

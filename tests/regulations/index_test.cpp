@@ -1,6 +1,8 @@
 // The probabilistic index end to end on box ships small enough to check by hand.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "floodline/base/error.hpp"
 #include "floodline/regulations/probabilistic.hpp"
 #include "index_figures.hpp"
@@ -39,6 +41,16 @@ struct FourZoneShip {
     return fr::attained_subdivision_index({hull, comps, openings, {}}, {&lc, &lc, &lc}, data, o);
   }
 };
+
+// Case i of two indices: the same vertical levels, each with the same s_min, governing set and reason.
+void expect_same_levels(const fr::CaseResult& a, const fr::CaseResult& b, std::size_t i) {
+  ASSERT_EQ(a.levels.size(), b.levels.size()) << i;
+  for (std::size_t m = 0; m < a.levels.size(); ++m) {
+    EXPECT_EQ(a.levels[m].s_min, b.levels[m].s_min) << i;
+    EXPECT_EQ(a.levels[m].governing, b.levels[m].governing) << i;
+    EXPECT_EQ(a.levels[m].s_reason, b.levels[m].s_reason) << i;
+  }
+}
 
 }  // namespace
 
@@ -83,6 +95,61 @@ TEST(Index, FourZoneBoxShipByHand) {
   for (const auto& p : r.partial) EXPECT_NEAR(p.index, 0.8655003157, 1e-9);
   EXPECT_NEAR(r.required_index, 0.492063, 1e-6);
   EXPECT_TRUE(r.passes);
+}
+
+TEST(Index, CurvesStoppedAtTheTargetsGiveTheSameSAsCurvesInFull) {
+  // A passenger ship (its curves stop only once s_mom is capped too, Reg. 7-2.4.1.2) whose heeling moment
+  // puts the capping GZmax (0.04 + M/Δ) between the cases' GZmax, and a cargo ship (0.12 m / 16°): stopped or
+  // in full, every case has the same s, level by level, and A the same bits; a stopped case's GZmax and range
+  // are lower bounds of the full ones.
+  for (const fr::ShipType type : {fr::ShipType::passenger, fr::ShipType::cargo}) {
+    SCOPED_TRACE(type == fr::ShipType::passenger ? "passenger" : "cargo");
+    FourZoneShip ship(0.95);
+    ship.data.type = type;
+    ship.data.persons_n1 = 100;
+    ship.data.persons_n2 = 100;
+    auto run = [&](bool stop) {
+      fr::IndexOptions o;
+      o.stop_gz_curves_at_targets = stop;
+      return fr::attained_subdivision_index({ship.hull, ship.comps, {}, {}}, {&ship.lc, &ship.lc, &ship.lc},
+                                            ship.data, o);
+    };
+    std::vector<double> gz_max;
+    for (const auto& c : run(false).results)
+      if (c.status == fc::DamageStatus::survives) gz_max.push_back(c.gz_max_m);
+    ASSERT_GE(gz_max.size(), 2u);
+    std::sort(gz_max.begin(), gz_max.end());
+    const double displacement_t = ship.lc.items[0].mass_t;
+    if (type == fr::ShipType::passenger)  // s_mom = 1 from the middle of the cases' GZmax on
+      ship.data.survival_craft_moment_tm = (0.5 * (gz_max.front() + gz_max.back()) - 0.04) * displacement_t;
+    const fr::IndexResult stopped = run(true), full = run(false);
+    EXPECT_EQ(stopped.attained_index, full.attained_index);
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(stopped.partial[k].index, full.partial[k].index);
+    ASSERT_EQ(stopped.results.size(), full.results.size());
+    int stops = 0, s_mom_below_one = 0;
+    for (std::size_t i = 0; i < full.results.size(); ++i) {
+      const fr::CaseResult &a = stopped.results[i], &b = full.results[i];
+      EXPECT_EQ(a.s, b.s) << i;
+      expect_same_levels(a, b, i);
+      for (const fr::LevelResult& l : b.levels)
+        s_mom_below_one += l.s_reason.find("s_mom") != std::string::npos ? 1 : 0;
+      EXPECT_EQ(a.theta_e_deg, b.theta_e_deg) << i;
+      EXPECT_FALSE(b.gz_stopped_at_targets) << i;
+      if (a.gz_stopped_at_targets) {
+        ++stops;
+        EXPECT_LE(a.gz_max_m, b.gz_max_m) << i;
+        EXPECT_LE(a.range_deg, b.range_deg) << i;
+        EXPECT_GE(a.range_deg, 16.0) << i;
+      } else {
+        EXPECT_EQ(a.gz_max_m, b.gz_max_m) << i;
+        EXPECT_EQ(a.range_deg, b.range_deg) << i;
+      }
+    }
+    EXPECT_GT(stops, 0);
+    if (type == fr::ShipType::passenger) {
+      EXPECT_GT(s_mom_below_one, 0);  // the heeling moment decides some s
+    }
+  }
 }
 
 TEST(Index, EveryCaseSurvivingGivesAOfOne) {
@@ -298,12 +365,7 @@ TEST(Index, SharedFloodsAreTheOnesEachCalculationComputes) {
     EXPECT_EQ(x.gz_max_m, y.gz_max_m) << i;
     EXPECT_EQ(x.range_deg, y.range_deg) << i;
     EXPECT_EQ(x.final_set, y.final_set) << i;
-    ASSERT_EQ(x.levels.size(), y.levels.size());
-    for (std::size_t l = 0; l < x.levels.size(); ++l) {
-      EXPECT_EQ(x.levels[l].s_min, y.levels[l].s_min) << i;
-      EXPECT_EQ(x.levels[l].governing, y.levels[l].governing) << i;
-      EXPECT_EQ(x.levels[l].s_reason, y.levels[l].s_reason) << i;
-    }
+    expect_same_levels(x, y, i);
     cut_by_the_pipe |= x.range_deg > 0.0 && x.range_deg < 16.0 - 1e-9;
   }
   EXPECT_TRUE(cut_by_the_pipe) << "the air pipe should end some range: the test needs it to mean anything";

@@ -2,7 +2,10 @@
 // invariants of §5: Σp = 1 over all groups of adjacent zones, Σ over barriers of p·Δr = p, r(B/2) = 1.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <random>
+#include <tuple>
 
 #include "floodline/base/error.hpp"
 #include "floodline/regulations/solas_b1.hpp"
@@ -137,6 +140,45 @@ TEST(SolasB1, T15toT19S) {
   EXPECT_NEAR(fr::s_mom(0.08, 15000, mp), 0.683761, 1e-6);
   EXPECT_NEAR(fr::s_mom(0.10, 15000, mp), 1.0, 1e-12);
   EXPECT_NEAR(fr::moment_wind_tm(1500, 8), 146.8489, 1e-4);
+}
+
+TEST(SolasB1, SMomIsCappedFromItsCappingGzOn) {
+  // 0.04 + M/Δ = 0.0985 m for 877.5 t·m on 15 000 t: from that double on s_mom is exactly 1, below it not.
+  for (const double displacement : {15000.0, 16391.0 * 1.025, 3.0, 1e6})
+    for (const double m_heel : {877.5, 146.8489, 1e-3, 1234.5678}) {
+      const double gz = fr::s_mom_capping_gz_m(displacement, m_heel);
+      ASSERT_TRUE(std::isfinite(gz));
+      EXPECT_NEAR(gz, 0.04 + m_heel / displacement, 4 * std::numeric_limits<double>::epsilon() * gz);
+      EXPECT_EQ(fr::s_mom(gz, displacement, m_heel), 1.0);
+      EXPECT_LT(fr::s_mom(std::nextafter(gz, 0.0), displacement, m_heel), 1.0);
+      EXPECT_EQ(fr::s_mom(2 * gz, displacement, m_heel), 1.0);
+    }
+  EXPECT_EQ(fr::s_mom_capping_gz_m(15000, 0.0), -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(fr::s_mom_capping_gz_m(0.0, 877.5), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(fr::s_mom_capping_gz_m(-1.0, 877.5), std::numeric_limits<double>::infinity());
+}
+
+TEST(SolasB1, FinalTargetsAreThoseSFinalCapsAt) {
+  using fr::Edition;
+  using fr::ShipType;
+  const fr::FinalTargets big = fr::s_final_targets(ShipType::passenger, Edition::solas2020, true);
+  EXPECT_EQ(big.gz_max_m, 0.20);
+  EXPECT_EQ(big.range_deg, 20.0);
+  for (const auto& [type, edition, roro] : {std::tuple{ShipType::cargo, Edition::solas2009, true},
+                                            std::tuple{ShipType::cargo, Edition::solas2020, true},
+                                            std::tuple{ShipType::passenger, Edition::solas2009, true},
+                                            std::tuple{ShipType::passenger, Edition::solas2020, false}}) {
+    const fr::FinalTargets t = fr::s_final_targets(type, edition, roro);
+    EXPECT_EQ(t.gz_max_m, 0.12);
+    EXPECT_EQ(t.range_deg, 16.0);
+    // At the targets s_final is 1 exactly (θe 0), below either it is not (a fourth root: one ulp below still
+    // rounds to 1).
+    EXPECT_EQ(fr::s_final(t.gz_max_m, t.range_deg, 0.0, type, edition, roro), 1.0);
+    EXPECT_LT(fr::s_final(0.999 * t.gz_max_m, t.range_deg, 0.0, type, edition, roro), 1.0);
+    EXPECT_LT(fr::s_final(t.gz_max_m, 0.999 * t.range_deg, 0.0, type, edition, roro), 1.0);
+  }
+  EXPECT_EQ(fr::s_final(0.20, 20.0, 0.0, ShipType::passenger, Edition::solas2020, true), 1.0);
+  EXPECT_LT(fr::s_final(0.20, 19.99, 0.0, ShipType::passenger, Edition::solas2020, true), 1.0);
 }
 
 TEST(SolasB1, HeelFactorFollowsTheSquareRootLawNotALinearRamp) {

@@ -103,6 +103,12 @@ struct IndexOptions {
   // (compartments::FloodingOptions::screen_gz_points): the same figures to the solver's tolerances, each
   // curve in about half the evaluations. false converges every point (for tests).
   bool screen_gz_points = true;
+  // Each GZ curve stopped once s can no longer change: GZ positive over the Range target and up to the GZmax
+  // target of Reg. 7-2.3 (0.12 m / 16°, or MSC.421(98)'s 0.20 m / 20°), on a passenger ship also up to the
+  // GZmax from which s_mom is 1 (Reg. 7-2.4.1.2). s and A are the same either way; the per-case GZmax and
+  // range are then lower bounds (CaseResult::gz_stopped_at_targets). false runs every curve to
+  // gz_extent_deg or its vanishing angle, for the figures in full.
+  bool stop_gz_curves_at_targets = true;
   void validate() const;
 };
 

@@ -51,11 +51,20 @@ double heel_factor_k(double theta_e_deg, ShipType type);
 // 0.12 m / 16°, or 0.20 m / 20° for a SOLAS 2020 ro-ro passenger ship's case involving a ro-ro space.
 double s_final(double gz_max_m, double range_deg, double theta_e_deg, ShipType type, Edition edition,
                bool roro_space_involved = false);
+// The two targets of Reg. 7-2.3 (7-2.3.1; MSC.421(98) for SOLAS 2020 ro-ro passenger ships), beyond which
+// s_final takes neither GZmax nor Range.
+struct FinalTargets {
+  double gz_max_m = 0.12, range_deg = 16.0;
+};
+FinalTargets s_final_targets(ShipType type, Edition edition, bool roro_space_involved = false);
 // Reg. 7-2.2: s_intermediate = [(GZmax/0.05)·(Range/7)]^(1/4), 0 when the heel exceeds 15° (passenger) or
 // 30° (cargo with cross-flooding, 2020).
 double s_intermediate(double gz_max_m, double range_deg, double heel_deg, ShipType type);
 // Reg. 7-2.4: s_mom = (GZmax - 0.04)·Δ/M_heel, within [0, 1]; passenger ships only.
 double s_mom(double gz_max_m, double displacement_t, double heeling_moment_tm);
+// The least GZmax at which s_mom, as computed above, is 1 (−∞ without a heeling moment): any GZmax from it on
+// gives s_mom = 1 too, the operations being monotone.
+double s_mom_capping_gz_m(double displacement_t, double heeling_moment_tm);
 double moment_passengers_tm(int passengers, double breadth_m);  // (0.075 N_p)(0.45 B)
 double moment_wind_tm(double lateral_area_m2, double lever_m);  // P·A·Z/9806, P = 120
 // Reg. 7-2.6.1: v(H, d), the probability that the vertical extent stays below H at draught d.
