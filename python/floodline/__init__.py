@@ -254,14 +254,16 @@ class IndexResult(Record):
 
 def index(ship: Ship, edition: Optional[str] = None, threads: int = 0,
           progress: Optional[Callable[[str, int, int], Any]] = None,
-          cache: Optional[FloodingCache] = None) -> IndexResult:
+          cache: Optional[FloodingCache] = None, full_curves: bool = False) -> IndexResult:
     """SOLAS II-1 Part B-1 attained index A and required index R, bit-identical for any thread count.
 
     edition: "2009" or "2020" (default: the ship file's). threads: 0 = every core.
     progress: called as progress(task, done, total) from time to time (at most every 50 ms); an exception it
     raises stops the index. The GIL is released; Ctrl-C stops the index within a second.
-    cache: a FloodingCache reused between variants (design studies)."""
-    return IndexResult(_core._index(ship, edition, threads, progress, cache))
+    cache: a FloodingCache reused between variants (design studies).
+    full_curves: run every GZ curve to its end (``floodline index --full-curves``): the per-case GZmax and
+    range in full instead of the lower bounds flagged ``gz_stopped_at_targets``; s and A are the same."""
+    return IndexResult(_core._index(ship, edition, threads, progress, cache, full_curves))
 
 
 class GmTable:

@@ -181,7 +181,7 @@ py::dict gz_arrays(const std::vector<hull::GzPoint>& pts, double sign) {
 }
 
 regulations::IndexResult run_index(const PyShip& s, std::optional<std::string> edition, int threads,
-                                   py::object progress, regulations::FloodingCache* cache) {
+                                   py::object progress, regulations::FloodingCache* cache, bool full_curves) {
   std::optional<regulations::Edition> ed;
   if (edition) {
     if (*edition == "2009")
@@ -200,6 +200,7 @@ regulations::IndexResult run_index(const PyShip& s, std::optional<std::string> e
     o.threads = threads;
     o.progress = std::move(cb);
     o.cache = cache;
+    o.stop_gz_curves_at_targets = !full_curves;
     return engine::subdivision_index(s.get(), ed, o);
   });
 }
@@ -659,14 +660,14 @@ void bind_core(py::module_& m) {
   m.def(
       "_index",
       [](const PyShip& s, std::optional<std::string> edition, int threads, py::object progress,
-         regulations::FloodingCache* cache) {
-        const auto r = run_index(s, edition, threads, std::move(progress), cache);
+         regulations::FloodingCache* cache, bool full_curves) {
+        const auto r = run_index(s, edition, threads, std::move(progress), cache, full_curves);
         Json doc = io::index_json(s.get(), r, edition.value_or("2009"));
         io::add_ship_notes(doc, s.get(), r.warnings);  // as `floodline index --json`
         return to_python(doc);
       },
       py::arg("ship"), py::arg("edition") = py::none(), py::arg("threads") = 0,
-      py::arg("progress") = py::none(), py::arg("cache") = nullptr);
+      py::arg("progress") = py::none(), py::arg("cache") = nullptr, py::arg("full_curves") = false);
 
   m.def(
       "_gm_table",

@@ -78,6 +78,18 @@ def test_damage_cases_index_and_gm_table_equal_the_command_line(cargo):
     assert r.attained_index == r["attained_index"] and r.passes in (True, False)
     assert len(r.to_dataframe()) == len(r.cases)
     assert "IndexResult(attained_index=" in repr(r)
+    full = floodline.index(cargo, full_curves=True)
+    assert full.to_dict() == cli("index", ship, "--full-curves")
+    assert full.attained_index == r.attained_index
+    assert any(c["gz_stopped_at_targets"] for c in r.cases)
+    assert not any(c["gz_stopped_at_targets"] for c in full.cases)
+    # The same s; a stopped curve's figures are lower bounds, to the GZ solver's tolerance (its lever
+    # tolerance 1e-10 per metre of Lpp, 1.7e-8 m: a stopped curve's GZmax point is converged with its tanks'
+    # levels started from another point of the curve than in full).
+    for a, b in zip(r.cases, full.cases):
+        assert a["s"] == b["s"]
+        if a["gz_max_m"] is not None:
+            assert a["gz_max_m"] <= b["gz_max_m"] + 173 * 1e-10 and a["range_deg"] <= b["range_deg"]
     t = floodline.gm_table(cargo)
     ref = cli("gm-table", ship)
     del ref["ship"], ref["warnings"], ref["mesh_repair"]

@@ -1,4 +1,5 @@
-// floodline index SHIP [--edition 2009|2020] [--threads N]: the attained subdivision index against R.
+// floodline index SHIP [--edition 2009|2020] [--threads N] [--full-curves]: the attained subdivision index
+// against R.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -16,6 +17,7 @@ namespace {
 struct IndexOptions {
   std::string ship, edition;
   int threads = 0;
+  bool full_curves = false;
   OutputFlags out;
   ProgressFlags progress;
 };
@@ -32,6 +34,7 @@ int run(const IndexOptions& o) {
   const engine::Ship ship = load_ship(o.ship);
   regulations::IndexOptions io_options;
   io_options.threads = o.threads;
+  io_options.stop_gz_curves_at_targets = !o.full_curves;
   ProgressBar bar(o.out.json || o.out.csv, o.progress);
   io_options.progress = bar.callback();
   const regulations::IndexResult r = engine::subdivision_index(ship, ed, io_options);
@@ -75,8 +78,11 @@ int run(const IndexOptions& o) {
         "the first level. A case whose vertical levels change s (a level with s_min < 1), or whose "
         "governing\n"
         "set is not the listed compartments, has a line per level: H, v, s_min and the set that governs it.\n"
-        "GZ curves stop once GZ has stayed positive over 16° and reached 0.12 m (s is then capped):\n"
-        "GZmax and range marked ≥ are at least the value shown.\n\n");
+        "GZ curves stop once s can no longer change: GZ positive over the range target (16°, 20° for a\n"
+        "2020 ro-ro passenger case) and up to the GZmax target (0.12 m, 0.20 m; on a passenger ship also "
+        "the\n"
+        "GZmax from which s_mom = 1). GZmax and range marked ≥ are at least the value shown\n"
+        "(--full-curves: every curve in full).\n\n");
     std::size_t names_width = 12;
     for (const auto& c : r.results)
       names_width = std::max(names_width, io::names_text(ship, r.cases[c.case_index].compartments).size());
@@ -118,6 +124,9 @@ void add_index(CLI::App& app, Commands& commands) {
   cmd->add_option("--edition", o->edition, "2009 (default, or the ship file's) or 2020");
   cmd->add_option("--threads", o->threads,
                   "worker threads (0 = every core); the result does not depend on it");
+  cmd->add_flag("--full-curves", o->full_curves,
+                "run every GZ curve to its end, for the per-case GZmax and range in full (s and A are the "
+                "same; slower)");
   add_json_flag(cmd, o->out);
   add_csv_flag(cmd, o->out, "per-case CSV on stdout");
   add_progress_flags(cmd, o->progress);
