@@ -99,15 +99,23 @@ TEST(Index, FourZoneBoxShipByHand) {
 
 TEST(Index, CurvesStoppedAtTheTargetsGiveTheSameSAsCurvesInFull) {
   // A passenger ship (its curves stop only once s_mom is capped too, Reg. 7-2.4.1.2) whose heeling moment
-  // puts the capping GZmax (0.04 + M/Δ) between the cases' GZmax, and a cargo ship (0.12 m / 16°): stopped or
-  // in full, every case has the same s, level by level, and A the same bits; a stopped case's GZmax and range
-  // are lower bounds of the full ones.
-  for (const fr::ShipType type : {fr::ShipType::passenger, fr::ShipType::cargo}) {
-    SCOPED_TRACE(type == fr::ShipType::passenger ? "passenger" : "cargo");
+  // puts the capping GZmax (0.04 + M/Δ) between the cases' GZmax, the same under SOLAS 2020 with its middle
+  // holds ro-ro spaces (their sets' targets 0.20 m / 20°, MSC.421(98)), and a cargo ship (0.12 m / 16°):
+  // stopped or in full, every case has the same s, level by level, and A the same bits; a stopped case's
+  // GZmax and range are lower bounds of the full ones.
+  enum class Kind { passenger, passenger_2020_roro, cargo };
+  for (const Kind kind : {Kind::passenger, Kind::passenger_2020_roro, Kind::cargo}) {
+    SCOPED_TRACE(static_cast<int>(kind));
     FourZoneShip ship(0.95);
-    ship.data.type = type;
+    ship.data.type = kind == Kind::cargo ? fr::ShipType::cargo : fr::ShipType::passenger;
     ship.data.persons_n1 = 100;
     ship.data.persons_n2 = 100;
+    if (kind == Kind::passenger_2020_roro) {
+      ship.data.edition = fr::Edition::solas2020;
+      ship.data.persons_on_board = 300;
+      ship.comps[1].type = fc::SpaceType::ro_ro;
+      ship.comps[2].type = fc::SpaceType::ro_ro;
+    }
     auto run = [&](bool stop) {
       fr::IndexOptions o;
       o.stop_gz_curves_at_targets = stop;
@@ -120,13 +128,14 @@ TEST(Index, CurvesStoppedAtTheTargetsGiveTheSameSAsCurvesInFull) {
     ASSERT_GE(gz_max.size(), 2u);
     std::sort(gz_max.begin(), gz_max.end());
     const double displacement_t = ship.lc.items[0].mass_t;
-    if (type == fr::ShipType::passenger)  // s_mom = 1 from the middle of the cases' GZmax on
+    if (kind == Kind::passenger)  // s_mom = 1 from the middle of the cases' GZmax on
       ship.data.survival_craft_moment_tm = (0.5 * (gz_max.front() + gz_max.back()) - 0.04) * displacement_t;
+    // (The 2020 one has no heeling moment: its curves stop at the targets of their sets alone.)
     const fr::IndexResult stopped = run(true), full = run(false);
     EXPECT_EQ(stopped.attained_index, full.attained_index);
     for (int k = 0; k < 3; ++k) EXPECT_EQ(stopped.partial[k].index, full.partial[k].index);
     ASSERT_EQ(stopped.results.size(), full.results.size());
-    int stops = 0, s_mom_below_one = 0;
+    int stops = 0, s_mom_below_one = 0, roro_stops = 0;
     for (std::size_t i = 0; i < full.results.size(); ++i) {
       const fr::CaseResult &a = stopped.results[i], &b = full.results[i];
       EXPECT_EQ(a.s, b.s) << i;
@@ -139,15 +148,22 @@ TEST(Index, CurvesStoppedAtTheTargetsGiveTheSameSAsCurvesInFull) {
         ++stops;
         EXPECT_LE(a.gz_max_m, b.gz_max_m) << i;
         EXPECT_LE(a.range_deg, b.range_deg) << i;
-        EXPECT_GE(a.range_deg, 16.0) << i;
+        const bool roro = std::any_of(a.final_set.begin(), a.final_set.end(), [&](std::size_t c) {
+          return ship.comps[c].type == fc::SpaceType::ro_ro;
+        });
+        EXPECT_GE(a.range_deg, kind == Kind::passenger_2020_roro && roro ? 20.0 : 16.0) << i;
+        roro_stops += roro ? 1 : 0;
       } else {
         EXPECT_EQ(a.gz_max_m, b.gz_max_m) << i;
         EXPECT_EQ(a.range_deg, b.range_deg) << i;
       }
     }
     EXPECT_GT(stops, 0);
-    if (type == fr::ShipType::passenger) {
+    if (kind == Kind::passenger) {
       EXPECT_GT(s_mom_below_one, 0);  // the heeling moment decides some s
+    }
+    if (kind == Kind::passenger_2020_roro) {
+      EXPECT_GT(roro_stops, 0);  // a ro-ro set's curve stopped at 20°, not 16°
     }
   }
 }
