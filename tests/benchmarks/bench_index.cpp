@@ -27,6 +27,30 @@ static void BM_CargoShipIndex(benchmark::State& state) {
 }
 BENCHMARK(BM_CargoShipIndex)->Arg(2)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
+// The cargo ship made a passenger ship (1 000 passengers, 2 500 m² of wind area at 9 m: M_heel/Δ ≈ 0.1 m),
+// two threads. Arg 1: the curves stopped once s is capped, s_mom included (IndexOptions::
+// stop_gz_curves_at_targets); Arg 0: every curve in full (`index --full-curves`), the same s and A.
+static void BM_PassengerShipIndex(benchmark::State& state) {
+  fe::Ship ship = floodline::io::load_ship(FLOODLINE_EXAMPLES "/cargo-ship/ship.yaml");
+  ship.info.type = fe::ShipType::passenger;
+  fr::SubdivisionData& d = ship.subdivision->data;
+  d.type = fe::ShipType::passenger;
+  d.persons_n1 = 400;
+  d.persons_n2 = 600;
+  d.passengers = 1000;
+  d.lateral_area_m2 = 2500;
+  d.lateral_area_lever_m = 9;
+  fr::IndexOptions o;
+  o.threads = 2;
+  o.stop_gz_curves_at_targets = state.range(0) == 1;
+  for (auto _ : state) {
+    const auto r = fe::subdivision_index(ship, {}, o);
+    state.counters["flooding_calculations"] = r.evaluations;
+    benchmark::DoNotOptimize(r.attained_index);
+  }
+}
+BENCHMARK(BM_PassengerShipIndex)->Arg(1)->Arg(0)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
 // Arg 1: the index as it runs (GZ points screened where only their sign counts); Arg 0: every point
 // converged (IndexOptions::screen_gz_points = false), the same figures to the solver's tolerances.
 static void BM_RoRoIndex(benchmark::State& state) {
