@@ -312,7 +312,7 @@ Json index_json(const engine::Ship& ship, const regulations::IndexResult& r, con
 std::string index_csv(const engine::Ship& ship, const regulations::IndexResult& r) {
   std::string csv =
       "draught,zones,side,barrier,b_m,compartments,p,r,v,s,contribution,status,theta_e_deg,gz_max_m,range_"
-      "deg,levels,verdict\n";
+      "deg,levels,verdict,gz_stopped_at_targets\n";
   for (const auto& c : r.results) {
     const regulations::GeneratedCase& g = r.cases[c.case_index];
     std::string names = names_text(ship, g.compartments);
@@ -320,10 +320,11 @@ std::string index_csv(const engine::Ship& ship, const regulations::IndexResult& 
     const bool floats = compartments::has_gz_figures(c.status);  // else θe, GZmax and range are empty
     auto figure = [&](double x) { return floats ? fmt::format("{:.10g}", x) : std::string(); };
     csv += fmt::format(
-        "{},{},{},{},{:.10g},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{},{},{},{},{},\"{}\"\n",
+        "{},{},{},{},{:.10g},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{},{},{},{},{},\"{}\",{}\n",
         draught_name(c.draught), zone_text(g), regulations::to_string(g.side), g.barrier, g.b_m, names, g.p,
         g.r, c.v, c.s, c.contribution, compartments::to_string(c.status), figure(c.theta_e_deg),
-        figure(c.gz_max_m), figure(c.range_deg), c.levels.size(), case_verdict(c));
+        figure(c.gz_max_m), figure(c.range_deg), c.levels.size(), case_verdict(c),
+        c.gz_stopped_at_targets ? "true" : "false");  // GZmax and range are then lower bounds
   }
   return csv;
 }

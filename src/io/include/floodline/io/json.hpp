@@ -56,6 +56,8 @@ std::string names_text(const engine::Ship& ship,
 Json case_json(const engine::Ship& ship, const regulations::GeneratedCase& g);
 // The whole index document of `floodline index --json` (edition "2009" or "2020").
 Json index_json(const engine::Ship& ship, const regulations::IndexResult& r, const std::string& edition);
+// The per-case table of `floodline index --csv`; its last column, gz_stopped_at_targets, says where GZmax and
+// the range are lower bounds (the curve stopped once s was capped).
 std::string index_csv(const engine::Ship& ship, const regulations::IndexResult& r);
 
 // A progressive-flooding run with its intermediate-stage assessment (`floodline flood --json`).
