@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 #include <string>
 
 #include "cli_run.hpp"
@@ -534,6 +535,47 @@ TEST(ReportANavalArchitectReads, TablesNeutralAbsencesPhysicalAxes) {
   std::ifstream is(dir / "out" / "figures" / "ince_strutt.gp");
   const std::string chart((std::istreambuf_iterator<char>(is)), {});
   EXPECT_NE(chart.find("wave_operating_points.csv"), std::string::npos);
+}
+
+TEST(ReportANavalArchitectReads, StoppedCurvesAreMarkedAndFullCurvesAreAsked) {
+  // The index's curves stop once s is capped: the per-case table marks those GZmax and range as lower
+  // bounds (≥, a sentence, a CSV column); --full-curves gives them whole, with the same s.
+  const auto dir = ft::temp_dir("report-curves");
+  const std::string box = kExamples + "/box-barge/ship.yaml";
+  std::string html[2], csv[2];
+  for (int full = 0; full < 2; ++full) {
+    const auto out = dir / (full ? "full" : "stopped");
+    std::filesystem::remove_all(out);
+    const auto r =
+        run("report " + box + " -o " + out.string() + " --no-progress" + (full ? " --full-curves" : ""));
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::ifstream h(out / "report.html"), c(out / "data" / "index_cases.csv");
+    html[full].assign(std::istreambuf_iterator<char>(h), {});
+    csv[full].assign(std::istreambuf_iterator<char>(c), {});
+  }
+  auto case_table = [](const std::string& h) {  // the per-case table of the index section
+    const std::size_t from = h.find("Every damage case");
+    return from == std::string::npos ? std::string() : h.substr(from, h.find("</table>", from) - from);
+  };
+  EXPECT_NE(html[0].find("GZmax and range marked ≥ are lower bounds"), std::string::npos);
+  EXPECT_NE(case_table(html[0]).find("<td>≥ "), std::string::npos);
+  EXPECT_EQ(html[1].find("GZmax and range marked ≥ are lower bounds"), std::string::npos);
+  ASSERT_FALSE(case_table(html[1]).empty());
+  EXPECT_EQ(case_table(html[1]).find("<td>≥ "), std::string::npos);
+  // The CSV's last column: 1 on stopped rows (every case of the barge stops at 16°), 0 in full.
+  std::istringstream a(csv[0]), b(csv[1]);
+  std::string la, lb;
+  std::getline(a, la);
+  std::getline(b, lb);
+  EXPECT_NE(la.find(",gz_stopped_at_targets("), std::string::npos) << la;
+  int rows = 0, stopped = 0;
+  while (std::getline(a, la) && std::getline(b, lb)) {
+    ++rows;
+    stopped += la.back() == '1' ? 1 : 0;
+    EXPECT_EQ(lb.back(), '0') << lb;
+  }
+  EXPECT_GT(rows, 0);
+  EXPECT_GT(stopped, 0);
 }
 
 TEST(IndexReadsTrue, ProgressCanBeForcedAndTheTotalTimeIsPrinted) {

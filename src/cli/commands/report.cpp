@@ -14,7 +14,7 @@ namespace {
 
 struct ReportCommandOptions {
   std::string ship, dir, damage_loadcase, which = "lost_buoyancy";
-  bool no_index = false, force = false;
+  bool no_index = false, full_curves = false, force = false;
   double omega = 0.0, alpha = 0.0;
   OutputFlags out;
   ProgressFlags progress;
@@ -27,6 +27,7 @@ int run(const ReportCommandOptions& o) {
   ro.overwrite = o.force;
   ro.damage_loadcase = o.damage_loadcase;
   ro.index = !o.no_index;
+  ro.full_gz_curves = o.full_curves;
   if (o.omega > 0) ro.omega_rad_s = o.omega;
   if (o.alpha > 0) ro.alpha = o.alpha;
   ro.damaged_gm = engine::parse_damaged_gm(o.which, "--gm " + o.which);
@@ -67,6 +68,9 @@ void add_report(CLI::App& app, Commands& commands) {
   cmd->add_option("--damage-loadcase", o->damage_loadcase,
                   "load case of the damage curves and the roll model (default: ds)");
   cmd->add_flag("--no-index", o->no_index, "skip the SOLAS index");
+  cmd->add_flag(
+      "--full-curves", o->full_curves,
+      "run the index's GZ curves in full, for the per-case GZmax and range (as index --full-curves)");
   cmd->add_flag("--force", o->force, "write into a non-empty folder that holds no previous report");
   cmd->add_option("--omega", o->omega,
                   "encounter frequency, rad/s (default: twice the natural roll frequency)");

@@ -379,7 +379,9 @@ void index(Builder& b) {
     return;
   }
   b.progress("SOLAS index");
-  const auto r = subdivision_index(s);
+  regulations::IndexOptions index_options;
+  index_options.stop_gz_curves_at_targets = !b.opt.full_gz_curves;
+  const auto r = subdivision_index(s, std::nullopt, index_options);
   if (r.status != regulations::IndexStatus::computed) {
     b.note("No SOLAS index: " + r.message + ".");
     b.doc["index"] = {{"status", regulations::to_string(r.status)}, {"message", r.message}};
@@ -488,7 +490,7 @@ void index(Builder& b) {
                      static_cast<double>(gc.last_zone), static_cast<double>(side),
                      static_cast<double>(gc.barrier), gc.b_m, gc.p, gc.r, cr.v, cr.s, cr.contribution,
                      floats ? cr.theta_e_deg : none, floats ? cr.gz_max_m : none,
-                     floats ? cr.range_deg : none});
+                     floats ? cr.range_deg : none, cr.gz_stopped_at_targets ? 1.0 : 0.0});
     std::string names;
     for (std::size_t c : gc.compartments) names += (names.empty() ? "" : ", ") + s.compartments[c].name;
     const std::string figures =
@@ -505,7 +507,7 @@ void index(Builder& b) {
   const std::string cdata = write_csv(
       b.dir, "index_cases",
       "draught(0=ds;1=dp;2=dl),first_zone,last_zone,side(0=port;1=starboard;2=both),barrier,b_m,p,r,v,s,"
-      "contribution,theta_e_deg,gz_max_m,range_deg",
+      "contribution,theta_e_deg,gz_max_m,range_deg,gz_stopped_at_targets(1=GZmax and range are lower bounds)",
       cases);
   b.html += fmt::format(
       "<details><summary>Every damage case ({} rows: zone group, side, barrier, p, v, s and p·s at each "
@@ -513,8 +515,13 @@ void index(Builder& b) {
       "<a href=\"{}\">CSV</a>)</summary>\n<table><thead><tr><th>draught</th><th>zones</th><th>side</th>"
       "<th>barrier</th><th>b (m)</th><th>p</th><th>v</th><th>s</th><th>contribution</th><th>θe (deg)</th>"
       "<th>GZmax (m)</th><th>range "
-      "(deg)</th><th>breached</th></tr></thead><tbody>\n{}</tbody></table></details>\n",
-      r.results.size(), cdata, case_rows);
+      "(deg)</th><th>breached</th></tr></thead><tbody>\n{}</tbody></table>{}</details>\n",
+      r.results.size(), cdata, case_rows,
+      std::any_of(r.results.begin(), r.results.end(), [](const auto& c) { return c.gz_stopped_at_targets; })
+          ? "<p>GZmax and range marked ≥ are lower bounds: the curve stopped once s could no longer change "
+            "(GZ positive over the range target and up to the GZmax target, on a passenger ship also where "
+            "s_mom is 1). <code>floodline report --full-curves</code> runs every curve in full.</p>\n"
+          : "");
   b.html += "</section>\n";
 }
 

@@ -30,6 +30,9 @@ struct ReportOptions {
   std::string
       damage_loadcase;  // load case of the damage GZ curves; empty: the subdivision's ds, else the first
   bool index = true;    // the SOLAS index (when the ship file has `subdivision:`)
+  // Its GZ curves in full, for the per-case GZmax and range (regulations::IndexOptions::
+  // stop_gz_curves_at_targets false); by default they stop once s is capped and show as lower bounds.
+  bool full_gz_curves = false;
   // Encounter frequency (rad/s) for γ, the Mathieu operating points and the roll simulations; empty: twice
   // the intact natural roll frequency of the damage load case (principal parametric resonance).
   std::optional<double> omega_rad_s;
