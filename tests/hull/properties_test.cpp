@@ -1,9 +1,11 @@
 // Properties that must hold for every hull fixture (conventions.md §9): Archimedes balance at the found
-// equilibrium, symmetric hulls float upright, GZ odd in heel, invariance to translation and re-triangulation.
+// equilibrium, symmetric hulls float upright, GZ odd in heel, invariance to translation and re-triangulation, a
+// levelled liquid the least potential energy of its volume.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
+#include <vector>
 
 #include "floodline/hull/equilibrium.hpp"
 #include "floodline/hull/hydrostatics.hpp"
@@ -149,6 +151,42 @@ TEST_P(HullProperties, VolumeIsMonotoneInDraftAndReachesTheWholeHull) {
   const double v0 = fh::hydrostatics(hull, {f.draft_m - dt, 0.0, 0.0}, {}).volume_m3;
   const double awp = fh::hydrostatics(hull, {f.draft_m, 0.0, 0.0}, {}).waterplane_area_m2;
   EXPECT_NEAR((v1 - v0) / (2 * dt), awp, 1e-5 * awp) << f.name;
+}
+
+TEST_P(HullProperties, ALevelledLiquidHasTheLeastPotentialEnergyOfItsVolume) {
+  // The fixture as a tank. A liquid fills the part of it below its level plane, which of all regions of its
+  // volume has the least potential energy n·M, M = ∫ p dV (the bathtub principle): the liquid levelled for
+  // another normal is a region of the same volume, so n1·M(n1) ≤ n1·M(n0). Slack: the two levels' volumes
+  // differ within their tolerance, and dE/dV is the level's offset, so |offset1|·|V1 − V0|, plus rounding.
+  // This is why a tank's moment is the gradient of a concave function of the normal (docs/performance.md).
+  const Fixture& f = GetParam();
+  const fh::Hull tank = make(f.mesh());
+  std::vector<Eigen::Vector3d> normals;
+  for (const double heel : {0.0, 7.0, 23.0, -41.0, 65.0})
+    for (const double trim : {-3.0, 0.0, 2.5})
+      normals.push_back(fh::attitude_normal(heel * kDeg, trim * kDeg));
+  for (const double fill : {0.05, 0.3, 0.5, 0.8, 0.97}) {
+    const fh::LiquidLoad liquid{&tank, fill * tank.total_volume_m3(), 1.0};
+    std::vector<fh::LiquidState> states;
+    for (const Eigen::Vector3d& n : normals)
+      states.push_back(fh::level_liquid(liquid, n, n.dot(0.5 * (tank.box_min() + tank.box_max()))));
+    int strict = 0;
+    for (std::size_t a = 0; a < normals.size(); ++a)
+      for (std::size_t b = 0; b < normals.size(); ++b) {
+        if (a == b) continue;
+        const Eigen::Vector3d& n = normals[b];
+        const fh::ImmersedIntegrals &own = states[b].integrals, &other = states[a].integrals;
+        const double slack = std::abs(states[b].offset_m) * std::abs(own.volume_m3 - other.volume_m3) +
+                             1e-12 * own.volume_m3 * tank.box_max().norm();
+        const double own_energy = n.dot(own.volume_moment_m4), other_energy = n.dot(other.volume_moment_m4);
+        EXPECT_LE(own_energy, other_energy + slack)
+            << f.name << " fill " << fill << " normals " << a << ", " << b;
+        strict += own_energy < other_energy - 1e-6 * own.volume_m3 ? 1 : 0;
+      }
+    // Turning the plane by degrees costs energy at second order: the inequality is strict, not a tie.
+    EXPECT_GT(strict, static_cast<int>(normals.size() * (normals.size() - 1)) / 2)
+        << f.name << " fill " << fill;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(AllHulls, HullProperties, ::testing::ValuesIn(fixtures()),
