@@ -1,6 +1,6 @@
 // Properties that must hold for every hull fixture (conventions.md §9): Archimedes balance at the found
-// equilibrium, symmetric hulls float upright, GZ odd in heel, invariance to translation and re-triangulation, a
-// levelled liquid the least potential energy of its volume.
+// equilibrium, symmetric hulls float upright, GZ odd in heel, invariance to translation and
+// re-triangulation, a levelled liquid the least potential energy of its volume.
 #include <gtest/gtest.h>
 
 #include <cmath>
