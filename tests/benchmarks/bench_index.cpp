@@ -13,10 +13,8 @@
 namespace fe = floodline::engine;
 namespace fr = floodline::regulations;
 
-static void BM_CargoShipIndex(benchmark::State& state) {
-  const fe::Ship ship = floodline::io::load_ship(FLOODLINE_EXAMPLES "/cargo-ship/ship.yaml");
-  fr::IndexOptions o;
-  o.threads = static_cast<int>(state.range(0));
+// The timed loop of every whole-index benchmark below.
+static void time_index(benchmark::State& state, const fe::Ship& ship, const fr::IndexOptions& o) {
   for (auto _ : state) {
     const auto r = fe::subdivision_index(ship, {}, o);
     state.counters["cases"] = static_cast<double>(r.cases.size());
@@ -24,6 +22,13 @@ static void BM_CargoShipIndex(benchmark::State& state) {
     state.counters["floods_shared"] = r.floods_shared;
     benchmark::DoNotOptimize(r.attained_index);
   }
+}
+
+static void BM_CargoShipIndex(benchmark::State& state) {
+  const fe::Ship ship = floodline::io::load_ship(FLOODLINE_EXAMPLES "/cargo-ship/ship.yaml");
+  fr::IndexOptions o;
+  o.threads = static_cast<int>(state.range(0));
+  time_index(state, ship, o);
 }
 BENCHMARK(BM_CargoShipIndex)->Arg(2)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
@@ -43,11 +48,7 @@ static void BM_PassengerShipIndex(benchmark::State& state) {
   fr::IndexOptions o;
   o.threads = 2;
   o.stop_gz_curves_at_targets = state.range(0) == 1;
-  for (auto _ : state) {
-    const auto r = fe::subdivision_index(ship, {}, o);
-    state.counters["flooding_calculations"] = r.evaluations;
-    benchmark::DoNotOptimize(r.attained_index);
-  }
+  time_index(state, ship, o);
 }
 BENCHMARK(BM_PassengerShipIndex)->Arg(1)->Arg(0)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
@@ -58,12 +59,7 @@ static void BM_RoRoIndex(benchmark::State& state) {
   fr::IndexOptions o;
   o.threads = 2;
   o.screen_gz_points = state.range(0) == 1;
-  for (auto _ : state) {
-    const auto r = fe::subdivision_index(ship, {}, o);
-    state.counters["flooding_calculations"] = r.evaluations;
-    state.counters["floods_shared"] = r.floods_shared;
-    benchmark::DoNotOptimize(r.attained_index);
-  }
+  time_index(state, ship, o);
 }
 BENCHMARK(BM_RoRoIndex)->Arg(1)->Arg(0)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
