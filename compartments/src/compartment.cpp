@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <optional>
 #include <sstream>
 
@@ -227,35 +228,66 @@ std::vector<Compartment> build_compartments(const hull::Hull& hull,
   return out;
 }
 
+namespace {
+
+// The largest |y| of triangle p on the line {x, z}, if larger than `best`.
+void widen_half_breadth(const Eigen::Vector3d* const p[3], double x, double z, double& best) {
+  // Segment of the triangle in the plane x = const, then its point at z.
+  Eigen::Vector3d seg[3];
+  int n = 0;
+  for (int k = 0; k < 3 && n < 3; ++k) {
+    const Eigen::Vector3d& a = *p[k];
+    const Eigen::Vector3d& b = *p[(k + 1) % 3];
+    if ((a[0] - x) * (b[0] - x) <= 0.0 && a[0] != b[0]) {
+      const double s = (x - a[0]) / (b[0] - a[0]);
+      seg[n++] = a + s * (b - a);
+    } else if (a[0] == x && b[0] == x) {
+      seg[n++] = a;
+      if (n < 3) seg[n++] = b;
+    }
+  }
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      const Eigen::Vector3d& a = seg[i];
+      const Eigen::Vector3d& b = seg[j];
+      if ((a[2] - z) * (b[2] - z) > 0.0) continue;
+      const double y = a[2] == b[2] ? std::max(std::abs(a[1]), std::abs(b[1]))
+                                    : std::abs(a[1] + (z - a[2]) / (b[2] - a[2]) * (b[1] - a[1]));
+      best = std::max(best, y);
+    }
+}
+
+}  // namespace
+
 double half_breadth_m(const hull::Hull& hull, double x, double z) {
   const auto& m = hull.mesh();
   double best = 0.0;
   for (const auto& t : m.triangles) {
     const Eigen::Vector3d* p[3];
     for (int k = 0; k < 3; ++k) p[k] = &m.vertices[static_cast<std::size_t>(t[k])];
-    // Segment of the triangle in the plane x = const, then its point at z.
-    Eigen::Vector3d seg[3];
-    int n = 0;
-    for (int k = 0; k < 3 && n < 3; ++k) {
-      const Eigen::Vector3d& a = *p[k];
-      const Eigen::Vector3d& b = *p[(k + 1) % 3];
-      if ((a[0] - x) * (b[0] - x) <= 0.0 && a[0] != b[0]) {
-        const double s = (x - a[0]) / (b[0] - a[0]);
-        seg[n++] = a + s * (b - a);
-      } else if (a[0] == x && b[0] == x) {
-        seg[n++] = a;
-        if (n < 3) seg[n++] = b;
-      }
-    }
-    for (int i = 0; i < n; ++i)
-      for (int j = i + 1; j < n; ++j) {
-        const Eigen::Vector3d& a = seg[i];
-        const Eigen::Vector3d& b = seg[j];
-        if ((a[2] - z) * (b[2] - z) > 0.0) continue;
-        const double y = a[2] == b[2] ? std::max(std::abs(a[1]), std::abs(b[1]))
-                                      : std::abs(a[1] + (z - a[2]) / (b[2] - a[2]) * (b[1] - a[1]));
-        best = std::max(best, y);
-      }
+    widen_half_breadth(p, x, z, best);
+  }
+  return best;
+}
+
+std::vector<double> half_breadths_m(const hull::Hull& hull, const std::vector<double>& xs_m, double z) {
+  std::vector<std::size_t> order(xs_m.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return xs_m[a] < xs_m[b]; });
+  std::vector<double> sorted(xs_m.size());
+  for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = xs_m[order[k]];
+  std::vector<double> best(xs_m.size(), 0.0);
+  const auto& m = hull.mesh();
+  for (const auto& t : m.triangles) {
+    const Eigen::Vector3d* p[3];
+    for (int k = 0; k < 3; ++k) p[k] = &m.vertices[static_cast<std::size_t>(t[k])];
+    // An edge meets the plane x = const only within its own x extent, so a triangle reaches only the
+    // stations within its own: the others are skipped, and each station's maximum is the one a pass over
+    // every triangle would find (a maximum does not depend on the order it is taken in).
+    const double lo = std::min({(*p[0])[0], (*p[1])[0], (*p[2])[0]});
+    const double hi = std::max({(*p[0])[0], (*p[1])[0], (*p[2])[0]});
+    for (auto it = std::lower_bound(sorted.begin(), sorted.end(), lo); it != sorted.end() && *it <= hi; ++it)
+      widen_half_breadth(p, *it, z, best[order[static_cast<std::size_t>(it - sorted.begin())]]);
   }
   return best;
 }
@@ -285,8 +317,11 @@ Placement place(const Compartment& c, const hull::Hull& hull, const std::vector<
   p.z_top_m = c.bounds.z_m[1];
   // SOLAS II-1/7-1.1.2: mean transverse distance at ds from the shell to the inboard boundary.
   const int samples = 21;
+  std::vector<double> stations(samples);
+  for (int k = 0; k < samples; ++k)
+    stations[static_cast<std::size_t>(k)] = x0 + (x1 - x0) * (k + 0.5) / samples;
   double shell = 0.0;
-  for (int k = 0; k < samples; ++k) shell += half_breadth_m(hull, x0 + (x1 - x0) * (k + 0.5) / samples, ds);
+  for (double b : half_breadths_m(hull, stations, ds)) shell += b;
   p.shell_half_breadth_m = shell / samples;
   if (p.side == Side::centre) {
     p.b_m = half_b;

@@ -337,6 +337,29 @@ TEST(Compartments, PlacementFromGeometry) {
   EXPECT_THROW(fc::place(c[0], hull, {0, 20, 40}, 5.0), floodline::InputError);
 }
 
+TEST(Compartments, HalfBreadthsInOnePassAreEachStationsOwn) {
+  // half_breadths_m tries each triangle only at the stations within its x extent; half_breadth_m tries every
+  // triangle. On the Wigley hull, at its mesh stations (where edges lie in the plane x = const), between
+  // them, past its ends, given out of order and twice: the same bits at every station and height.
+  const fh::Hull hull = ft::wigley();
+  std::vector<double> xs = {-1.0, 0.0, 100.0, 101.0, 50.0, 37.5, 0.625, 99.4, 12.3456789, 50.0, 1.25};
+  for (int k = 0; k < 40; ++k) xs.push_back(100.0 * ((k * 37) % 40) / 39.0);
+  for (double z : {0.0, 1.0, 3.3, 6.25, 9.9}) {
+    const std::vector<double> all = fc::half_breadths_m(hull, xs, z);
+    ASSERT_EQ(all.size(), xs.size());
+    for (std::size_t k = 0; k < xs.size(); ++k)
+      EXPECT_EQ(all[k], fc::half_breadth_m(hull, xs[k], z)) << "x = " << xs[k] << ", z = " << z;
+  }
+  EXPECT_GT(fc::half_breadth_m(hull, 50.0, 3.3), 0.0);  // the stations do reach the hull
+  EXPECT_TRUE(fc::half_breadths_m(hull, {}, 3.0).empty());
+  // The box's end faces lie in the planes of its end stations, and every shell triangle there starts or
+  // ends on them: a station at either end is reached only by triangles it bounds, at the end of its range.
+  const fh::Hull box = ft::box_barge();
+  const double length = box.particulars().length_m, half_b = 0.5 * box.particulars().breadth_m;
+  const std::vector<double> ends = fc::half_breadths_m(box, {length, 0.0, 0.5 * length}, 2.0);
+  for (std::size_t k = 0; k < ends.size(); ++k) EXPECT_EQ(ends[k], half_b) << k;
+}
+
 TEST(Permeability, SolasTable) {
   EXPECT_EQ(fc::solas_permeability(fc::SpaceType::stores).ds, 0.60);
   EXPECT_EQ(fc::solas_permeability(fc::SpaceType::machinery).dl, 0.85);

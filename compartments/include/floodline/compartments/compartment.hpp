@@ -102,7 +102,11 @@ Placement place(const Compartment& c, const hull::Hull& hull, const std::vector<
                 double deepest_draught_m);
 
 // Half-breadth of the hull at (x, z): the largest |y| of the hull surface on the line {x, z} (0 if the line
-// misses the hull). Not a hot path.
+// misses the hull).
 double half_breadth_m(const hull::Hull& hull, double x_m, double z_m);
+// The same at height z at each of the stations `xs_m` (in any order), in one pass over the shell: each
+// triangle is tried only at the stations within its x extent. Every compartment's placement takes 21 of them
+// per index, so a study pays this once per variant.
+std::vector<double> half_breadths_m(const hull::Hull& hull, const std::vector<double>& xs_m, double z_m);
 
 }  // namespace floodline::compartments
