@@ -165,7 +165,15 @@ struct Task {
   fc::Draught draught;
   std::vector<std::size_t> set;
   double s = 0.0;
-  fc::DamageResult result;  // the governing variant
+  // What the case table reads of the governing variant's flooding (of the liquids lost and kept, Reg.
+  // 7-3.1). Only these: the whole DamageResult, its GZ curve and equilibrium among it, would make every
+  // cache hit copy some fifty heap blocks, and the cache keep them for up to a million calculations.
+  struct Figures {
+    fc::DamageStatus status = fc::DamageStatus::no_equilibrium;
+    double theta_e_rad = 0.0;
+    double gz_max_m = 0.0, range_rad = 0.0;
+    bool gz_stopped_at_targets = false;
+  } governing;
   double s_intermediate = 1.0;
   std::optional<double> equalisation_time_s;
   std::vector<std::size_t> final_set;
@@ -264,20 +272,23 @@ using index_detail::CacheKeyHash;
 struct FloodingCache::Impl {
   std::size_t max_entries;
   mutable std::mutex mutex;
-  std::unordered_map<CacheKey, Task, CacheKeyHash> entries;
+  // Each result is stored once, immutable and shared: a hit takes a reference under the lock and copies
+  // the few figures out after it, so the index's threads do not queue behind each other's copies.
+  std::unordered_map<CacheKey, std::shared_ptr<const Task>, CacheKeyHash> entries;
   std::uint64_t hits = 0, misses = 0;
-  std::optional<Task> find(const CacheKey& k) {
+  std::shared_ptr<const Task> find(const CacheKey& k) {
     std::lock_guard<std::mutex> lock(mutex);
     auto it = entries.find(k);
-    if (it == entries.end()) return std::nullopt;
+    if (it == entries.end()) return nullptr;
     ++hits;
     return it->second;
   }
   void store(const CacheKey& k, const Task& t) {
+    auto stored = std::make_shared<const Task>(t);
     std::lock_guard<std::mutex> lock(mutex);
     ++misses;
     if (entries.size() >= max_entries) entries.clear();  // a bound on memory; correctness is unaffected
-    entries.emplace(k, t);
+    entries.emplace(k, std::move(stored));
   }
 };
 
@@ -535,7 +546,7 @@ void evaluate_task(Task& task, const fc::Arrangement& ship, const fc::LoadingCon
   if (s_int < s) why += std::string(why.empty() ? "" : ", ") + "intermediate stage (7-2.2)";
   task.s = std::min(s, s_int);  // Reg. 7-2.1: s = min(s_intermediate, s_final · s_mom)
   task.s_reason = why;
-  task.result = std::move(r);
+  task.governing = {r.status, r.equilibrium.attitude.heel_rad, r.gz_max_m, r.range_rad, r.stopped_early};
 }
 
 }  // namespace
@@ -765,8 +776,8 @@ IndexResult attained_subdivision_index(const fc::Arrangement& ship, const Initia
   SharedFloods shared;
   auto work = [&](std::size_t t) {
     if (options.cache) {
-      if (std::optional<Task> stored = options.cache->impl().find(keys[t])) {
-        tasks[t] = std::move(*stored);
+      if (const std::shared_ptr<const Task> stored = options.cache->impl().find(keys[t])) {
+        tasks[t] = *stored;
         reused[t] = 1;
         return;
       }
@@ -808,12 +819,12 @@ IndexResult attained_subdivision_index(const fc::Arrangement& ship, const Initia
         s_sum += (lr.v - v_prev) * lr.s_min;
         v_prev = lr.v;
         if (cr.levels.empty()) {
-          const fc::DamageResult& r = tasks[governing].result;
+          const Task::Figures& r = tasks[governing].governing;
           cr.status = r.status;
-          cr.theta_e_deg = std::abs(r.equilibrium.attitude.heel_rad) * kDegPerRad;
+          cr.theta_e_deg = std::abs(r.theta_e_rad) * kDegPerRad;
           cr.gz_max_m = r.gz_max_m;
           cr.range_deg = r.range_rad * kDegPerRad;
-          cr.gz_stopped_at_targets = r.stopped_early;
+          cr.gz_stopped_at_targets = r.gz_stopped_at_targets;
           cr.s_intermediate = tasks[governing].s_intermediate;
           cr.equalisation_time_s = tasks[governing].equalisation_time_s;
           cr.final_set = tasks[governing].final_set;
