@@ -63,6 +63,23 @@ static void BM_RoRoIndex(benchmark::State& state) {
 }
 BENCHMARK(BM_RoRoIndex)->Arg(1)->Arg(0)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
+// An index whose every flooding calculation is in the cache: what each study point and incremental
+// evaluation pays whatever it reuses (placing the compartments, the cases and their levels, the
+// fingerprints, the lookups, the sums). Arg 0: the cargo ship; 1: the Ro-Ro. Two threads.
+static void BM_CachedIndex(benchmark::State& state) {
+  const fe::Ship ship =
+      floodline::io::load_ship(state.range(0) == 1 ? FLOODLINE_EXAMPLES "/ro-ro/ship.yaml"
+                                                   : FLOODLINE_EXAMPLES "/cargo-ship/ship.yaml");
+  fr::FloodingCache cache;
+  fr::IndexOptions o;
+  o.threads = 2;
+  o.cache = &cache;
+  fe::subdivision_index(ship, {}, o);  // fills the cache
+  time_index(state, ship, o);
+  state.counters["reused"] = static_cast<double>(cache.hits()) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_CachedIndex)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // One call of the integration kernel on the Ro-Ro's own geometry, at the planes its index spends its time on:
 // heels 0–16° (the damaged GZ curves run θe to θe + 16°), trims within ±0.5°, offsets across 5–9 m of draft
 // amidships. Arg 0: the hull (4 582 triangles of shell off its flat faces); Arg 1: its 94 rooms and tanks in
