@@ -165,9 +165,10 @@ struct Task {
   fc::Draught draught;
   std::vector<std::size_t> set;
   double s = 0.0;
-  // What the case table reads of the governing variant's flooding (of the liquids lost and kept, Reg.
-  // 7-3.1). Only these: the whole DamageResult, its GZ curve and equilibrium among it, would make every
-  // cache hit copy some fifty heap blocks, and the cache keep them for up to a million calculations.
+  // What the case table reads of the governing variant's flooding (liquids lost or kept, Reg. 7-3.1,
+  // whichever gave the lower s). Only these: the whole DamageResult, its GZ curve and equilibrium among it,
+  // would make every cache hit copy some fifty heap blocks, and the cache keep them for up to a million
+  // calculations.
   struct Figures {
     fc::DamageStatus status = fc::DamageStatus::no_equilibrium;
     double theta_e_rad = 0.0;
