@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs floodline's libFuzzer harnesses (tests/fuzz/fuzz_reader.cpp, one per reader), built in
 # build-sanitize/ by scripts/sanitize.sh address (clang, ASan + UBSan + libFuzzer coverage).
-#   fuzz.sh smoke                 every harness for FLOODLINE_FUZZ_SECONDS (default 15) seconds: CI
+#   fuzz.sh smoke                 every harness for FLOODLINE_FUZZ_SECONDS (default 15) seconds, two at a
+#                                 time: CI
 #   fuzz.sh long [RUNS]           every harness for RUNS executions (default 1000000): docs/reliability.md
 #   fuzz.sh READER [ARGS...]      one harness (ship stl obj off ply offsets gm_table calibration study),
 #                                 ARGS passed to libFuzzer (e.g. -max_total_time=600)
@@ -15,7 +16,7 @@ cd "$(dirname "$0")/.."
 root=$PWD
 build=${FLOODLINE_FUZZ_BUILD:-build-sanitize}
 readers=(ship stl obj off ply offsets gm_table calibration study)
-[ $# -ge 1 ] || { sed -n '2,13p' "$0"; exit 2; }
+[ $# -ge 1 ] || { sed -n '2,14p' "$0"; exit 2; }
 
 if [ ! -x "$build/tests/fuzz/fuzz_ship" ]; then
   echo "fuzz.sh: no harnesses in $build/ (run scripts/sanitize.sh address first)" >&2
@@ -56,7 +57,22 @@ run() {  # READER, libFuzzer arguments...
 status=0
 case "$1" in
   smoke)
-    for r in "${readers[@]}"; do run "$r" -max_total_time="${FLOODLINE_FUZZ_SECONDS:-15}" || status=1; done ;;
+    # Two harnesses at a time, one per core of the CI machine (each libFuzzer run is one process on one
+    # core); each one's lines are printed together, in the readers' order.
+    logs=$(mktemp -d)
+    for ((i = 0; i < ${#readers[@]}; i += 2)); do
+      pair=("${readers[@]:i:2}")
+      pids=()
+      for r in "${pair[@]}"; do
+        run "$r" -max_total_time="${FLOODLINE_FUZZ_SECONDS:-15}" >"$logs/$r" 2>&1 &
+        pids+=("$!")
+      done
+      for k in "${!pair[@]}"; do
+        wait "${pids[$k]}" || status=1
+        cat "$logs/${pair[$k]}"
+      done
+    done
+    rm -rf "$logs" ;;
   long)
     for r in "${readers[@]}"; do run "$r" -runs="${2:-1000000}" || status=1; done ;;
   *)

@@ -41,9 +41,11 @@ for job in "${jobs[@]}"; do
       # ASan, the cargo ship carved again); TheTableIs… and GrowthAtSmallAmplitude… keep the study and the
       # simulation under ASan, and the other two check numbers the main job checks on the release build.
       # IndexOfTheCargoShip.* likewise: two cargo-ship indexes compared (the screened GZ points); the same
-      # code runs under ASan in Index.Screened* on a box ship.
+      # code runs under ASan in Index.Screened* on a box ship. And Cli.IndexOfTheCargoShipIsBitIdentical…:
+      # the cargo ship's index on one and two threads (42 s here), the release binary's bit-identity again;
+      # the JSON it reads is the cargo examples' (example.cargo.index.json), which run here.
       (cd "$asan_build" && ctest --output-on-failure -j 2 -L 'unit|example|fuzz' \
-        -E "${SANITIZE_EXCLUDE:-^package\\.|^example\\.ro-ro|^cli\\.index_is_deterministic$|^WaveRollStudy\\.(TheLinearTable|ParametricRoll)|^IndexOfTheCargoShip\\.}")
+        -E "${SANITIZE_EXCLUDE:-^package\\.|^example\\.ro-ro|^cli\\.index_is_deterministic$|^WaveRollStudy\\.(TheLinearTable|ParametricRoll)|^IndexOfTheCargoShip\\.|^Cli\\.IndexOfTheCargoShipIsBitIdenticalForOneAndTwoThreads$}")
       FLOODLINE_FUZZ_BUILD="$asan_build" scripts/fuzz.sh smoke
       ;;
     thread)
