@@ -62,8 +62,9 @@ FinalTargets s_final_targets(ShipType type, Edition edition, bool roro_space_inv
 double s_intermediate(double gz_max_m, double range_deg, double heel_deg, ShipType type);
 // Reg. 7-2.4: s_mom = (GZmax - 0.04)·Δ/M_heel, within [0, 1]; passenger ships only.
 double s_mom(double gz_max_m, double displacement_t, double heeling_moment_tm);
-// The least GZmax at which s_mom, as computed above, is 1 (−∞ without a heeling moment): any GZmax from it on
-// gives s_mom = 1 too, the operations being monotone.
+// The least GZmax at which s_mom, as computed above, is 1: any GZmax from it on gives s_mom = 1 too, the
+// operations being monotone. −∞ without a heeling moment (s_mom is 1 anyway), +∞ without a positive
+// displacement (no GZmax caps it).
 double s_mom_capping_gz_m(double displacement_t, double heeling_moment_tm);
 double moment_passengers_tm(int passengers, double breadth_m);  // (0.075 N_p)(0.45 B)
 double moment_wind_tm(double lateral_area_m2, double lever_m);  // P·A·Z/9806, P = 120
