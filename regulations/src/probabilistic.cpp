@@ -13,6 +13,7 @@
 
 #include "floodline/base/constants.hpp"
 #include "floodline/base/error.hpp"
+#include "floodline/base/fingerprint.hpp"
 #include "floodline/base/parallel.hpp"
 #include "floodline/regulations/intermediate.hpp"
 
@@ -185,46 +186,17 @@ using index_detail::Task;
 
 namespace {
 
-// A 128-bit fingerprint of a flooding calculation's inputs: two independent 64-bit streams over the raw
-// bits of every number and string it reads (a different input changes both with probability 1 - 2^-128).
-class Fingerprint {
- public:
-  void word(std::uint64_t w) {
-    a_ = mix(a_ ^ w) * 0x9E3779B97F4A7C15ull;
-    b_ = mix(b_ + w * 0xC2B2AE3D27D4EB4Full + 0x165667B19E3779F9ull);
-  }
-  void number(double v) {
-    std::uint64_t w;
-    std::memcpy(&w, &v, sizeof w);
-    word(w);
-  }
-  void text(const std::string& t) {
-    word(t.size());
-    for (unsigned char c : t) word(c);
-  }
-  void vec(const Eigen::Vector3d& v) {
-    for (int k = 0; k < 3; ++k) number(v[k]);
-  }
-  void combine(const Fingerprint& f) {
-    word(f.a_);
-    word(f.b_);
-  }
-  std::pair<std::uint64_t, std::uint64_t> value() const { return {a_, b_}; }
-
- private:
-  static std::uint64_t mix(std::uint64_t z) {  // splitmix64's finaliser
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  std::uint64_t a_ = 0x243F6A8885A308D3ull, b_ = 0x13198A2E03707344ull;
-};
+// A flooding calculation's inputs fingerprinted (floodline/base/fingerprint.hpp); a vector by its three
+// numbers.
+void add_vector(Fingerprint& f, const Eigen::Vector3d& v) {
+  for (int k = 0; k < 3; ++k) f.number(v[k]);
+}
 
 // What the kernels read of a closed geometry: its triangles and flat faces' edges in tree order, its origin
 // and its tree.
 Fingerprint geometry_fingerprint(const hull::Hull& h) {
   Fingerprint f;
-  f.vec(h.origin());
+  add_vector(f, h.origin());
   f.word(h.corners().size());
   for (const auto& t : h.corners())
     for (int v = 0; v < 3; ++v)
@@ -260,12 +232,8 @@ Fingerprint compartment_fingerprint(const fc::Compartment& c) {
 }  // namespace
 
 namespace index_detail {
-using CacheKey = std::pair<std::uint64_t, std::uint64_t>;
-struct CacheKeyHash {
-  std::size_t operator()(const CacheKey& k) const {
-    return static_cast<std::size_t>(k.first ^ (k.second << 1));
-  }
-};
+using CacheKey = Fingerprint::Value;
+using CacheKeyHash = FingerprintHash;
 }  // namespace index_detail
 using index_detail::CacheKey;
 using index_detail::CacheKeyHash;
@@ -718,7 +686,7 @@ IndexResult attained_subdivision_index(const fc::Arrangement& ship, const Initia
     context.word(ship.openings.size());
     for (const fc::Opening& o : ship.openings) {
       context.text(o.name);
-      context.vec(o.position_m);
+      add_vector(context, o.position_m);
       context.word(static_cast<std::uint64_t>(o.kind));
       context.word(static_cast<std::uint64_t>(static_cast<std::int64_t>(o.leads_to)));
     }
@@ -745,7 +713,7 @@ IndexResult attained_subdivision_index(const fc::Arrangement& ship, const Initia
       f.word(lcs[k]->items.size());
       for (const fc::MassItem& m : lcs[k]->items) {
         f.number(m.mass_t);
-        f.vec(m.centre_m);
+        add_vector(f, m.centre_m);
       }
       // An empty tank changes nothing of a calculation (stage_body and holds_liquid skip it): its geometry
       // stays out of the fingerprint, so moving its boundary does not invalidate the condition's work.
