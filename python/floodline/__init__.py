@@ -402,9 +402,11 @@ def sweep(ship: Ship, parameters: Sequence[StudyParameter], *, grid: Optional[Di
                                  int(lhs or 0), seed)
     cache = cache if cache is not None else FloodingCache()
     base_values = [p.base_m for p in parameters]
-    base = evaluate(ship, parameters, base_values, keep, cache, threads, progress)
+    carvings = _core._CarvingCache()  # compartments carved for one point, reused where another shares them
+    base = StudyPoint(_core._evaluate(ship, list(parameters), _np.asarray(base_values, dtype=float), keep, cache,
+                                      threads, progress, carvings), _names(parameters))
     out = [StudyPoint(_core._evaluate(ship, list(parameters), _np.asarray(v, dtype=float), keep, cache, threads,
-                                      progress), _names(parameters), base) for v in values]
+                                      progress, carvings), _names(parameters), base) for v in values]
     return Study(parameters, base, out)
 
 

@@ -135,18 +135,24 @@ void bind_study(py::module_& m) {
   m.def(
       "_evaluate",
       [](const PyShip& s, const std::vector<engine::StudyParameter>& params, const py::handle& values,
-         const std::string& keep, regulations::FloodingCache* cache, int threads, py::object progress) {
+         const std::string& keep, regulations::FloodingCache* cache, int threads, py::object progress,
+         engine::CarvingCache* carvings) {
         const auto v = doubles(values, "values");
         const engine::KeepTanks k = parse_keep(keep);
         regulations::IndexOptions o = index_options(threads);
         ProgressBridge bridge(std::move(progress));
         return run_interruptible(bridge, [&](ProgressCallback cb) {
           o.progress = std::move(cb);
-          return engine::evaluate_variant(s.get(), params, v, k, cache, o);
+          return engine::evaluate_variant(s.get(), params, v, k, cache, o, carvings);
         });
       },
       py::arg("ship"), py::arg("parameters"), py::arg("values"), py::arg("keep") = "fraction",
-      py::arg("cache") = nullptr, py::arg("threads") = 0, py::arg("progress") = py::none());
+      py::arg("cache") = nullptr, py::arg("threads") = 0, py::arg("progress") = py::none(),
+      py::arg("carvings") = nullptr);
+
+  // A sweep's carved compartments kept for its other points (engine::CarvingCache): floodline.sweep makes
+  // one per call.
+  py::class_<engine::CarvingCache>(m, "_CarvingCache").def(py::init<>());
 
   m.def(
       "_sweep_points",
@@ -211,7 +217,8 @@ void bind_study(py::module_& m) {
         ProgressBridge bridge(std::move(progress));
         return run_interruptible(bridge, [&](ProgressCallback cb) {
           io.progress = std::move(cb);
-          const engine::OptimiseResult r = engine::optimise_study(s.get(), st, cache, io);
+          engine::CarvingCache carvings;
+          const engine::OptimiseResult r = engine::optimise_study(s.get(), st, cache, io, {}, &carvings);
           return std::make_tuple(r.found, r.message, r.algorithm, r.best, r.history);
         });
       },

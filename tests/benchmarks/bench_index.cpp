@@ -5,6 +5,8 @@
 // 2-core machine. Figures: docs/performance.md.
 #include <benchmark/benchmark.h>
 
+#include <optional>
+
 #include "floodline/engine/analysis.hpp"
 #include "floodline/engine/study.hpp"
 #include "floodline/hull/hydrostatics.hpp"
@@ -159,5 +161,44 @@ static void BM_StudyThroughput(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_StudyThroughput)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+// A sweep as `floodline study` runs it: every point's geometry checked first, then every point's index,
+// through one flooding cache. The cargo ship's x = 48 m bulkhead at 4 positions times its tank top (z = 1.5
+// m, every double-bottom tank and hold on it) at 3 heights: 12 points. Arg: 0 each variant carved for its
+// check and again for its index, 1 through one CarvingCache (what the command does).
+static void BM_StudySweep(benchmark::State& state) {
+  const fe::Ship ship = floodline::io::load_ship(FLOODLINE_EXAMPLES "/cargo-ship/ship.yaml");
+  fe::StudyParameter bhd, top;
+  bhd.name = "bhd48";
+  bhd.kind = fe::PlaneKind::transverse_bulkhead;
+  bhd.base_m = 48.0;
+  bhd.lower_m = 44.0;
+  bhd.upper_m = 52.0;
+  top.name = "tanktop";
+  top.kind = fe::PlaneKind::deck;
+  top.base_m = 1.5;
+  top.lower_m = 1.2;
+  top.upper_m = 1.8;
+  const std::vector<fe::StudyParameter> params{bhd, top};
+  fe::SweepSpec sweep;
+  sweep.grid = {{"bhd48", 4}, {"tanktop", 3}};
+  const auto points = fe::sweep_points(params, sweep);
+  fr::IndexOptions o;
+  o.threads = 2;
+  for (auto _ : state) {
+    fr::FloodingCache cache;
+    std::optional<fe::CarvingCache> carvings;
+    if (state.range(0) == 1) carvings.emplace();
+    fe::CarvingCache* c = carvings ? &*carvings : nullptr;
+    for (const auto& v : points) fe::apply_study(ship, params, v, fe::KeepTanks::fraction, c, o.threads);
+    for (const auto& v : points)
+      benchmark::DoNotOptimize(
+          fe::evaluate_variant(ship, params, v, fe::KeepTanks::fraction, &cache, o, c).attained_index);
+    state.counters["points"] = static_cast<double>(points.size());
+    state.counters["points_per_s"] =
+        benchmark::Counter(static_cast<double>(points.size()), benchmark::Counter::kIsRate);
+  }
+}
+BENCHMARK(BM_StudySweep)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 BENCHMARK_MAIN();

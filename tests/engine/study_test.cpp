@@ -227,6 +227,74 @@ TEST_F(StudyBarge, CacheGivesTheSameIndexAndReusesWhatDidNotChange) {
                     fe::subdivision_index(fe::apply_study(*ship_, ps, {82.0})));
 }
 
+// engine::CarvingCache: a compartment taken from it is the one carving gives, bit for bit; it is keyed by
+// everything the carving reads (another hull with the same compartment names and boxes misses); its bound
+// keeps nothing when reached and changes no result; and the thread count changes no carving.
+TEST_F(StudyBarge, CarvingCacheGivesTheCompartmentsCarvingGives) {
+  auto expect_same_ship = [](const fe::Ship& a, const fe::Ship& b) {
+    ASSERT_EQ(a.compartments.size(), b.compartments.size());
+    for (std::size_t i = 0; i < a.compartments.size(); ++i) {
+      const auto &x = a.compartments[i], &y = b.compartments[i];
+      EXPECT_EQ(x.volume_m3, y.volume_m3) << x.name;
+      EXPECT_EQ(x.bounds.x_m, y.bounds.x_m) << x.name;
+      EXPECT_EQ(x.bounds.z_m, y.bounds.z_m) << x.name;
+      EXPECT_EQ(x.permeability.dp, y.permeability.dp) << x.name;
+      EXPECT_TRUE(x.geometry.mesh().vertices == y.geometry.mesh().vertices) << x.name;
+      EXPECT_TRUE(x.geometry.mesh().triangles == y.geometry.mesh().triangles) << x.name;
+    }
+    for (std::size_t l = 0; l < a.loadcases.size(); ++l)
+      for (std::size_t t = 0; t < a.loadcases[l].condition.tanks.size(); ++t)
+        EXPECT_EQ(a.loadcases[l].condition.tanks[t].volume_m3, b.loadcases[l].condition.tanks[t].volume_m3);
+  };
+  const std::vector<fe::StudyParameter> ps = {plane("bhd50", fe::PlaneKind::transverse_bulkhead, 50, 40, 60),
+                                              plane("tanktop", fe::PlaneKind::deck, 1.2, 0.8, 1.6)};
+  const auto fraction = fe::KeepTanks::fraction;
+  fe::CarvingCache cache;
+  const fe::Ship first = fe::apply_study(*ship_, ps, {54.0, 1.0}, fraction, &cache, 2);
+  // Every compartment but H4 has a face on one of the planes: ten carved, none found.
+  EXPECT_EQ(cache.misses(), 10u);
+  EXPECT_EQ(cache.hits(), 0u);
+  EXPECT_EQ(cache.size(), 10u);
+  EXPECT_GT(cache.bytes(), 0u);
+  expect_same_ship(first, fe::apply_study(*ship_, ps, {54.0, 1.0}));
+  // The same point again: all ten from the cache, the same ship and index.
+  const fe::Ship again = fe::apply_study(*ship_, ps, {54.0, 1.0}, fraction, &cache, 1);
+  EXPECT_EQ(cache.hits(), 10u);
+  EXPECT_EQ(cache.misses(), 10u);
+  expect_same_ship(again, first);
+  expect_same_index(index_of(again), index_of(first));
+  // Another bulkhead position at the same tank top: DB1 and H1 lie on the tank top only, so they are found;
+  // the eight on the bulkhead (DB2, DB3 and H2, H3 on both planes) are carved.
+  const fe::Ship other = fe::apply_study(*ship_, ps, {46.0, 1.0}, fraction, &cache, 2);
+  EXPECT_EQ(cache.hits(), 12u);
+  EXPECT_EQ(cache.misses(), 18u);
+  expect_same_ship(other, fe::apply_study(*ship_, ps, {46.0, 1.0}, fraction, nullptr, 1));
+  // Another hull with the same names and boxes (the barge a metre deeper) does not take this one's carvings.
+  const fe::Ship deeper = floodline::io::load_ship(
+      write("barge_deeper.yaml", replace_all(kBarge, "depth_m: 10}", "depth_m: 11}")));
+  const std::uint64_t hits = cache.hits();
+  expect_same_ship(fe::apply_study(deeper, ps, {54.0, 1.0}, fraction, &cache, 2),
+                   fe::apply_study(deeper, ps, {54.0, 1.0}));
+  EXPECT_EQ(cache.hits(), hits);
+  // A cache with no room keeps nothing and changes nothing.
+  fe::CarvingCache none(0);
+  expect_same_ship(fe::apply_study(*ship_, ps, {54.0, 1.0}, fraction, &none, 2), first);
+  expect_same_ship(fe::apply_study(*ship_, ps, {54.0, 1.0}, fraction, &none, 2), first);
+  EXPECT_EQ(none.size(), 0u);
+  EXPECT_EQ(none.bytes(), 0u);
+  EXPECT_EQ(none.hits(), 0u);
+  EXPECT_EQ(none.misses(), 20u);
+  // A sweep's points through evaluate_variant: the same as without the cache.
+  fe::CarvingCache points;
+  for (double x : {46.0, 54.0, 46.0}) {
+    const fe::StudyPoint with = fe::evaluate_variant(*ship_, ps, {x, 1.0}, fraction, nullptr, {}, &points);
+    const fe::StudyPoint without = fe::evaluate_variant(*ship_, ps, {x, 1.0}, fraction, nullptr, {});
+    EXPECT_EQ(with.attained_index, without.attained_index) << x;
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(with.partial[k], without.partial[k]) << x;
+  }
+  EXPECT_EQ(points.hits(), 12u);  // the third point all found, and the second's DB1 and H1
+}
+
 TEST_F(StudyBarge, ImpossibleGeometryNamesTheParameterAndValue) {
   auto message = [&](const fe::StudyParameter& p, double v) {
     try {

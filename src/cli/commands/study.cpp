@@ -176,14 +176,17 @@ void write_text(const fs::path& p, const std::string& text) {
 // variants of its own points [begin, end) (every rank carving all of a 10⁶-point sweep would cost more than
 // its share of the indices), and the first bad point in point order is every rank's error: the slices are
 // contiguous and in rank order, so that is the first error of the lowest rank that found one.
+// The compartments carved here are kept in `carvings` for the evaluations that follow (as far as its bound
+// allows), so a point's geometry is carved once, not once here and once for its index.
 void check_variants(const MpiSession& mpi, const engine::Ship& ship, const engine::Study& st,
-                    const std::vector<std::vector<double>>& values, std::size_t begin, std::size_t end) {
+                    const std::vector<std::vector<double>>& values, std::size_t begin, std::size_t end,
+                    engine::CarvingCache& carvings, int threads) {
   // This rank's first bad point: [where, problem, fix] for bad input, [what] for anything else (which must
   // not leave the other ranks waiting in the gather below); empty if every point builds.
   std::string error;
   for (std::size_t k = begin; k < end && error.empty(); ++k) {
     try {
-      engine::apply_study(ship, st.parameters, values[k], st.keep);
+      engine::apply_study(ship, st.parameters, values[k], st.keep, &carvings, threads);
     } catch (const InputError& e) {
       if (mpi.size() == 1) throw;
       error = json::array({e.where(), e.problem(), e.fix()}).dump();
@@ -217,7 +220,8 @@ int run_study(const StudyOptions& o) {
   const std::size_t rank = static_cast<std::size_t>(mpi.rank());
   const std::size_t begin = n * rank / size,
                     end = n * (rank + 1) / size;  // contiguous: neighbours share work
-  check_variants(mpi, ship, st, values, begin, end);
+  engine::CarvingCache carvings;
+  check_variants(mpi, ship, st, values, begin, end, carvings, o.threads);
 
   regulations::FloodingCache cache;
   regulations::IndexOptions options;
@@ -225,10 +229,11 @@ int run_study(const StudyOptions& o) {
   ProgressBar bar(o.out.json || o.out.csv || !root, o.progress);
   const ProgressCallback tell = bar.callback();
   const engine::StudyPoint base = engine::evaluate_variant(
-      ship, st.parameters, engine::base_values(st.parameters), st.keep, &cache, options);
+      ship, st.parameters, engine::base_values(st.parameters), st.keep, &cache, options, &carvings);
   std::vector<engine::StudyPoint> mine;
   for (std::size_t k = begin; k < end; ++k) {
-    mine.push_back(engine::evaluate_variant(ship, st.parameters, values[k], st.keep, &cache, options));
+    mine.push_back(
+        engine::evaluate_variant(ship, st.parameters, values[k], st.keep, &cache, options, &carvings));
     if (tell) tell({"study points", k - begin + 1, end - begin});
   }
   std::vector<engine::StudyPoint> points;
@@ -285,26 +290,30 @@ int run_optimise(const StudyOptions& o) {
     throw InputError(o.study, "the study has no `optimise:` section",
                      "add optimise: {maximise: attained_index} or {minimise: NAME, subject_to: [passes]}");
   regulations::FloodingCache cache;
+  engine::CarvingCache carvings;  // the best variant is written from the optimiser's own carving
   regulations::IndexOptions options;
   options.threads = o.threads;
   ProgressBar bar(o.out.json, o.progress);
   const ProgressCallback tell = bar.callback();
   std::size_t count = 0;
   const engine::StudyPoint base = engine::evaluate_variant(
-      ship, st.parameters, engine::base_values(st.parameters), st.keep, &cache, options);
-  const engine::OptimiseResult r =
-      engine::optimise_study(ship, st, &cache, options, [&](const engine::StudyPoint&) {
+      ship, st.parameters, engine::base_values(st.parameters), st.keep, &cache, options, &carvings);
+  const engine::OptimiseResult r = engine::optimise_study(
+      ship, st, &cache, options,
+      [&](const engine::StudyPoint&) {
         ++count;
         if (tell)
           tell({"optimiser evaluations", count, static_cast<std::size_t>(st.optimise->max_evaluations)});
-      });
+      },
+      &carvings);
   bar.finish(fmt::format("optimise: {} evaluations", r.history.size()));
   const bool times = !o.no_times;
   if (!o.write.empty()) {
     if (!r.found)
       throw InputError("--write " + o.write, "there is no best variant to write (" + r.message + ")",
                        "widen the ranges or allow more evaluations");
-    const engine::Ship best = engine::apply_study(ship, st.parameters, r.best.values, st.keep);
+    const engine::Ship best =
+        engine::apply_study(ship, st.parameters, r.best.values, st.keep, &carvings, o.threads);
     io::write_ship_variant(o.ship, ship, best, o.write);
     std::cerr << "floodline: best variant written to " << o.write << "\n";
   }

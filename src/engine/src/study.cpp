@@ -5,11 +5,16 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
+#include <optional>
 #include <random>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 
 #include "floodline/base/error.hpp"
+#include "floodline/base/fingerprint.hpp"
+#include "floodline/base/parallel.hpp"
 #include "floodline/engine/analysis.hpp"
 
 namespace floodline::engine {
@@ -128,8 +133,84 @@ PlaneMembers plane_members(const Ship& ship, const StudyParameter& p) {
   return m;
 }
 
+// ---- CarvingCache
+
+struct CarvingCache::Impl {
+  std::size_t max_bytes;
+  mutable std::mutex mutex;  // guards everything below
+  std::unordered_map<Fingerprint::Value, std::shared_ptr<const compartments::Compartment>, FingerprintHash>
+      entries;
+  std::size_t bytes = 0;
+  std::uint64_t hits = 0, misses = 0;
+};
+
+CarvingCache::CarvingCache(std::size_t max_bytes) : impl_(std::make_unique<Impl>()) {
+  impl_->max_bytes = max_bytes;
+}
+CarvingCache::~CarvingCache() = default;
+std::size_t CarvingCache::size() const {
+  const std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->entries.size();
+}
+std::size_t CarvingCache::bytes() const {
+  const std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->bytes;
+}
+std::uint64_t CarvingCache::hits() const {
+  const std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->hits;
+}
+std::uint64_t CarvingCache::misses() const {
+  const std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->misses;
+}
+
+namespace {
+
+// What carve_compartment reads of the hull: its mesh and particulars (the moment tree is built from them).
+Fingerprint hull_mesh_fingerprint(const hull::Hull& h) {
+  Fingerprint f;
+  const hull::TriangleMesh& m = h.mesh();
+  f.word(m.vertices.size());
+  for (const Eigen::Vector3d& v : m.vertices)
+    for (int k = 0; k < 3; ++k) f.number(v[k]);
+  f.word(m.triangles.size());
+  for (const auto& t : m.triangles)
+    for (std::int32_t i : t) f.word(static_cast<std::uint64_t>(static_cast<std::int64_t>(i)));
+  const hull::HullParticulars& p = h.particulars();
+  for (double v : {p.length_m, p.breadth_m, p.depth_m, p.x_reference_m}) f.number(v);
+  return f;
+}
+
+// The rest of what it reads: the definition's name, type and box (a study carves boxes only; the
+// permeability is the ship file's, set afterwards).
+Fingerprint::Value carving_key(const Fingerprint& hull, const compartments::CompartmentDefinition& d) {
+  Fingerprint f = hull;
+  f.text(d.name);
+  f.word(static_cast<std::uint64_t>(d.type));
+  for (const auto* r : {&d.region.x_m, &d.region.y_m, &d.region.z_m}) {
+    f.number((*r)[0]);
+    f.number((*r)[1]);
+  }
+  return f.value();
+}
+
+// The heap a carved compartment holds, counted against CarvingCache's bound.
+std::size_t compartment_bytes(const compartments::Compartment& c) {
+  const hull::Hull& g = c.geometry;
+  return sizeof(c) + c.name.capacity() + g.mesh().vertices.size() * sizeof(Eigen::Vector3d) +
+         g.mesh().triangles.size() * sizeof(std::array<std::int32_t, 3>) +
+         g.nodes().size() * sizeof(hull::detail::MomentNode) +
+         g.node_moments().size() * sizeof(hull::detail::SurfaceMoments) +
+         g.corners().size() * sizeof(hull::detail::TriangleCorners) +
+         g.face_edges().size() * sizeof(hull::detail::FaceEdge) +
+         g.midship_section().size() * sizeof(hull::detail::SectionSegment);
+}
+
+}  // namespace
+
 Ship apply_study(const Ship& base, const std::vector<StudyParameter>& parameters,
-                 const std::vector<double>& values, KeepTanks keep) {
+                 const std::vector<double>& values, KeepTanks keep, CarvingCache* carvings, int threads) {
   if (values.size() != parameters.size())
     throw InputError(
         "study",
@@ -184,21 +265,53 @@ Ship apply_study(const Ship& base, const std::vector<StudyParameter>& parameters
                              "] m",
                          "narrow the parameter's range_m so the compartment keeps a positive size");
   }
-  for (std::size_t i = 0; i < s.compartments.size(); ++i) {
-    if (!changed[i]) continue;
-    compartments::Compartment& old = s.compartments[i];
+  // The changed compartments carved (or taken from `carvings`), each into its own slot on its own CGAL
+  // objects, so the result is the same for any thread count; the first failing one in compartment order is
+  // the error, as in a loop (parallel_for).
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < s.compartments.size(); ++i)
+    if (changed[i]) todo.push_back(i);
+  const std::optional<Fingerprint> hull_key =
+      carvings && !todo.empty() ? std::optional<Fingerprint>(hull_mesh_fingerprint(s.hull)) : std::nullopt;
+  std::vector<std::shared_ptr<const compartments::Compartment>> carved(todo.size());
+  parallel_for(todo.size(), threads, [&](std::size_t k) {
+    const std::size_t i = todo[k];
+    const compartments::Compartment& old = s.compartments[i];
     compartments::CompartmentDefinition d;
     d.name = old.name;
     d.region = old.region;
     d.type = old.type;
     d.where = changed_by[i] + ", compartment '" + old.name + "'";
-    compartments::Compartment fresh = [&] {
+    std::optional<Fingerprint::Value> key;
+    if (carvings) {
+      key = carving_key(*hull_key, d);
+      CarvingCache::Impl& c = carvings->impl();
+      const std::lock_guard<std::mutex> lock(c.mutex);
+      if (auto it = c.entries.find(*key); it != c.entries.end()) {
+        ++c.hits;
+        carved[k] = it->second;
+        return;
+      }
+    }
+    std::shared_ptr<const compartments::Compartment> fresh = [&] {
       try {
-        return compartments::carve_compartment(s.hull, d);
+        return std::make_shared<const compartments::Compartment>(compartments::carve_compartment(s.hull, d));
       } catch (const InputError& e) {
         throw InputError(changed_by[i], e.problem(), e.fix());
       }
     }();
+    if (carvings) {
+      const std::size_t size = compartment_bytes(*fresh);
+      CarvingCache::Impl& c = carvings->impl();
+      const std::lock_guard<std::mutex> lock(c.mutex);
+      ++c.misses;
+      if (c.bytes + size <= c.max_bytes && c.entries.emplace(*key, fresh).second) c.bytes += size;
+    }
+    carved[k] = std::move(fresh);
+  });
+  for (std::size_t k = 0; k < todo.size(); ++k) {
+    compartments::Compartment& old = s.compartments[todo[k]];
+    compartments::Compartment fresh = *carved[k];
     fresh.permeability = old.permeability;  // as the ship file resolved it
     old = std::move(fresh);
   }
@@ -342,13 +455,14 @@ std::vector<std::vector<double>> sweep_points(const std::vector<StudyParameter>&
 
 StudyPoint evaluate_variant(const Ship& base, const std::vector<StudyParameter>& parameters,
                             const std::vector<double>& values, KeepTanks keep,
-                            regulations::FloodingCache* cache, const regulations::IndexOptions& options) {
+                            regulations::FloodingCache* cache, const regulations::IndexOptions& options,
+                            CarvingCache* carvings) {
   const auto start = std::chrono::steady_clock::now();
   StudyPoint pt;
   pt.values = values;
   std::optional<Ship> variant;
   try {
-    variant = apply_study(base, parameters, values, keep);
+    variant = apply_study(base, parameters, values, keep, carvings, options.threads);
   } catch (const InputError& e) {
     pt.valid = false;
     pt.message = e.where() + ": " + e.problem();
@@ -380,6 +494,7 @@ struct OptimiseProblem {
   const Ship* base;
   const Study* study;
   regulations::FloodingCache* cache;
+  CarvingCache* carvings;
   const regulations::IndexOptions* options;
   const std::function<void(const StudyPoint&)>* on_point;
   std::size_t objective_parameter = 0;
@@ -394,8 +509,8 @@ bool feasible(const StudyPoint& p) {
 
 StudyPoint run_point(OptimiseProblem& pb, const double* x) {
   const std::vector<double> values(x, x + pb.study->parameters.size());
-  StudyPoint p =
-      evaluate_variant(*pb.base, pb.study->parameters, values, pb.study->keep, pb.cache, *pb.options);
+  StudyPoint p = evaluate_variant(*pb.base, pb.study->parameters, values, pb.study->keep, pb.cache,
+                                  *pb.options, pb.carvings);
   pb.result->history.push_back(p);
   if (*pb.on_point) (*pb.on_point)(p);
   return p;
@@ -463,7 +578,8 @@ double constraint_passes(unsigned n, const double* x, double*, void* data) {
 
 OptimiseResult optimise_study(const Ship& base, const Study& study, regulations::FloodingCache* cache,
                               const regulations::IndexOptions& options,
-                              const std::function<void(const StudyPoint&)>& on_point) {
+                              const std::function<void(const StudyPoint&)>& on_point,
+                              CarvingCache* carvings) {
   if (!study.optimise)
     throw InputError("study", "has no `optimise:` section", "add optimise: {maximise: attained_index}");
   const OptimiseSpec& o = *study.optimise;
@@ -473,7 +589,7 @@ OptimiseResult optimise_study(const Ship& base, const Study& study, regulations:
   if (o.max_evaluations < 1 || o.max_evaluations > 100000)
     throw InputError(o.where, "max_evaluations must lie in 1..100 000", "the default is 60");
   OptimiseResult result;
-  OptimiseProblem pb{&base, &study, cache, &options, &on_point, 0, &result, false, 0.0};
+  OptimiseProblem pb{&base, &study, cache, carvings, &options, &on_point, 0, &result, false, 0.0};
   if (o.objective != Objective::maximise_attained_index) {
     bool found = false;
     for (std::size_t k = 0; k < n; ++k)

@@ -5,7 +5,9 @@
 // at a value; the study evaluates the attained index of variants (a sweep) or searches for the best one
 // (NLopt), reusing the flooding calculations that a change leaves untouched (regulations::FloodingCache).
 #include <chrono>
+#include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -47,8 +49,37 @@ enum class KeepTanks { fraction, volume };  // what a tank whose geometry change
 // Damage cases, openings and tank fills keep naming the same compartments. Throws InputError naming the
 // parameter and the value when a compartment would vanish, overlap another, leave the hull or hold more
 // than its capacity, or zone limits would no longer increase.
+//
+// The changed compartments are carved on `threads` threads (0: every core), the same compartments for any
+// count. With `carvings`, a compartment carved before (same hull, name, type and box) is taken from it and
+// each new carving is kept there: carving is a pure function of those, so the ship is the same bit for bit.
+class CarvingCache;
 Ship apply_study(const Ship& base, const std::vector<StudyParameter>& parameters,
-                 const std::vector<double>& values, KeepTanks keep = KeepTanks::fraction);
+                 const std::vector<double>& values, KeepTanks keep = KeepTanks::fraction,
+                 CarvingCache* carvings = nullptr, int threads = 0);
+
+// The compartments the variants of a study have carved, for its other variants: a sweep's check of every
+// point's geometry and then its evaluations build each variant twice (floodline study), and grid points
+// share each plane's positions. An entry is stored under a fingerprint of everything carve_compartment
+// reads (the hull's mesh and particulars, the compartment's name, type and box) and is what carving again
+// gives, to the bit. Bounded by the bytes its compartments hold (their meshes and moment trees); once full,
+// new carvings are not kept, which changes nothing but the time. Safe to share between threads.
+class CarvingCache {
+ public:
+  explicit CarvingCache(std::size_t max_bytes = std::size_t{256} << 20);
+  ~CarvingCache();
+  CarvingCache(const CarvingCache&) = delete;
+  CarvingCache& operator=(const CarvingCache&) = delete;
+  std::size_t size() const;   // compartments kept
+  std::size_t bytes() const;  // what they hold, as counted against max_bytes
+  std::uint64_t hits() const;
+  std::uint64_t misses() const;
+  struct Impl;
+  Impl& impl() { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
 
 // How the points of a sweep are laid out.
 struct SweepSpec {
@@ -100,9 +131,11 @@ struct StudyPoint {
 
 // Evaluates one variant: the index of apply_study(base, ...), through `cache` when given. Bad geometry is
 // a point with valid = false (its message names the parameter and value), not an exception.
+// `carvings` as for apply_study (its compartments carved on options.threads).
 StudyPoint evaluate_variant(const Ship& base, const std::vector<StudyParameter>& parameters,
                             const std::vector<double>& values, KeepTanks keep,
-                            regulations::FloodingCache* cache, const regulations::IndexOptions& options);
+                            regulations::FloodingCache* cache, const regulations::IndexOptions& options,
+                            CarvingCache* carvings = nullptr);
 
 // The base values of the parameters (where each plane lies in the base ship).
 std::vector<double> base_values(const std::vector<StudyParameter>& parameters);
@@ -115,9 +148,10 @@ struct OptimiseResult {
   std::vector<StudyPoint> history;  // every evaluation, in order
 };
 // NLopt: COBYLA when the objective is subject to `passes`, BOBYQA otherwise; bounds from the ranges,
-// start at the base design. Deterministic (same problem, same path).
+// start at the base design. Deterministic (same problem, same path). `carvings` as for evaluate_variant.
 OptimiseResult optimise_study(const Ship& base, const Study& study, regulations::FloodingCache* cache,
                               const regulations::IndexOptions& options,
-                              const std::function<void(const StudyPoint&)>& on_point = {});
+                              const std::function<void(const StudyPoint&)>& on_point = {},
+                              CarvingCache* carvings = nullptr);
 
 }  // namespace floodline::engine
