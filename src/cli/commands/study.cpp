@@ -180,13 +180,14 @@ void write_text(const fs::path& p, const std::string& text) {
 // allows), so a point's geometry is carved once, not once here and once for its index.
 void check_variants(const MpiSession& mpi, const engine::Ship& ship, const engine::Study& st,
                     const std::vector<std::vector<double>>& values, std::size_t begin, std::size_t end,
-                    engine::CarvingCache& carvings, int threads) {
+                    engine::CarvingCache& carvings, int threads, const ProgressCallback& tell) {
   // This rank's first bad point: [where, problem, fix] for bad input, [what] for anything else (which must
   // not leave the other ranks waiting in the gather below); empty if every point builds.
   std::string error;
   for (std::size_t k = begin; k < end && error.empty(); ++k) {
     try {
       engine::apply_study(ship, st.parameters, values[k], st.keep, &carvings, threads);
+      if (tell) tell({"study geometry", k - begin + 1, end - begin});
     } catch (const InputError& e) {
       if (mpi.size() == 1) throw;
       error = json::array({e.where(), e.problem(), e.fix()}).dump();
@@ -220,14 +221,14 @@ int run_study(const StudyOptions& o) {
   const std::size_t rank = static_cast<std::size_t>(mpi.rank());
   const std::size_t begin = n * rank / size,
                     end = n * (rank + 1) / size;  // contiguous: neighbours share work
+  ProgressBar bar(o.out.json || o.out.csv || !root, o.progress);
+  const ProgressCallback tell = bar.callback();
   engine::CarvingCache carvings;
-  check_variants(mpi, ship, st, values, begin, end, carvings, o.threads);
+  check_variants(mpi, ship, st, values, begin, end, carvings, o.threads, tell);
 
   regulations::FloodingCache cache;
   regulations::IndexOptions options;
   options.threads = o.threads;
-  ProgressBar bar(o.out.json || o.out.csv || !root, o.progress);
-  const ProgressCallback tell = bar.callback();
   const engine::StudyPoint base = engine::evaluate_variant(
       ship, st.parameters, engine::base_values(st.parameters), st.keep, &cache, options, &carvings);
   std::vector<engine::StudyPoint> mine;
