@@ -6,6 +6,7 @@
 #include <future>
 #include <limits>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <sstream>
@@ -394,10 +395,11 @@ class SharedFloods {
     return key;
   }
 
+  // The flood of `key`, computed by the first task to ask and shared, not copied, with the others.
   template <class Compute>
-  fc::DamageResult get(Key key, Compute compute) {
-    std::promise<fc::DamageResult> promise;
-    std::shared_future<fc::DamageResult> result;
+  std::shared_ptr<const fc::DamageResult> get(Key key, Compute compute) {
+    std::promise<std::shared_ptr<const fc::DamageResult>> promise;
+    std::shared_future<std::shared_ptr<const fc::DamageResult>> result;
     bool mine = false;
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -412,7 +414,7 @@ class SharedFloods {
     }
     if (mine) {
       try {
-        promise.set_value(compute());
+        promise.set_value(std::make_shared<const fc::DamageResult>(compute()));
       } catch (...) {
         promise.set_exception(std::current_exception());
       }
@@ -427,22 +429,20 @@ class SharedFloods {
 
  private:
   mutable std::mutex mutex_;
-  std::map<Key, std::shared_future<fc::DamageResult>> slots_;
+  std::map<Key, std::shared_future<std::shared_ptr<const fc::DamageResult>>> slots_;
   int shared_ = 0;
 };
 
-// flood() of `set`, through `shared` where its body is one several tasks may have.
-fc::DamageResult flood_set(const fc::Arrangement& ship, const fc::LoadingCondition& lc, int condition,
-                           const std::vector<std::size_t>& set, const fc::FloodingOptions& fo,
-                           SharedFloods* shared) {
+// flood() of `set`, through `shared` where its body is one several tasks may have. The result's compartment
+// names are those of the task that computed it (the index reads only its figures and openings).
+std::shared_ptr<const fc::DamageResult> flood_set(const fc::Arrangement& ship, const fc::LoadingCondition& lc,
+                                                  int condition, const std::vector<std::size_t>& set,
+                                                  const fc::FloodingOptions& fo, SharedFloods* shared) {
   const fc::DamageCase dc{"", set};
   const std::optional<SharedFloods::Key> key =
       shared ? SharedFloods::key(condition, set, ship, lc, fo) : std::nullopt;
-  if (!key) return fc::flood(ship, lc, dc, fo);
-  fc::DamageResult r = shared->get(*key, [&] { return fc::flood(ship, lc, dc, fo); });
-  r.compartments.clear();
-  for (std::size_t i : set) r.compartments.push_back(ship.compartments.at(i).name);
-  return r;
+  if (!key) return std::make_shared<const fc::DamageResult>(fc::flood(ship, lc, dc, fo));
+  return shared->get(*key, [&] { return fc::flood(ship, lc, dc, fo); });
 }
 
 // One distinct flooding calculation of the index (Reg. 7-2): the set flooded from one initial condition,
@@ -497,15 +497,15 @@ void evaluate_task(Task& task, const fc::Arrangement& ship, const fc::LoadingCon
     if (d.type == ShipType::passenger)
       fo.stop_gz_m = std::max(fo.stop_gz_m, s_mom_capping_gz_m(displacement_t, heeling_moment_tm(d)));
   }
-  fc::DamageResult r = flood_set(ship, lc, condition, final_set, fo, shared);
+  std::shared_ptr<const fc::DamageResult> r = flood_set(ship, lc, condition, final_set, fo, shared);
   std::string why;
-  double s = s_factor(r, openings, final_set, cs, d, displacement_t, why);
+  double s = s_factor(*r, openings, final_set, cs, d, displacement_t, why);
   // Reg. 7-3.1: liquids at 0 or 0.95, whichever is more severe: also the tanks taken intact.
   if (holds_liquid(task.set, cs, lc)) {
     fo.breached_tanks_keep_liquid = true;
-    fc::DamageResult kept = flood_set(ship, lc, condition, final_set, fo, shared);
+    std::shared_ptr<const fc::DamageResult> kept = flood_set(ship, lc, condition, final_set, fo, shared);
     std::string why_kept;
-    const double s_kept = s_factor(kept, openings, final_set, cs, d, displacement_t, why_kept);
+    const double s_kept = s_factor(*kept, openings, final_set, cs, d, displacement_t, why_kept);
     if (s_kept < s) {
       s = s_kept;
       r = std::move(kept);
@@ -515,7 +515,7 @@ void evaluate_task(Task& task, const fc::Arrangement& ship, const fc::LoadingCon
   if (s_int < s) why += std::string(why.empty() ? "" : ", ") + "intermediate stage (7-2.2)";
   task.s = std::min(s, s_int);  // Reg. 7-2.1: s = min(s_intermediate, s_final · s_mom)
   task.s_reason = why;
-  task.governing = {r.status, r.equilibrium.attitude.heel_rad, r.gz_max_m, r.range_rad, r.stopped_early};
+  task.governing = {r->status, r->equilibrium.attitude.heel_rad, r->gz_max_m, r->range_rad, r->stopped_early};
 }
 
 }  // namespace
