@@ -207,6 +207,26 @@ std::size_t compartment_bytes(const compartments::Compartment& c) {
          g.midship_section().size() * sizeof(hull::detail::SectionSegment);
 }
 
+std::shared_ptr<const compartments::Compartment> find_carving(CarvingCache& cache,
+                                                              const Fingerprint::Value& key) {
+  CarvingCache::Impl& c = cache.impl();
+  const std::lock_guard<std::mutex> lock(c.mutex);
+  const auto it = c.entries.find(key);
+  if (it == c.entries.end()) return nullptr;
+  ++c.hits;
+  return it->second;
+}
+
+// A new carving, kept while the cache is within its bound.
+void keep_carving(CarvingCache& cache, const Fingerprint::Value& key,
+                  const std::shared_ptr<const compartments::Compartment>& carved) {
+  const std::size_t size = compartment_bytes(*carved);
+  CarvingCache::Impl& c = cache.impl();
+  const std::lock_guard<std::mutex> lock(c.mutex);
+  ++c.misses;
+  if (c.bytes + size <= c.max_bytes && c.entries.emplace(key, carved).second) c.bytes += size;
+}
+
 }  // namespace
 
 Ship apply_study(const Ship& base, const std::vector<StudyParameter>& parameters,
@@ -282,32 +302,16 @@ Ship apply_study(const Ship& base, const std::vector<StudyParameter>& parameters
     d.region = old.region;
     d.type = old.type;
     d.where = changed_by[i] + ", compartment '" + old.name + "'";
-    std::optional<Fingerprint::Value> key;
-    if (carvings) {
-      key = carving_key(*hull_key, d);
-      CarvingCache::Impl& c = carvings->impl();
-      const std::lock_guard<std::mutex> lock(c.mutex);
-      if (auto it = c.entries.find(*key); it != c.entries.end()) {
-        ++c.hits;
-        carved[k] = it->second;
-        return;
-      }
+    const std::optional<Fingerprint::Value> key =
+        carvings ? std::optional(carving_key(*hull_key, d)) : std::nullopt;
+    if (key && (carved[k] = find_carving(*carvings, *key))) return;
+    try {
+      carved[k] =
+          std::make_shared<const compartments::Compartment>(compartments::carve_compartment(s.hull, d));
+    } catch (const InputError& e) {
+      throw InputError(changed_by[i], e.problem(), e.fix());
     }
-    std::shared_ptr<const compartments::Compartment> fresh = [&] {
-      try {
-        return std::make_shared<const compartments::Compartment>(compartments::carve_compartment(s.hull, d));
-      } catch (const InputError& e) {
-        throw InputError(changed_by[i], e.problem(), e.fix());
-      }
-    }();
-    if (carvings) {
-      const std::size_t size = compartment_bytes(*fresh);
-      CarvingCache::Impl& c = carvings->impl();
-      const std::lock_guard<std::mutex> lock(c.mutex);
-      ++c.misses;
-      if (c.bytes + size <= c.max_bytes && c.entries.emplace(*key, fresh).second) c.bytes += size;
-    }
-    carved[k] = std::move(fresh);
+    if (key) keep_carving(*carvings, *key, carved[k]);
   });
   for (std::size_t k = 0; k < todo.size(); ++k) {
     compartments::Compartment& old = s.compartments[todo[k]];
