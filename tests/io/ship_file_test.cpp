@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <sstream>
 
 #include "floodline/base/error.hpp"
 #include "floodline/engine/ship.hpp"
@@ -109,6 +110,40 @@ TEST(ShipFile, MissingReferencedFilesNameTheirKey) {
   EXPECT_NE(msg.find("no-room-mesh.yaml:10 (key compartments[0].mesh)"), std::string::npos) << msg;
   EXPECT_NE(msg.find("compartment 'C1'"), std::string::npos) << msg;
   EXPECT_NE(msg.find((dir / "rooms" / "c1.stl").string()), std::string::npos) << msg;
+}
+
+// A compartment mesh is drawn in the hull mesh's frame unless it gives its own `units`, `axes` or
+// `origin_m` (what a design study's written variant does for a moved mesh): the same room drawn in mm, aft
+// to port-down axes, with its own frame, is the room drawn in metres in ship axes.
+TEST(ShipFile, ACompartmentMeshMayGiveItsOwnFrame) {
+  const auto dir = ft::temp_dir("ship-files");
+  auto box_off = [](double scale, double sx, double sz) {  // x 40…60, |y| ≤ 11, z −1…11 in ship axes
+    std::ostringstream o;
+    o.precision(17);
+    o << "OFF\n8 6 0\n";
+    for (double x : {40.0, 60.0})
+      for (double y : {-11.0, 11.0})
+        for (double z : {-1.0, 11.0})
+          o << sx * x * scale << " " << y * scale << " " << sz * z * scale << "\n";
+    // outward for the ship-axes box; a mirroring frame reverses the winding back when it is read
+    o << "4 0 1 3 2\n4 4 6 7 5\n4 0 4 5 1\n4 2 3 7 6\n4 0 2 6 4\n4 1 5 7 3\n";
+    return o.str();
+  };
+  std::ofstream(dir / "room_m.off") << box_off(1.0, 1.0, 1.0);
+  std::ofstream(dir / "room_mm.off") << box_off(1000.0, -1.0, -1.0);
+  const std::string box = "    box: {x_m: [40, 60], y_m: [-10, 10], z_m: [0, 10]}";
+  const fe::Ship metres =
+      floodline::io::load_ship(write("room-m.yaml", replace(kMinimum, box, "    mesh: room_m.off")));
+  const fe::Ship own = floodline::io::load_ship(
+      write("room-mm.yaml", replace(kMinimum, box,
+                                    "    mesh: room_mm.off\n    units: mm\n    axes: {x: aft, y: port, z: "
+                                    "down}\n    origin_m: [0, 0, 0]")));
+  EXPECT_NEAR(metres.compartments[0].volume_m3, 20.0 * 20.0 * 10.0, 1e-9);
+  EXPECT_NEAR(own.compartments[0].volume_m3, metres.compartments[0].volume_m3, 1e-9);
+  // Beside a box, a frame means nothing: an error at its key.
+  const std::string msg = error_of("room-box-units.yaml", replace(kMinimum, box, box + "\n    units: mm"));
+  EXPECT_NE(msg.find("compartments[0].units"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("applies to a mesh compartment only"), std::string::npos) << msg;
 }
 
 TEST(ShipFile, MalformedYamlNamesTheLine) {

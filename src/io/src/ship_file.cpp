@@ -319,15 +319,18 @@ void read_compartments(MapReader& top, const std::string& path, const hull::Mesh
                                                "mesh file of compartment '" + d.name + "'");
       d.mesh = hull::read_mesh_file(file);
       d.where = file + " (compartment " + d.name + ")";
-      hull::to_ship_axes(*d.mesh, frame);  // drawn in the hull mesh's frame (docs/ship-file.md)
+      // Drawn in the hull mesh's frame, or in its own where it gives one (docs/ship-file.md).
+      const bool own_frame = c.has("units") || c.has("axes") || c.has("origin_m");
+      hull::to_ship_axes(*d.mesh, own_frame ? read_mesh_frame(c) : frame);
       if (c.optional_bool("repair").value_or(false)) {
         MeshRepairRecord rec = repair_mesh(*d.mesh, d.where);
         ship.mesh_repairs.push_back(std::move(rec));
       }
     }
-    if (!c.has("mesh") && c.has("repair"))
-      throw InputError(c.where_key("repair"), "`repair` applies to a mesh compartment only",
-                       "remove it, or give the compartment as `mesh: FILE`");
+    for (const char* key : {"repair", "units", "axes", "origin_m"})
+      if (!c.has("mesh") && c.has(key))
+        throw InputError(c.where_key(key), std::string("`") + key + "` applies to a mesh compartment only",
+                         "remove it, or give the compartment as `mesh: FILE`");
     d.permeability = c.optional_number("permeability");
     if (d.permeability && (*d.permeability < 0.0 || *d.permeability > 1.0))
       throw InputError(c.where_key("permeability"), "permeability must lie in [0, 1]",
