@@ -137,11 +137,12 @@ Compartment carve_compartment(const hull::Hull& hull, const CompartmentDefinitio
     throw InputError(def.where, "permeability of '" + def.name + "' is outside [0, 1]",
                      "give the fraction of the volume that water can fill");
   hull::TriangleMesh mesh;
+  std::shared_ptr<hull::TriangleMesh> own;
   if (def.mesh) {
-    hull::TriangleMesh own = *def.mesh;
-    hull::validate_hull_mesh(own, def.where,
+    own = std::make_shared<hull::TriangleMesh>(*def.mesh);
+    hull::validate_hull_mesh(*own, def.where,
                              nullptr);  // closed, no self-intersections; re-oriented if inverted
-    if (!detail::intersect_closed_meshes(hull.mesh(), own, &mesh))
+    if (!detail::intersect_closed_meshes(hull.mesh(), *own, &mesh))
       throw InputError(def.where, "CGAL could not intersect compartment '" + def.name + "' with the hull",
                        "check that its mesh is closed and free of self-intersections");
   } else {
@@ -158,9 +159,9 @@ Compartment carve_compartment(const hull::Hull& hull, const CompartmentDefinitio
                 r,
                 {},
                 volume,
-                hull::Hull(std::move(mesh), hull.particulars())};
+                hull::Hull(std::move(mesh), hull.particulars()),
+                std::move(own)};
   if (def.permeability) c.permeability = {*def.permeability, *def.permeability, *def.permeability};
-  c.from_mesh = def.mesh.has_value();
   c.bounds.x_m = {c.geometry.box_min()[0], c.geometry.box_max()[0]};
   c.bounds.y_m = {c.geometry.box_min()[1], c.geometry.box_max()[1]};
   c.bounds.z_m = {c.geometry.box_min()[2], c.geometry.box_max()[2]};

@@ -371,7 +371,7 @@ void bind_core(py::module_& m) {
                                  d["x_m"] = py::make_tuple(c.region.x_m[0], c.region.x_m[1]);
                                  d["y_m"] = py::make_tuple(c.region.y_m[0], c.region.y_m[1]);
                                  d["z_m"] = py::make_tuple(c.region.z_m[0], c.region.z_m[1]);
-                                 d["from_mesh"] = c.from_mesh;
+                                 d["from_mesh"] = c.from_mesh();
                                  out.append(d);
                                }
                                return out;

@@ -396,6 +396,185 @@ TEST_F(StudyBarge, ImpossibleGeometryNamesTheParameterAndValue) {
   EXPECT_NE(pt.message.find("tanktop"), std::string::npos);
 }
 
+namespace {
+
+// A closed prism as OFF, each quad wound outward: x from xs.front() to xs.back() with a ring of vertices at
+// each x between (its long faces cut there into two quads each), y over ys, z over zs.
+std::string prism_off(const std::vector<double>& xs, std::array<double, 2> ys, std::array<double, 2> zs) {
+  std::vector<Eigen::Vector3d> v;
+  for (double x : xs)
+    for (double y : ys)
+      for (double z : zs) v.push_back({x, y, z});
+  auto id = [](std::size_t ix, int iy, int iz) { return static_cast<int>(ix * 4 + iy * 2 + iz); };
+  std::vector<std::array<int, 4>> quads;
+  const std::size_t n = xs.size();
+  quads.push_back({id(0, 0, 0), id(0, 1, 0), id(0, 1, 1), id(0, 0, 1)});
+  quads.push_back({id(n - 1, 0, 0), id(n - 1, 1, 0), id(n - 1, 1, 1), id(n - 1, 0, 1)});
+  const std::array<std::pair<int, int>, 4> around = {{{0, 0}, {0, 1}, {1, 1}, {1, 0}}};  // (iy, iz)
+  for (std::size_t ix = 0; ix + 1 < n; ++ix)
+    for (std::size_t k = 0; k < 4; ++k) {  // the side from one corner of the section to the next
+      const auto [y0, z0] = around[k];
+      const auto [y1, z1] = around[(k + 1) % 4];
+      quads.push_back({id(ix, y0, z0), id(ix, y1, z1), id(ix + 1, y1, z1), id(ix + 1, y0, z0)});
+    }
+  const Eigen::Vector3d centre(0.5 * (xs.front() + xs.back()), 0.5 * (ys[0] + ys[1]), 0.5 * (zs[0] + zs[1]));
+  std::ostringstream o;
+  o.precision(17);
+  o << "OFF\n" << v.size() << " " << quads.size() << " 0\n";
+  for (const auto& p : v) o << p.x() << " " << p.y() << " " << p.z() << "\n";
+  for (auto q : quads) {
+    const Eigen::Vector3d nrm = (v[q[1]] - v[q[0]]).cross(v[q[2]] - v[q[0]]);
+    const Eigen::Vector3d mid = 0.25 * (v[q[0]] + v[q[1]] + v[q[2]] + v[q[3]]);
+    if (nrm.dot(mid - centre) < 0) std::swap(q[1], q[3]);
+    o << "4 " << q[0] << " " << q[1] << " " << q[2] << " " << q[3] << "\n";
+  }
+  return o.str();
+}
+
+// The forward space M of the mesh barge below: x from x_aft past the bow to 101 m (the hull clips it),
+// |y| ≤ 11, z −1…11, with a ring of vertices at x = 70.
+std::string forward_space_off(double x_aft) {
+  return prism_off({x_aft, 70.0, 101.0}, {-11.0, 11.0}, {-1.0, 11.0});
+}
+
+// A barge whose after hold A is a box and whose forward space M is its own mesh.
+std::string mesh_barge(const std::string& mesh_entry) {
+  return R"(ship: {name: mesh barge, type: cargo, subdivision_length_m: 100, breadth_m: 20}
+hull:
+  box: {length_m: 100, breadth_m: 20, depth_m: 10}
+compartments:
+  - {name: A, type: dry_cargo, box: {x_m: [0, 40], y_m: [-10, 10], z_m: [0, 10]}}
+  - {name: M, type: dry_cargo, )" +
+         mesh_entry + R"(}
+loadcases:
+  - {name: DS, displacement_t: 6000, lcg_m: 50, tcg_m: 0, vcg_m: 5.0}
+  - {name: DP, displacement_t: 5500, lcg_m: 50, tcg_m: 0, vcg_m: 5.0}
+  - {name: DL, displacement_t: 5000, lcg_m: 50, tcg_m: 0, vcg_m: 5.2}
+subdivision:
+  zones_x_m: [0, 40, 100]
+  initial_conditions: {ds: DS, dp: DP, dl: DL}
+)";
+}
+
+class StudyMeshCompartment : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    write("m.off", forward_space_off(40));
+    ship_.emplace(floodline::io::load_ship(write("mesh_barge.yaml", mesh_barge("mesh: m.off"))));
+  }
+  std::optional<fe::Ship> ship_;
+};
+
+}  // namespace
+
+// #15: "compartments on a moved plane follow it (box compartments by their faces, mesh compartments carved
+// again)". The mesh's vertices on x = 40 move to 44; the index is the one of the ship file whose mesh was
+// written with them there.
+TEST_F(StudyMeshCompartment, TransverseBulkheadMovesItsVerticesAndEqualsAHandWrittenMesh) {
+  const auto p = plane("bhd40", fe::PlaneKind::transverse_bulkhead, 40, 36, 50);
+  const fe::PlaneMembers m = fe::plane_members(*ship_, p);
+  ASSERT_EQ(m.mesh_vertices.size(), 1u);
+  EXPECT_EQ(m.mesh_vertices[0].first, 1u);
+  EXPECT_EQ(m.mesh_vertices[0].second.size(), 4u);  // the four corners of its aft end, not the ring at 70
+  const fe::Ship moved = fe::apply_study(*ship_, {p}, {44.0});
+  const auto& mesh = *moved.compartments[1].own_mesh;
+  const auto& was = *ship_->compartments[1].own_mesh;
+  ASSERT_EQ(mesh.vertices.size(), was.vertices.size());
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
+    if (was.vertices[i].x() == 40.0) {
+      EXPECT_EQ(mesh.vertices[i], Eigen::Vector3d(44.0, was.vertices[i].y(), was.vertices[i].z()));
+    } else {
+      EXPECT_EQ(mesh.vertices[i], was.vertices[i]);
+    }
+  EXPECT_EQ(moved.compartments[0].region.x_m[1], 44.0);
+  EXPECT_EQ(moved.subdivision->data.zones_x_m[1], 44.0);
+  EXPECT_NEAR(moved.compartments[1].volume_m3, 56.0 * 20.0 * 10.0, 1e-9 * 56.0 * 200.0);
+  write("m44.off", forward_space_off(44));
+  const fe::Ship hand = floodline::io::load_ship(
+      write("mesh_barge44.yaml",
+            replace_all(replace_all(mesh_barge("mesh: m44.off"), "x_m: [0, 40]", "x_m: [0, 44]"),
+                        "[0, 40, 100]", "[0, 44, 100]")));
+  const fr::IndexResult moved_index = index_of(moved);
+  EXPECT_GT(moved_index.attained_index, 0.1);  // the rooms' floods survive: s and A say something
+  expect_same_index(moved_index, index_of(hand));
+  // At its base value the plane moves nothing: the base's own mesh and carving stand.
+  EXPECT_EQ(fe::apply_study(*ship_, {p}, {40.0}).compartments[1].own_mesh, ship_->compartments[1].own_mesh);
+}
+
+TEST_F(StudyMeshCompartment, AMoveThatWouldFoldTheMeshNamesTheVertex) {
+  const auto p = plane("bhd40", fe::PlaneKind::transverse_bulkhead, 40, 36, 80);
+  try {
+    fe::apply_study(*ship_, {p}, {72.0});  // past the ring of vertices at x = 70
+    FAIL() << "no error";
+  } catch (const floodline::InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("'bhd40' = 72 m"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("compartment 'M'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("(70, "), std::string::npos) << msg;
+    EXPECT_NE(msg.find("fold"), std::string::npos) << msg;
+  }
+  EXPECT_NO_THROW(fe::apply_study(*ship_, {p}, {69.0}));
+  // A deck through the mesh's middle holds no face of it: nothing to move, an error naming the plane.
+  EXPECT_THROW(fe::plane_members(*ship_, plane("deck5", fe::PlaneKind::deck, 5, 4, 6)),
+               floodline::InputError);
+}
+
+TEST_F(StudyMeshCompartment, WrittenVariantWritesTheMovedMeshAndReadsBackToTheSameIndex) {
+  const auto p = plane("bhd40", fe::PlaneKind::transverse_bulkhead, 40, 36, 50);
+  const fe::Ship v = fe::apply_study(*ship_, {p}, {43.123456789012345});
+  const auto dir = ft::temp_dir("study_write_mesh");
+  const auto out = dir / "best.yaml";
+  floodline::io::write_ship_variant(ship_->source_path, *ship_, v, out.string());
+  EXPECT_TRUE(std::filesystem::exists(dir / "best.2.M.off"));
+  const fe::Ship again = floodline::io::load_ship(out.string());
+  EXPECT_TRUE(again.compartments[1].own_mesh->vertices == v.compartments[1].own_mesh->vertices);
+  EXPECT_TRUE(again.compartments[1].geometry.mesh().vertices == v.compartments[1].geometry.mesh().vertices);
+  expect_same_index(index_of(v), index_of(again));
+}
+
+// The other two kinds of plane on mesh compartments: a tank top on a mesh double bottom (its top face moves,
+// its bottom, below the keel, does not) and wing bulkheads at |y| = 7 on mesh wing tanks, both sides. The
+// moved ship equals the one whose meshes and boxes were written there by hand.
+TEST(StudyMeshCompartments, DeckAndLongitudinalBulkheadEqualHandWrittenMeshes) {
+  auto ship_text = [](double tanktop, double wing, const std::string& tag) {
+    write("db" + tag + ".off", prism_off({-1.0, 40.0}, {-11.0, 11.0}, {-1.0, tanktop}));
+    write("wp" + tag + ".off", prism_off({40.0, 101.0}, {wing, 11.0}, {-1.0, 11.0}));
+    write("ws" + tag + ".off", prism_off({40.0, 101.0}, {-11.0, -wing}, {-1.0, 11.0}));
+    std::ostringstream o;
+    o.precision(17);
+    o << "ship: {name: mesh barge, type: cargo, subdivision_length_m: 100, breadth_m: 20}\n"
+      << "hull:\n  box: {length_m: 100, breadth_m: 20, depth_m: 10}\ncompartments:\n"
+      << "  - {name: DB, type: liquid, mesh: db" << tag << ".off}\n"
+      << "  - {name: H, type: dry_cargo, box: {x_m: [0, 40], y_m: [-10, 10], z_m: [" << tanktop << ", 10]}}\n"
+      << "  - {name: WP, type: liquid, mesh: wp" << tag << ".off}\n"
+      << "  - {name: WS, type: liquid, mesh: ws" << tag << ".off}\n"
+      << "  - {name: C, type: dry_cargo, box: {x_m: [40, 100], y_m: [" << -wing << ", " << wing
+      << "], z_m: [0, 10]}}\n"
+      << "loadcases:\n  - {name: DS, displacement_t: 12000, lcg_m: 50, tcg_m: 0, vcg_m: 5.0}\n"
+      << "  - name: DP\n    displacement_t: 10000\n    lcg_m: 50\n    tcg_m: 0\n    vcg_m: 5.0\n"
+      << "    tanks: [{name: DB, fill: 0.5}, {name: WP, fill: 0.3}, {name: WS, fill: 0.3}]\n"
+      << "  - {name: DL, displacement_t: 8500, lcg_m: 50, tcg_m: 0, vcg_m: 5.2}\n"
+      << "subdivision:\n  zones_x_m: [0, 40, 100]\n  initial_conditions: {ds: DS, dp: DP, dl: DL}\n";
+    return write("mesh_tanks" + tag + ".yaml", o.str());
+  };
+  const fe::Ship base = floodline::io::load_ship(ship_text(1.2, 7.0, ""));
+  const std::vector<fe::StudyParameter> ps = {
+      plane("tanktop", fe::PlaneKind::deck, 1.2, 1.0, 2.0),
+      plane("wing", fe::PlaneKind::longitudinal_bulkhead, 7, 6, 9, 2, 2)};
+  const fe::PlaneMembers deck = fe::plane_members(base, ps[0]);
+  ASSERT_EQ(deck.mesh_vertices.size(), 1u);  // DB's four top corners
+  EXPECT_EQ(deck.mesh_vertices[0].second.size(), 4u);
+  const fe::PlaneMembers wing = fe::plane_members(base, ps[1]);
+  ASSERT_EQ(wing.mesh_vertices.size(), 2u);  // WP's four inboard corners at y = 7, WS's at y = -7
+  const fe::Ship moved = fe::apply_study(base, ps, {1.5, 8.0});
+  const fe::Ship hand = floodline::io::load_ship(ship_text(1.5, 8.0, "_hand"));
+  for (std::size_t i = 0; i < moved.compartments.size(); ++i)
+    EXPECT_EQ(moved.compartments[i].volume_m3, hand.compartments[i].volume_m3) << moved.compartments[i].name;
+  const fr::IndexResult moved_index = index_of(moved);
+  EXPECT_GT(moved_index.attained_index, 0.1);
+  expect_same_index(moved_index, index_of(hand));
+}
+
 TEST(StudySweep, GridListAndLatinHypercubeAreDeterministic) {
   const std::vector<fe::StudyParameter> ps = {plane("a", fe::PlaneKind::transverse_bulkhead, 50, 40, 60),
                                               plane("b", fe::PlaneKind::deck, 1.2, 1.0, 2.0)};

@@ -54,6 +54,70 @@ bool near(double a, double b) {
   return std::abs(a - b) <= kOnPlane_m;
 }
 
+// The coordinate a plane of this kind fixes: x for a transverse bulkhead, z for a deck, |y| for a
+// longitudinal bulkhead (it lies on both sides).
+double plane_coordinate(PlaneKind k, const Eigen::Vector3d& v) {
+  return k == PlaneKind::transverse_bulkhead ? v.x() : k == PlaneKind::deck ? v.z() : std::abs(v.y());
+}
+
+// The vertices of the mesh's triangles lying on the parameter's plane (every corner within kOnPlane_m of
+// it, on one side for a longitudinal bulkhead), each once, in increasing order.
+std::vector<std::int32_t> vertices_on_plane(const hull::TriangleMesh& mesh, const StudyParameter& p) {
+  auto on = [&](const Eigen::Vector3d& v, double side) {
+    return p.kind == PlaneKind::longitudinal_bulkhead ? near(v.y(), side * p.base_m)
+                                                      : near(plane_coordinate(p.kind, v), p.base_m);
+  };
+  std::vector<char> taken(mesh.vertices.size(), 0);
+  for (const auto& t : mesh.triangles)
+    for (double side : {1.0, -1.0}) {
+      if (std::all_of(t.begin(), t.end(), [&](std::int32_t i) { return on(mesh.vertices[i], side); }))
+        for (std::int32_t i : t) taken[static_cast<std::size_t>(i)] = 1;
+      if (p.kind != PlaneKind::longitudinal_bulkhead) break;
+    }
+  std::vector<std::int32_t> out;
+  for (std::size_t i = 0; i < taken.size(); ++i)
+    if (taken[i]) out.push_back(static_cast<std::int32_t>(i));
+  return out;
+}
+
+// Moves a mesh compartment's vertices on the plane of `p` to `value` (a longitudinal bulkhead's on each
+// side to its side), the rest staying. The order of the vertices along the plane's axis is kept, so no
+// triangle turns over: a vertex off the plane lying between its base position and the new one would fold
+// the mesh, and is an error naming it. (Whatever else the move breaks, the carving's validation of the
+// moved mesh finds: it intersects itself.)
+void move_mesh_face(hull::TriangleMesh& mesh, const std::vector<std::int32_t>& on_plane,
+                    const StudyParameter& p, double value, const std::string& compartment) {
+  std::vector<char> moving(mesh.vertices.size(), 0);
+  for (std::int32_t i : on_plane) moving[static_cast<std::size_t>(i)] = 1;
+  const double lo = std::min(p.base_m, value) - kOnPlane_m, hi = std::max(p.base_m, value) + kOnPlane_m;
+  for (std::size_t j = 0; j < mesh.vertices.size(); ++j) {
+    if (moving[j]) continue;
+    const Eigen::Vector3d& v = mesh.vertices[j];
+    const double c = plane_coordinate(p.kind, v);
+    if (c >= lo && c <= hi)
+      throw InputError(at_value(p, value),
+                       "compartment '" + compartment + "' is a mesh with a vertex at (" + show(v.x()) + ", " +
+                           show(v.y()) + ", " + show(v.z()) + ") m, off its face on the plane and between " +
+                           show(p.base_m) + " m and " + show(value) +
+                           " m: moving the face there would fold the mesh",
+                       "narrow the parameter's range_m, or give the compartment as a box");
+  }
+  for (std::int32_t i : on_plane) {
+    Eigen::Vector3d& v = mesh.vertices[static_cast<std::size_t>(i)];
+    switch (p.kind) {
+      case PlaneKind::transverse_bulkhead:
+        v.x() = value;
+        break;
+      case PlaneKind::deck:
+        v.z() = value;
+        break;
+      case PlaneKind::longitudinal_bulkhead:
+        v.y() = v.y() < 0 ? -value : value;
+        break;
+    }
+  }
+}
+
 }  // namespace
 
 PlaneMembers plane_members(const Ship& ship, const StudyParameter& p) {
@@ -82,16 +146,19 @@ PlaneMembers plane_members(const Ship& ship, const StudyParameter& p) {
   }
   for (std::size_t i = 0; i < ship.compartments.size(); ++i) {
     const compartments::Compartment& c = ship.compartments[i];
-    auto add = [&](BoxFace f, bool on) {
-      if (!on) return;
-      if (c.from_mesh)
-        throw InputError(where,
-                         "compartment '" + c.name + "' is given as a mesh and has a face on the plane of '" +
-                             p.name + "'; a study moves the faces of box compartments only",
-                         "give the compartment as a box, or choose a plane it does not touch");
-      m.faces.push_back({i, f});
-    };
+    if (c.from_mesh()) {
+      // Within the zones by what the hull holds of it: a mesh is often drawn past the shell or the ends.
+      if (p.kind == PlaneKind::longitudinal_bulkhead &&
+          (c.bounds.x_m[0] < x_lo - kOnPlane_m || c.bounds.x_m[1] > x_hi + kOnPlane_m))
+        continue;  // outside its zones
+      std::vector<std::int32_t> on = vertices_on_plane(*c.own_mesh, p);
+      if (!on.empty()) m.mesh_vertices.push_back({i, std::move(on)});
+      continue;
+    }
     const compartments::Box& r = c.region;
+    auto add = [&](BoxFace f, bool on) {
+      if (on) m.faces.push_back({i, f});
+    };
     switch (p.kind) {
       case PlaneKind::transverse_bulkhead:
         add(BoxFace::x_min, near(r.x_m[0], p.base_m));
@@ -120,7 +187,7 @@ PlaneMembers plane_members(const Ship& ship, const StudyParameter& p) {
               "a study moves the bulkheads between the terminals; Ls stays as the ship gives it");
         m.zone_limit = static_cast<int>(k);
       }
-  if (m.faces.empty() && m.zone_limit < 0)
+  if (m.faces.empty() && m.mesh_vertices.empty() && m.zone_limit < 0)
     throw InputError(where,
                      std::string("no compartment face") +
                          (p.kind == PlaneKind::transverse_bulkhead ? " or zone limit" : "") +
@@ -168,29 +235,37 @@ std::uint64_t CarvingCache::misses() const {
 namespace {
 
 // What carve_compartment reads of the hull: its mesh and particulars (the moment tree is built from them).
-Fingerprint hull_mesh_fingerprint(const hull::Hull& h) {
-  Fingerprint f;
-  const hull::TriangleMesh& m = h.mesh();
+void add_mesh(Fingerprint& f, const hull::TriangleMesh& m) {
   f.word(m.vertices.size());
   for (const Eigen::Vector3d& v : m.vertices)
     for (int k = 0; k < 3; ++k) f.number(v[k]);
   f.word(m.triangles.size());
   for (const auto& t : m.triangles)
     for (std::int32_t i : t) f.word(static_cast<std::uint64_t>(static_cast<std::int64_t>(i)));
+}
+
+Fingerprint hull_mesh_fingerprint(const hull::Hull& h) {
+  Fingerprint f;
+  add_mesh(f, h.mesh());
   const hull::HullParticulars& p = h.particulars();
   for (double v : {p.length_m, p.breadth_m, p.depth_m, p.x_reference_m}) f.number(v);
   return f;
 }
 
-// The rest of what it reads: the definition's name, type and box (a study carves boxes only; the
-// permeability is the ship file's, set afterwards).
+// The rest of what it reads: the definition's name, type and box, or its own mesh (the permeability is the
+// ship file's, set afterwards).
 Fingerprint::Value carving_key(const Fingerprint& hull, const compartments::CompartmentDefinition& d) {
   Fingerprint f = hull;
   f.text(d.name);
   f.word(static_cast<std::uint64_t>(d.type));
-  for (const auto* r : {&d.region.x_m, &d.region.y_m, &d.region.z_m}) {
-    f.number((*r)[0]);
-    f.number((*r)[1]);
+  f.word(d.mesh ? 1 : 0);
+  if (d.mesh) {
+    add_mesh(f, *d.mesh);
+  } else {
+    for (const auto* r : {&d.region.x_m, &d.region.y_m, &d.region.z_m}) {
+      f.number((*r)[0]);
+      f.number((*r)[1]);
+    }
   }
   return f.value();
 }
@@ -204,7 +279,10 @@ std::size_t compartment_bytes(const compartments::Compartment& c) {
          g.node_moments().size() * sizeof(hull::detail::SurfaceMoments) +
          g.corners().size() * sizeof(hull::detail::TriangleCorners) +
          g.face_edges().size() * sizeof(hull::detail::FaceEdge) +
-         g.midship_section().size() * sizeof(hull::detail::SectionSegment);
+         g.midship_section().size() * sizeof(hull::detail::SectionSegment) +
+         (c.own_mesh ? c.own_mesh->vertices.size() * sizeof(Eigen::Vector3d) +
+                           c.own_mesh->triangles.size() * sizeof(std::array<std::int32_t, 3>)
+                     : 0);
 }
 
 std::shared_ptr<const compartments::Compartment> find_carving(CarvingCache& cache,
@@ -245,6 +323,7 @@ Ship apply_study(const Ship& base, const std::vector<StudyParameter>& parameters
   Ship s = base;
   std::vector<char> changed(s.compartments.size(), 0);
   std::vector<std::string> changed_by(s.compartments.size());
+  std::vector<std::optional<hull::TriangleMesh>> moved_meshes(s.compartments.size());  // mesh compartments'
   for (std::size_t k = 0; k < parameters.size(); ++k) {
     const StudyParameter& p = parameters[k];
     const double v = values[k];
@@ -266,6 +345,14 @@ Ship apply_study(const Ship& base, const std::vector<StudyParameter>& parameters
       changed[i] = 1;
       changed_by[i] = at_value(p, v);
     }
+    for (const auto& [i, on_plane] : m.mesh_vertices) {
+      if (v == p.base_m) continue;  // as a box face left where it is: the base's carving stands
+      std::optional<hull::TriangleMesh>& mesh = moved_meshes[i];
+      if (!mesh) mesh = *s.compartments[i].own_mesh;
+      move_mesh_face(*mesh, on_plane, p, v, s.compartments[i].name);
+      changed[i] = 1;
+      changed_by[i] = at_value(p, v);
+    }
     if (m.zone_limit >= 0) {
       std::vector<double>& z = s.subdivision->data.zones_x_m;
       z[static_cast<std::size_t>(m.zone_limit)] = v;
@@ -279,7 +366,7 @@ Ship apply_study(const Ship& base, const std::vector<StudyParameter>& parameters
   }
   // Vanishing compartments, then carving, then overlaps: each a clear error naming what moved it.
   for (std::size_t i = 0; i < s.compartments.size(); ++i) {
-    if (!changed[i]) continue;
+    if (!changed[i] || moved_meshes[i]) continue;  // a mesh that would turn over is refused as it moves
     const compartments::Box& r = s.compartments[i].region;
     const char* axis[3] = {"x", "y", "z"};
     const std::array<double, 2>* ranges[3] = {&r.x_m, &r.y_m, &r.z_m};
@@ -306,6 +393,7 @@ Ship apply_study(const Ship& base, const std::vector<StudyParameter>& parameters
     compartments::CompartmentDefinition d;
     d.name = old.name;
     d.region = old.region;
+    d.mesh = moved_meshes[i];
     d.type = old.type;
     d.where = changed_by[i] + ", compartment '" + old.name + "'";
     const std::optional<Fingerprint::Value> key =
@@ -331,8 +419,10 @@ Ship apply_study(const Ship& base, const std::vector<StudyParameter>& parameters
       if (j == i || (changed[j] && j < i)) continue;
       const compartments::Compartment& a = s.compartments[i];
       const compartments::Compartment& b = s.compartments[j];
-      const double v = b.from_mesh ? compartments::overlap_volume_m3(a, b)
-                                   : compartments::overlap_volume_m3(s.hull, a.region, b.region);
+      // A mesh compartment's region is only its mesh's extent: the carved pieces are what overlap.
+      const double v = a.from_mesh() || b.from_mesh()
+                           ? compartments::overlap_volume_m3(a, b)
+                           : compartments::overlap_volume_m3(s.hull, a.region, b.region);
       if (v > 1e-3)
         throw InputError(changed_by[i],
                          "compartment '" + a.name + "' would overlap '" + b.name + "' by " + show(v) + " m³",

@@ -1,6 +1,7 @@
 // The design-study file (docs/studies.md) and the writer of a study's variant as a ship file.
 #include "floodline/io/study_file.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -68,7 +69,7 @@ StudyParameter read_parameter(const YAML::Node& node, const std::string& path, s
                      "the base design's plane (" + short_number(p.base_m) + " m) lies outside range_m",
                      "widen the range to hold the base design (it is the study's reference)");
   r.finish();
-  plane_members(ship, p);  // nothing on the plane, a mesh compartment on it: an error now, with its line
+  plane_members(ship, p);  // nothing on the plane: an error now, with its line
   return p;
 }
 
@@ -261,6 +262,18 @@ std::string rebase(const std::string& rel, const fs::path& from_dir, const fs::p
   return ec ? p.string() : r.generic_string();
 }
 
+// A variant's moved mesh compartment, written beside the ship file at `out_path` as OFF (17 significant
+// digits: it reads back to the same bits) in ship axes: "best.yaml" and compartment 13 "T60" give
+// "best.13.T60.off". Returns the file's name.
+std::string write_compartment_mesh(const fs::path& out_path, std::size_t index, const std::string& name,
+                                   const hull::TriangleMesh& mesh) {
+  std::string safe;
+  for (char ch : name) safe += std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' ? ch : '_';
+  const std::string file = out_path.stem().string() + "." + std::to_string(index + 1) + "." + safe + ".off";
+  hull::write_mesh_file(mesh, (out_path.parent_path() / file).string());
+  return file;
+}
+
 }  // namespace
 
 void write_ship_variant(const std::string& base_path, const Ship& base, const Ship& variant,
@@ -274,7 +287,25 @@ void write_ship_variant(const std::string& base_path, const Ship& base, const Sh
   }
   YAML::Node cs = root["compartments"];
   for (std::size_t i = 0; cs && i < cs.size() && i < variant.compartments.size(); ++i) {
-    if (cs[i]["mesh"]) cs[i]["mesh"] = rebase(cs[i]["mesh"].as<std::string>(), from_dir, to_dir);
+    const compartments::Compartment& c = variant.compartments[i];
+    if (c.from_mesh() && c.own_mesh != base.compartments[i].own_mesh) {
+      // Moved by the study: its mesh as the variant has it (validated, repaired if it was), in ship axes.
+      cs[i]["mesh"] = write_compartment_mesh(out_path, i, c.name, *c.own_mesh);
+      cs[i].remove("repair");
+      cs[i]["units"] = "m";
+      YAML::Node axes(YAML::NodeType::Map);
+      axes["x"] = "forward";
+      axes["y"] = "port";
+      axes["z"] = "up";
+      axes.SetStyle(YAML::EmitterStyle::Flow);
+      cs[i]["axes"] = axes;
+      cs[i]["origin_m"] = YAML::Load("[0, 0, 0]");
+      continue;
+    }
+    if (cs[i]["mesh"]) {
+      cs[i]["mesh"] = rebase(cs[i]["mesh"].as<std::string>(), from_dir, to_dir);
+      continue;
+    }
     const compartments::Box& a = base.compartments[i].region;
     const compartments::Box& b = variant.compartments[i].region;
     if (a.x_m == b.x_m && a.y_m == b.y_m && a.z_m == b.z_m) continue;

@@ -2,6 +2,7 @@
 // Rooms and tanks carved from the hull, with their SOLAS II-1/7-3 permeabilities and their placement
 // relative to the damage zones, the sides and the decks.
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -60,11 +61,14 @@ struct Compartment {
   std::string name;
   SpaceType type = SpaceType::void_space;
   Permeability permeability;
-  Box region;              // as defined
-  Box bounds;              // extents of the carved geometry
-  double volume_m3 = 0;    // hull ∩ region
-  hull::Hull geometry;     // closed mesh of hull ∩ region, integrated with the hull's kernel
-  bool from_mesh = false;  // given as its own mesh (region is then the mesh's extent), not as a box
+  Box region;            // as defined
+  Box bounds;            // extents of the carved geometry
+  double volume_m3 = 0;  // hull ∩ region
+  hull::Hull geometry;   // closed mesh of hull ∩ region, integrated with the hull's kernel
+  // A compartment given as its own mesh: that mesh (ship axes, validated and outward), before the hull
+  // clipped it; region is then its extent. Null for a box. A design study moves its vertices on a plane.
+  std::shared_ptr<const hull::TriangleMesh> own_mesh = nullptr;
+  bool from_mesh() const { return own_mesh != nullptr; }
 };
 
 // Carves hull ∩ region (CGAL corefinement, once) and builds its moment tree. Throws InputError naming

@@ -31,14 +31,17 @@ struct StudyParameter {
   std::string where;                    // file:line, for messages
 };
 
-// What a parameter moves in the base ship: box faces lying on its plane (within 1e-6 m) and, for a
-// transverse bulkhead, the damage-zone limit there.
+// What a parameter moves in the base ship: box faces lying on its plane (within 1e-6 m), the vertices of
+// mesh compartments' triangles lying on it and, for a transverse bulkhead, the damage-zone limit there.
 struct PlaneMembers {
   std::vector<std::pair<std::size_t, BoxFace>> faces;  // compartment index, face
-  int zone_limit = -1;                                 // index into zones_x_m, -1 if none
+  // Mesh compartments with a face on the plane: compartment index, and the indices into its own mesh of
+  // the vertices of its triangles that lie on the plane (those move with it; every other vertex stays).
+  std::vector<std::pair<std::size_t, std::vector<std::int32_t>>> mesh_vertices;
+  int zone_limit = -1;  // index into zones_x_m, -1 if none
 };
-// Throws InputError (naming the parameter) when nothing lies on the plane, when a mesh compartment has a
-// face on it (a study moves box faces only), or the zones of a longitudinal bulkhead are not the ship's.
+// Throws InputError (naming the parameter) when nothing lies on the plane or the zones of a longitudinal
+// bulkhead are not the ship's.
 PlaneMembers plane_members(const Ship& ship, const StudyParameter& p);
 
 enum class KeepTanks { fraction, volume };  // what a tank whose geometry changes keeps of its content
@@ -46,13 +49,16 @@ enum class KeepTanks { fraction, volume };  // what a tank whose geometry change
 // The base ship with each parameter at its value (values in the parameters' order): the faces and zone
 // limits on each plane moved, the changed compartments carved again, their tank contents resolved again
 // (as a fraction of the new capacity, or the same volume), the simple-form load cases resolved again.
-// Damage cases, openings and tank fills keep naming the same compartments. Throws InputError naming the
-// parameter and the value when a compartment would vanish, overlap another, leave the hull or hold more
-// than its capacity, or zone limits would no longer increase.
+// Damage cases, openings and tank fills keep naming the same compartments. A mesh compartment's vertices on
+// a plane move with it and its mesh is clipped by the hull again. Throws InputError naming the parameter
+// and the value when a compartment would vanish, overlap another, leave the hull or hold more than its
+// capacity, a mesh compartment would fold (a vertex of it off the plane lies between the plane's base
+// position and its new one, or the moved mesh intersects itself), or zone limits would no longer increase.
 //
 // The changed compartments are carved on `threads` threads (0: every core), the same compartments for any
-// count. With `carvings`, a compartment carved before (same hull, name, type and box) is taken from it and
-// each new carving is kept there: carving is a pure function of those, so the ship is the same bit for bit.
+// count. With `carvings`, a compartment carved before (same hull, name, type and box or mesh) is taken from
+// it and each new carving is kept there: carving is a pure function of those, so the ship is the same bit for
+// bit.
 class CarvingCache;
 Ship apply_study(const Ship& base, const std::vector<StudyParameter>& parameters,
                  const std::vector<double>& values, KeepTanks keep = KeepTanks::fraction,
@@ -61,9 +67,10 @@ Ship apply_study(const Ship& base, const std::vector<StudyParameter>& parameters
 // The compartments the variants of a study have carved, for its other variants: a sweep's check of every
 // point's geometry and then its evaluations build each variant twice (floodline study), and grid points
 // share each plane's positions. An entry is stored under a fingerprint of everything carve_compartment
-// reads (the hull's mesh and particulars, the compartment's name, type and box) and is what carving again
-// gives, to the bit. Bounded by the bytes its compartments hold (their meshes and moment trees); once full,
-// new carvings are not kept, which changes nothing but the time. Safe to share between threads.
+// reads (the hull's mesh and particulars, the compartment's name, type and box or own mesh) and is what
+// carving again gives, to the bit. Bounded by the bytes its compartments hold (their meshes and moment
+// trees); once full, new carvings are not kept, which changes nothing but the time. Safe to share between
+// threads.
 class CarvingCache {
  public:
   explicit CarvingCache(std::size_t max_bytes = std::size_t{256} << 20);

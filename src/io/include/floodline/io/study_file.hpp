@@ -16,7 +16,9 @@ engine::Study read_study(const std::string& path, const engine::Ship& ship, cons
 // Writes `variant` (apply_study of the ship read from `base_path`) as a ship file at `out_path`: the base
 // file's content with each compartment box, the zone limits and the tank contents that changed replaced
 // (numbers to 17 significant digits: they read back to the same bits), and every file path re-based on the
-// new file's folder. Comments are not kept. Throws InputError when the file cannot be written.
+// new file's folder. A mesh compartment the variant moved is written beside it as OUT_STEM.N.NAME.off (N its
+// place in the list, 17 digits, ship axes: the entry gives `units: m`, the ship's axes and origin 0), and its
+// entry names that file. Comments are not kept. Throws InputError when a file cannot be written.
 void write_ship_variant(const std::string& base_path, const engine::Ship& base, const engine::Ship& variant,
                         const std::string& out_path);
 
