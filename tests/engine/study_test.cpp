@@ -575,6 +575,31 @@ TEST(StudyMeshCompartments, DeckAndLongitudinalBulkheadEqualHandWrittenMeshes) {
   expect_same_index(moved_index, index_of(hand));
 }
 
+// A longitudinal bulkhead moves a mesh's face on the side where it has one: a centre space reaching y = 7.5
+// to starboard but with its face at y = 7 to port only keeps its starboard side, whose vertices (|y| = 7.5,
+// between 7 and 8) are not in the way of the port face's move.
+TEST(StudyMeshCompartments, ALongitudinalBulkheadLooksOnlyAtTheSideOfItsFace) {
+  write("centre.off", prism_off({40.0, 60.0}, {-7.5, 7.0}, {-1.0, 11.0}));
+  const fe::Ship base = floodline::io::load_ship(write(
+      "centre.yaml", R"(ship: {name: centre space, type: cargo, subdivision_length_m: 100, breadth_m: 20}
+hull:
+  box: {length_m: 100, breadth_m: 20, depth_m: 10}
+compartments:
+  - {name: CM, type: dry_cargo, mesh: centre.off}
+  - {name: WP, type: dry_cargo, box: {x_m: [40, 60], y_m: [7, 10], z_m: [0, 10]}}
+loadcases:
+  - {name: DS, displacement_t: 6000, lcg_m: 50, tcg_m: 0, vcg_m: 5.0}
+subdivision:
+  zones_x_m: [0, 40, 60, 100]
+  initial_conditions: {ds: DS, dp: DS, dl: DS}
+)"));
+  const fe::Ship moved =
+      fe::apply_study(base, {plane("wing", fe::PlaneKind::longitudinal_bulkhead, 7, 6, 9, 2, 2)}, {8.0});
+  for (const Eigen::Vector3d& v : moved.compartments[0].own_mesh->vertices)
+    EXPECT_TRUE(v.y() == 8.0 || v.y() == -7.5) << v.transpose();
+  EXPECT_EQ(moved.compartments[1].region.y_m[0], 8.0);
+}
+
 TEST(StudySweep, GridListAndLatinHypercubeAreDeterministic) {
   const std::vector<fe::StudyParameter> ps = {plane("a", fe::PlaneKind::transverse_bulkhead, 50, 40, 60),
                                               plane("b", fe::PlaneKind::deck, 1.2, 1.0, 2.0)};

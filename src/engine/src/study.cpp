@@ -88,11 +88,17 @@ std::vector<std::int32_t> vertices_on_plane(const hull::TriangleMesh& mesh, cons
 void move_mesh_face(hull::TriangleMesh& mesh, const std::vector<std::int32_t>& on_plane,
                     const StudyParameter& p, double value, const std::string& compartment) {
   std::vector<char> moving(mesh.vertices.size(), 0);
-  for (std::int32_t i : on_plane) moving[static_cast<std::size_t>(i)] = 1;
+  bool port = false, starboard = false;  // the sides a longitudinal bulkhead's face is on
+  for (std::int32_t i : on_plane) {
+    moving[static_cast<std::size_t>(i)] = 1;
+    (mesh.vertices[static_cast<std::size_t>(i)].y() < 0 ? starboard : port) = true;
+  }
   const double lo = std::min(p.base_m, value) - kOnPlane_m, hi = std::max(p.base_m, value) + kOnPlane_m;
   for (std::size_t j = 0; j < mesh.vertices.size(); ++j) {
     if (moving[j]) continue;
     const Eigen::Vector3d& v = mesh.vertices[j];
+    if (p.kind == PlaneKind::longitudinal_bulkhead && !(v.y() < 0 ? starboard : port))
+      continue;  // on the other side, where the mesh has no face on the plane
     const double c = plane_coordinate(p.kind, v);
     if (c >= lo && c <= hi)
       throw InputError(at_value(p, value),
@@ -234,7 +240,7 @@ std::uint64_t CarvingCache::misses() const {
 
 namespace {
 
-// What carve_compartment reads of the hull: its mesh and particulars (the moment tree is built from them).
+// A mesh's vertices and triangles, in order.
 void add_mesh(Fingerprint& f, const hull::TriangleMesh& m) {
   f.word(m.vertices.size());
   for (const Eigen::Vector3d& v : m.vertices)
@@ -244,6 +250,7 @@ void add_mesh(Fingerprint& f, const hull::TriangleMesh& m) {
     for (std::int32_t i : t) f.word(static_cast<std::uint64_t>(static_cast<std::int64_t>(i)));
 }
 
+// What carve_compartment reads of the hull: its mesh and particulars (the moment tree is built from them).
 Fingerprint hull_mesh_fingerprint(const hull::Hull& h) {
   Fingerprint f;
   add_mesh(f, h.mesh());
@@ -323,7 +330,7 @@ Ship apply_study(const Ship& base, const std::vector<StudyParameter>& parameters
   Ship s = base;
   std::vector<char> changed(s.compartments.size(), 0);
   std::vector<std::string> changed_by(s.compartments.size());
-  std::vector<std::optional<hull::TriangleMesh>> moved_meshes(s.compartments.size());  // mesh compartments'
+  std::vector<std::optional<hull::TriangleMesh>> moved_meshes(s.compartments.size());  // own meshes moved
   for (std::size_t k = 0; k < parameters.size(); ++k) {
     const StudyParameter& p = parameters[k];
     const double v = values[k];
