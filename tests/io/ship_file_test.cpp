@@ -3,11 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <sstream>
 
 #include "floodline/base/error.hpp"
 #include "floodline/engine/ship.hpp"
 #include "floodline/hull/hydrostatics.hpp"
+#include "floodline/hull/mesh.hpp"
 #include "floodline/io/ship_file.hpp"
 #include "test_hulls.hpp"
 
@@ -117,20 +117,13 @@ TEST(ShipFile, MissingReferencedFilesNameTheirKey) {
 // to port-down axes, with its own frame, is the room drawn in metres in ship axes.
 TEST(ShipFile, ACompartmentMeshMayGiveItsOwnFrame) {
   const auto dir = ft::temp_dir("ship-files");
-  auto box_off = [](double scale, double sx, double sz) {  // x 40…60, |y| ≤ 11, z −1…11 in ship axes
-    std::ostringstream o;
-    o.precision(17);
-    o << "OFF\n8 6 0\n";
-    for (double x : {40.0, 60.0})
-      for (double y : {-11.0, 11.0})
-        for (double z : {-1.0, 11.0})
-          o << sx * x * scale << " " << y * scale << " " << sz * z * scale << "\n";
-    // outward for the ship-axes box; a mirroring frame reverses the winding back when it is read
-    o << "4 0 1 3 2\n4 4 6 7 5\n4 0 4 5 1\n4 2 3 7 6\n4 0 2 6 4\n4 1 5 7 3\n";
-    return o.str();
-  };
-  std::ofstream(dir / "room_m.off") << box_off(1.0, 1.0, 1.0);
-  std::ofstream(dir / "room_mm.off") << box_off(1000.0, -1.0, -1.0);
+  // The room in ship axes: x 40…60, |y| ≤ 11, z −1…11 (outward, as make_box_mesh builds it).
+  fh::TriangleMesh room = fh::make_box_mesh(20, 22, 12);
+  for (auto& v : room.vertices) v += Eigen::Vector3d(40, 0, -1);
+  fh::write_mesh_file(room, (dir / "room_m.off").string());
+  // The same in mm, with x aft and z down (two flips: the winding stays outward).
+  for (auto& v : room.vertices) v = 1000.0 * Eigen::Vector3d(-v.x(), v.y(), -v.z());
+  fh::write_mesh_file(room, (dir / "room_mm.off").string());
   const std::string box = "    box: {x_m: [40, 60], y_m: [-10, 10], z_m: [0, 10]}";
   const fe::Ship metres =
       floodline::io::load_ship(write("room-m.yaml", replace(kMinimum, box, "    mesh: room_m.off")));
