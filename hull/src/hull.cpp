@@ -245,26 +245,20 @@ Hull::Hull(TriangleMesh mesh, HullParticulars particulars, FlatFaces flat_faces)
   const std::vector<bool> in_face = flat_faces == FlatFaces::as_polygons
                                         ? find_flat_faces(mesh_, origin_, raw_edges)
                                         : std::vector<bool>(mesh_.triangles.size(), false);
-  std::vector<detail::TriangleCorners> raw;
-  for (std::size_t t = 0; t < mesh_.triangles.size(); ++t) {
-    if (in_face[t]) continue;
-    detail::TriangleCorners c{};
-    for (int v = 0; v < 3; ++v) {
-      const Eigen::Vector3d p = mesh_.vertices[static_cast<std::size_t>(mesh_.triangles[t][v])] - origin_;
-      for (int k = 0; k < 3; ++k) c.v[v][k] = p[k];
-    }
-    detail::SurfaceMoments one;
-    detail::clear(one);
-    detail::accumulate_triangle(one, c.v[0], c.v[1], c.v[2]);
-    for (int k = 0; k < 3; ++k) c.nv[k] = one.a0[k];
-    c.area = one.area;
-    corner_sums(c.v[0], c.v[1], c.v[2], c.s, c.q);
-    raw.push_back(c);
-  }
-  const std::size_t nt = raw.size(), ne = raw_edges.size();
+  // The triangles' records (176 bytes each) are made once, in tree order, after the tree is built: the
+  // tree needs only their boxes and centroids.
+  std::vector<std::int32_t> triangle_of;  // element -> mesh triangle
+  triangle_of.reserve(mesh_.triangles.size());
+  for (std::size_t t = 0; t < mesh_.triangles.size(); ++t)
+    if (!in_face[t]) triangle_of.push_back(static_cast<std::int32_t>(t));
+  auto corner = [&](std::size_t t, int v) -> Eigen::Vector3d {
+    return mesh_.vertices[static_cast<std::size_t>(mesh_.triangles[t][v])] - origin_;
+  };
+  const std::size_t nt = triangle_of.size(), ne = raw_edges.size();
   std::vector<Eigen::Vector3d> lo(nt + ne), hi(nt + ne), centroid(nt + ne);
   for (std::size_t t = 0; t < nt; ++t) {
-    const Eigen::Vector3d p0(raw[t].v[0]), p1(raw[t].v[1]), p2(raw[t].v[2]);
+    const auto m = static_cast<std::size_t>(triangle_of[t]);
+    const Eigen::Vector3d p0 = corner(m, 0), p1 = corner(m, 1), p2 = corner(m, 2);
     lo[t] = p0.cwiseMin(p1).cwiseMin(p2);
     hi[t] = p0.cwiseMax(p1).cwiseMax(p2);
     centroid[t] = (p0 + p1 + p2) / 3.0;
@@ -290,9 +284,21 @@ Hull::Hull(TriangleMesh mesh, HullParticulars particulars, FlatFaces flat_faces)
     const std::int32_t first_edge = static_cast<std::int32_t>(edges_.size());
     for (std::int32_t i = node.first; i < node.first + node.count; ++i) {
       const auto e = static_cast<std::size_t>(builder.order[static_cast<std::size_t>(i)]);
-      if (e < nt)
-        corners_.push_back(raw[e]);
-      else
+      if (e < nt) {
+        const auto t = static_cast<std::size_t>(triangle_of[e]);
+        detail::TriangleCorners c{};
+        for (int v = 0; v < 3; ++v) {
+          const Eigen::Vector3d p = corner(t, v);
+          for (int k = 0; k < 3; ++k) c.v[v][k] = p[k];
+        }
+        detail::SurfaceMoments one;
+        detail::clear(one);
+        detail::accumulate_triangle(one, c.v[0], c.v[1], c.v[2]);
+        for (int k = 0; k < 3; ++k) c.nv[k] = one.a0[k];
+        c.area = one.area;
+        corner_sums(c.v[0], c.v[1], c.v[2], c.s, c.q);
+        corners_.push_back(c);
+      } else
         edges_.push_back(raw_edges[e - nt]);
     }
     node.first = first_triangle;
