@@ -260,6 +260,32 @@ DamageResult flood(const Arrangement& ship, const LoadingCondition& lc, const Da
   return assess_stability(std::move(r), body, damage, openings, env, options);
 }
 
+namespace {
+
+// Why a converged balance is no floating position, with where it is: a balance far from upright (a ship
+// flooded forward beyond what its trim can carry balances only standing almost on end) is told apart from a
+// small negative GM by its numbers.
+std::string unstable_balance_message(const hull::Equilibrium& e) {
+  const double heel_deg = e.attitude.heel_rad / kDeg, trim_deg = e.attitude.trim_angle_rad / kDeg;
+  std::ostringstream m;
+  m.setf(std::ios::fixed);
+  m.precision(1);
+  m << "no stable floating position after flooding: the balance found, at " << std::abs(heel_deg) << "° heel"
+    << (heel_deg > 0.05    ? " to starboard"
+        : heel_deg < -0.05 ? " to port"
+                           : "")
+    << " and " << std::abs(trim_deg) << "° trim"
+    << (trim_deg > 0.05    ? " by the stern"
+        : trim_deg < -0.05 ? " by the head"
+                           : "");
+  m.precision(3);
+  m << ", has GM " << e.gm_m << " m";
+  if (std::abs(heel_deg) >= 90.0) m << " and the ship on its side";
+  return m.str();
+}
+
+}  // namespace
+
 DamageResult assess_stability(DamageResult r, const hull::FloatingBody& body, const DamageCase& damage,
                               const std::vector<Opening>& openings, const hull::Environment& env,
                               const FloodingOptions& options) {
@@ -274,15 +300,17 @@ DamageResult assess_stability(DamageResult r, const hull::FloatingBody& body, co
     r.openings.push_back(s);
   }
 
-  if (e.gm_m <= 0.0 || std::abs(e.attitude.heel_rad) >= 90 * kDeg) {
+  if (std::abs(e.attitude.trim_angle_rad) >= 90 * kDeg - 1e-9) {
+    // The only balance left is the ship standing on its end: it has pitchpoled. Told first, since such a
+    // balance usually has GM < 0 as well and that would hide what happened.
     r.status = DamageStatus::capsizes;
-    r.message = "no stable floating position after flooding";
+    r.message = std::string("the ship floats only standing on end (trim beyond 90°): it founders by the ") +
+                (e.attitude.trim_angle_rad < 0.0 ? "head" : "stern");
     return r;
   }
-  if (std::abs(e.attitude.trim_angle_rad) >= 90 * kDeg - 1e-9) {
-    // The only balance left is the ship standing on its end: it has pitchpoled.
+  if (e.gm_m <= 0.0 || std::abs(e.attitude.heel_rad) >= 90 * kDeg) {
     r.status = DamageStatus::capsizes;
-    r.message = "the ship floats only standing on end (trim beyond 90°): it founders by the head or stern";
+    r.message = unstable_balance_message(e);
     return r;
   }
 

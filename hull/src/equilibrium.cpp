@@ -754,7 +754,9 @@ Equilibrium make_result(const System& s, const Solution& sol) {
   r.attitude = {wrap_angle(sol.h), sol.t, sol.c};
   const HullParticulars& hp = s.body.hull->particulars();
   // On its side or on end the waterplane has no draft or trim: they read 0 there.
-  r.waterplane = to_waterplane(r.attitude, hp).value_or(Waterplane{0.0, r.attitude.heel_rad, 0.0});
+  const std::optional<Waterplane> wp = to_waterplane(r.attitude, hp);
+  r.waterplane_defined = wp.has_value();
+  r.waterplane = wp.value_or(Waterplane{0.0, r.attitude.heel_rad, 0.0});
   const double slope = r.waterplane.trim_m / hp.length_m;
   r.draft_aft_m = r.waterplane.draft_m + slope * hp.x_reference_m;
   r.draft_fwd_m = r.waterplane.draft_m - slope * (hp.length_m - hp.x_reference_m);

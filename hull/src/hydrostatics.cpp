@@ -40,8 +40,9 @@ Attitude to_attitude(const Waterplane& wp, const HullParticulars& hp) {
 }
 
 std::optional<Waterplane> to_waterplane(const Attitude& a, const HullParticulars& hp) {
-  if (std::abs(std::cos(a.heel_rad)) < 1e-9 || std::abs(std::cos(a.trim_angle_rad)) < 1e-9)
-    return std::nullopt;
+  // Past ±90° of trim the plane is that of a trim angle 180° away with the water on its other side, which a
+  // trim in metres (tan of the angle) cannot tell apart: no draft or trim there either.
+  if (std::abs(std::cos(a.heel_rad)) < 1e-9 || std::cos(a.trim_angle_rad) < 1e-9) return std::nullopt;
   const Eigen::Vector3d n = attitude_normal(a.heel_rad, a.trim_angle_rad);
   Waterplane wp;
   wp.heel_rad = a.heel_rad;

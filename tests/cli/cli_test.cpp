@@ -203,6 +203,43 @@ TEST(Cli, DamageGivesNoFiguresAStatusDoesNotHave) {
   EXPECT_EQ(line.find("0.0000 "), std::string::npos) << line;
 }
 
+TEST(Cli, AShipStandingOnEndHasNoDraftOrTrim) {
+  // The box barge with its forward 40 m open to the sea balances only past standing on its bow (trim angle
+  // about −95°). A trim in metres is tan of that angle, which reads as +1 241 m by the stern: `damage` showed
+  // that, with a draft of −466 m. On end the waterplane has no draft or trim: null (JSON), empty (CSV), "-"
+  // (text); heel and GM stay.
+  const auto dir = ft::temp_dir("cli-damage-on-end");
+  const std::string path = (dir / "bow.yaml").string();
+  std::ofstream(path)
+      << "ship: {name: bow barge, type: cargo, subdivision_length_m: 100, breadth_m: 20}\n"
+         "hull:\n  box: {length_m: 100, breadth_m: 20, depth_m: 10}\n"
+         "compartments:\n"
+         "  - {name: F, box: {x_m: [60, 100], y_m: [-10, 10], z_m: [0, 10]}, permeability: 0.95}\n"
+         "loadcases:\n  - {name: LC, displacement_t: 10250, lcg_m: 50, tcg_m: 0, vcg_m: 6}\n"
+         "damage_cases:\n  - {name: D1, compartments: [F]}\n";
+  const CliRun r = run("damage " + path + " --loadcase LC --all --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json c = json::parse(r.out)["cases"][0];
+  EXPECT_EQ(c["status"], "capsizes");
+  EXPECT_NE(c["message"].get<std::string>().find("founders by the head"), std::string::npos) << c["message"];
+  for (const char* key : {"draft_m", "draft_aft_m", "draft_fwd_m", "trim_m"}) {
+    ASSERT_TRUE(c.contains(key)) << key;
+    EXPECT_TRUE(c[key].is_null()) << key << " = " << c[key];
+  }
+  EXPECT_TRUE(c["heel_deg"].is_number());
+  EXPECT_TRUE(c["gm_m"].is_number());
+  const CliRun csv = run("damage " + path + " --loadcase LC --all --csv");
+  const std::size_t csv_row = csv.out.find("\nD1,F,capsizes,,");
+  ASSERT_NE(csv_row, std::string::npos) << csv.out;
+  const std::string fields = csv.out.substr(csv_row + 16);  // heel,,GM,,,
+  EXPECT_NE(fields.find(",,-1.04"), std::string::npos) << csv.out;
+  const CliRun text = run("damage " + path + " --loadcase LC --all");
+  const std::size_t row = text.out.find("D1 ");
+  ASSERT_NE(row, std::string::npos) << text.out;
+  const std::string line = text.out.substr(row, text.out.find('\n', row) - row);
+  EXPECT_NE(line.find("capsizes         -    0.000        - "), std::string::npos) << line;
+}
+
 TEST(Cli, GzOfADamageCaseStartsAtTheDamagedEquilibrium) {
   const CliRun r = run("gz " + kBox + " --loadcase LC --damage D1 --heel 0:5:40 --json");
   ASSERT_EQ(r.status, 0) << r.err;

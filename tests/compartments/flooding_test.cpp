@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 #include "floodline/base/error.hpp"
 #include "floodline/compartments/flooding.hpp"
@@ -393,6 +394,50 @@ TEST(Compartments, OwnMeshIsClippedByTheHullAndChecked) {
   fc::CompartmentDefinition open = m;
   open.mesh->triangles.pop_back();
   EXPECT_THROW(fc::build_compartments(hull, {open}), floodline::MeshError);
+}
+
+TEST(Capsize, AShipFloodedBeyondItsTrimStandsOnEndAndHasNoDraft) {
+  // The 100 x 20 x 10 m box barge (Δ 10 250 t, G at x 50 m, KG 6 m) with its forward 40 m open to the sea
+  // (μ 0.95): the aft 60 m hold 12 710 t, but their centre of buoyancy cannot come forward of x ≈ 35 m at
+  // any trim that keeps the ship's bottom down, so the only balance is the barge past standing on its bow.
+  // That is a capsize by the head, and the waterplane has no draft or trim (a trim in metres, tan of an angle
+  // past 90°, would read as the opposite trim: +1 241 m "by the stern" was shown before).
+  fh::Hull hull = fh::make_hull(fh::make_box_mesh(100, 20, 10), {100, 20, 10, 50}, "box 100 x 20 x 10");
+  const auto comps =
+      fc::build_compartments(hull, {box_compartment("F", {60, 100}, {-10, 10}, {0, 10}, 0.95)});
+  fc::LoadingCondition lc;
+  lc.items.push_back({"barge", 10250.0, {50.0, 0.0, 6.0}});
+  const fc::DamageResult r = fc::flood({hull, comps, {}, {}}, lc, {"FWD", {0}});
+  ASSERT_EQ(r.status, fc::DamageStatus::capsizes) << r.message;
+  ASSERT_EQ(r.equilibrium.status, fh::EquilibriumStatus::converged);
+  EXPECT_LT(r.equilibrium.attitude.trim_angle_rad, -90.0 * kDeg);
+  EXPECT_FALSE(r.equilibrium.waterplane_defined);
+  EXPECT_NE(r.message.find("standing on end"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("founders by the head"), std::string::npos) << r.message;
+}
+
+TEST(Capsize, AnUnstableBalanceSaysWhereItIs) {
+  // The same barge with KG 9.9 m and its midship 10 m open to the sea: the flooded ship balances upright with
+  // GM ≈ −1.1 m and has no stable heel. The message gives the balance's heel, trim angle and GM, from the
+  // result.
+  fh::Hull hull = fh::make_hull(fh::make_box_mesh(100, 20, 10), {100, 20, 10, 50}, "box 100 x 20 x 10");
+  const auto comps = fc::build_compartments(hull, {box_compartment("M", {45, 55}, {-10, 10}, {0, 10}, 0.95)});
+  fc::LoadingCondition lc;
+  lc.items.push_back({"barge", 10250.0, {50.0, 0.0, 9.9}});
+  const fc::DamageResult r = fc::flood({hull, comps, {}, {}}, lc, {"MID", {0}});
+  ASSERT_EQ(r.status, fc::DamageStatus::capsizes) << r.message;
+  const fh::Equilibrium& e = r.equilibrium;
+  ASSERT_EQ(e.status, fh::EquilibriumStatus::converged);
+  EXPECT_TRUE(e.waterplane_defined);
+  EXPECT_LT(e.gm_m, -0.5);
+  EXPECT_LT(std::abs(e.attitude.heel_rad), 0.05 * kDeg);
+  std::ostringstream gm;
+  gm.setf(std::ios::fixed);
+  gm.precision(3);
+  gm << "has GM " << e.gm_m << " m";
+  EXPECT_NE(r.message.find("no stable floating position"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("at 0.0° heel and 0.0° trim, "), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find(gm.str()), std::string::npos) << r.message;
 }
 
 TEST(Capsize, NoStableHeelAnywhereIsCapsizeNotAFailure) {

@@ -58,13 +58,16 @@ int run(const DamageOptions& o) {
         fmt::print("{:<10} {:<22} {:>22}\n", r.name, names, compartments::to_string(r.status));
         continue;
       }
-      // A capsize at a converged (unstable) heel has a position but no GZmax, θv or range: "-".
+      // A capsize at a converged (unstable) heel has a position but no GZmax, θv or range: "-"; standing on
+      // end it has no draft or trim either.
       const bool gz = compartments::has_gz_figures(r.status);
-      fmt::print("{:<10} {:<22} {:>22} {:9.4f} {:8.3f} {:8.4f} {:8.4f} {:>8} {:>7} {:>7}\n", r.name, names,
-                 compartments::to_string(r.status), r.equilibrium.waterplane.draft_m,
+      const bool plane = r.equilibrium.waterplane_defined;
+      fmt::print("{:<10} {:<22} {:>22} {:>9} {:8.3f} {:>8} {:8.4f} {:>8} {:>7} {:>7}\n", r.name, names,
+                 compartments::to_string(r.status),
+                 plane ? fmt::format("{:.4f}", r.equilibrium.waterplane.draft_m) : "-",
                  shown(r.equilibrium.attitude.heel_rad * kDegPerRad, 3),
-                 shown(r.equilibrium.waterplane.trim_m, 4), r.equilibrium.gm_m,
-                 gz ? fmt::format("{:.4f}", r.gz_max_m) : "-",
+                 plane ? fmt::format("{:.4f}", shown(r.equilibrium.waterplane.trim_m, 4)) : "-",
+                 r.equilibrium.gm_m, gz ? fmt::format("{:.4f}", r.gz_max_m) : "-",
                  gz ? fmt::format("{:.2f}", r.theta_v_rad * kDegPerRad) : "-",
                  gz ? fmt::format("{:.2f}", r.range_rad * kDegPerRad) : "-");
     }

@@ -40,9 +40,10 @@ int run_damaged(const engine::Ship& ship, const engine::LoadCase& lc, const GzOp
     doc["damage"] = io::to_json(r);
     json eq;
     eq["status"] = compartments::to_string(r.status);
-    eq["draft_m"] = r.equilibrium.waterplane.draft_m;
+    const bool plane = r.equilibrium.waterplane_defined;  // on end: no draft or trim
+    eq["draft_m"] = plane ? json(r.equilibrium.waterplane.draft_m) : json(nullptr);
     eq["heel_deg"] = r.equilibrium.attitude.heel_rad * kDegPerRad;
-    eq["trim_m"] = r.equilibrium.waterplane.trim_m;
+    eq["trim_m"] = plane ? json(r.equilibrium.waterplane.trim_m) : json(nullptr);
     eq["gm_m"] = r.equilibrium.gm_m;
     doc["equilibrium"] = eq;
     doc["gz"] = io::gz_points_json(r.gz, r.heel_direction);

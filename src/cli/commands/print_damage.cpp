@@ -33,9 +33,13 @@ void print_damage(const compartments::DamageResult& r) {
   fmt::print("damage {} ({}): {}\n", r.name, names, compartments::to_string(r.status));
   if (!r.message.empty()) fmt::print("  {}\n", r.message);
   if (!compartments::has_floating_position(r)) return;
-  fmt::print("  draft {:.4f} m (aft {:.4f}, fwd {:.4f}), heel {:.3f}°, trim {:.4f} m\n", e.waterplane.draft_m,
-             e.draft_aft_m, e.draft_fwd_m, shown(e.attitude.heel_rad * kDegPerRad, 3),
-             shown(e.waterplane.trim_m, 4));
+  if (e.waterplane_defined)
+    fmt::print("  draft {:.4f} m (aft {:.4f}, fwd {:.4f}), heel {:.3f}°, trim {:.4f} m\n",
+               e.waterplane.draft_m, e.draft_aft_m, e.draft_fwd_m, shown(e.attitude.heel_rad * kDegPerRad, 3),
+               shown(e.waterplane.trim_m, 4));
+  else  // on its side or on end: the plane has no draft or trim
+    fmt::print("  heel {:.3f}°, trim angle {:.3f}° (no draft or trim: on its side or on end)\n",
+               shown(e.attitude.heel_rad * kDegPerRad, 3), e.attitude.trim_angle_rad * kDegPerRad);
   fmt::print(
       "  GM {:.4f} m (lost buoyancy), {:.4f} m (added weight), {:.4f} m (on the intact displacement);"
       " flood water {:.1f} t\n",

@@ -78,11 +78,13 @@ Json to_json(const hull::Equilibrium& e) {
   Json j;
   j["status"] = hull::to_string(e.status);
   if (!e.message.empty()) j["message"] = e.message;
-  j["draft_m"] = e.waterplane.draft_m;
-  j["draft_aft_m"] = e.draft_aft_m;
-  j["draft_fwd_m"] = e.draft_fwd_m;
+  // On its side or on end (or trimmed past it) a waterplane has no draft or trim: null there.
+  auto plane = [&](double v) { return e.waterplane_defined ? Json(v) : Json(nullptr); };
+  j["draft_m"] = plane(e.waterplane.draft_m);
+  j["draft_aft_m"] = plane(e.draft_aft_m);
+  j["draft_fwd_m"] = plane(e.draft_fwd_m);
   j["heel_deg"] = e.attitude.heel_rad * kDegPerRad;
-  j["trim_m"] = e.waterplane.trim_m;
+  j["trim_m"] = plane(e.waterplane.trim_m);
   j["gm_m"] = e.gm_m;
   j["gml_m"] = e.gml_m;
   j["lcb_m"] = e.centre_of_buoyancy_m[0];
@@ -123,11 +125,13 @@ Json to_json(const compartments::DamageResult& r) {
   const bool gz = compartments::has_gz_figures(r.status);
   auto floating = [&](double v) { return floats ? Json(v) : Json(nullptr); };
   auto stable = [&](double v) { return gz ? Json(v) : Json(nullptr); };
-  j["draft_m"] = floating(e.waterplane.draft_m);
-  j["draft_aft_m"] = floating(e.draft_aft_m);
-  j["draft_fwd_m"] = floating(e.draft_fwd_m);
+  // A ship standing on end (or trimmed past it) floats, but its waterplane has no draft or trim.
+  auto plane = [&](double v) { return floats && e.waterplane_defined ? Json(v) : Json(nullptr); };
+  j["draft_m"] = plane(e.waterplane.draft_m);
+  j["draft_aft_m"] = plane(e.draft_aft_m);
+  j["draft_fwd_m"] = plane(e.draft_fwd_m);
   j["heel_deg"] = floating(e.attitude.heel_rad * kDegPerRad);
-  j["trim_m"] = floating(e.waterplane.trim_m);
+  j["trim_m"] = plane(e.waterplane.trim_m);
   j["gm_m"] = floating(r.method == compartments::FloodingMethod::added_weight ? r.gm_added_weight_m : e.gm_m);
   j["gm_lost_buoyancy_m"] = floating(e.gm_m);
   j["gm_added_weight_m"] = floating(r.gm_added_weight_m);
@@ -235,11 +239,12 @@ std::string damage_csv(const std::vector<compartments::DamageResult>& results) {
     for (const auto& c : r.compartments) names += (names.empty() ? "" : ";") + c;
     // Empty fields where the status has no such figure (as in to_json above).
     const bool floats = compartments::has_floating_position(r), gz = compartments::has_gz_figures(r.status);
+    const bool plane = floats && r.equilibrium.waterplane_defined;
     auto field = [](bool has, double v) { return has ? fmt::format("{:.10g}", v) : std::string(); };
     csv += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", r.name, names, compartments::to_string(r.status),
-                       field(floats, r.equilibrium.waterplane.draft_m),
+                       field(plane, r.equilibrium.waterplane.draft_m),
                        field(floats, r.equilibrium.attitude.heel_rad * kDegPerRad),
-                       field(floats, r.equilibrium.waterplane.trim_m), field(floats, r.equilibrium.gm_m),
+                       field(plane, r.equilibrium.waterplane.trim_m), field(floats, r.equilibrium.gm_m),
                        field(gz, r.gz_max_m), field(gz, r.theta_v_rad * kDegPerRad),
                        field(gz, r.range_rad * kDegPerRad));
   }

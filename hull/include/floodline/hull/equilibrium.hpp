@@ -119,7 +119,8 @@ struct Equilibrium {
   EquilibriumStatus status = EquilibriumStatus::no_equilibrium;
   std::string message;
   Attitude attitude;      // the plane itself, valid at any heel
-  Waterplane waterplane;  // draft amidships, heel, trim (draft/trim 0 where heel is ±90°)
+  Waterplane waterplane;  // draft amidships, heel, trim (draft/trim 0 where waterplane_defined is false)
+  bool waterplane_defined = false;  // false on its side or on end, or trimmed past it (to_waterplane)
   double draft_aft_m = 0.0, draft_fwd_m = 0.0;
   double gm_m = 0.0;        // transverse GM: slope of the free-trim GZ curve at the equilibrium heel (fluid)
   double gm_solid_m = 0.0;  // the same with the liquids frozen (no free-surface effect)

@@ -32,8 +32,9 @@ struct Attitude {
 
 Eigen::Vector3d attitude_normal(double heel_rad, double trim_angle_rad);
 Attitude to_attitude(const Waterplane& wp, const HullParticulars& hp);
-// Inverse of to_attitude. With the ship on its side or on end (|cos| < 1e-9 of heel or trim angle) draft and
-// trim are not defined: returns nothing there.
+// Inverse of to_attitude. With the ship on its side or on end (|cos| < 1e-9 of heel or trim angle), or
+// trimmed past its end (|trim angle| > 90°, which to_attitude never gives), draft and trim are not defined:
+// returns nothing there.
 std::optional<Waterplane> to_waterplane(const Attitude& a, const HullParticulars& hp);
 
 // Raw integrals of the immersed body and its waterplane, in ship axes (not relative to any origin).
