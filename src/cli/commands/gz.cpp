@@ -57,7 +57,8 @@ int run_damaged(const engine::Ship& ship, const engine::LoadCase& lc, const GzOp
   } else {
     fmt::print("{} — load case {}\n", ship.info.name, lc.name);
     print_damage(r);
-    if (compartments::has_floating_position(r)) print_gz_table(r.gz, r.heel_direction);
+    // A capsize at an unstable balance floats but has no curve: no empty table under its figures.
+    if (compartments::has_gz_figures(r.status)) print_gz_table(r.gz, r.heel_direction);
   }
   if (!compartments::has_floating_position(r)) {
     std::cerr << "floodline: " << r.message << "\n";
