@@ -280,7 +280,7 @@ std::string unstable_balance_message(const hull::Equilibrium& e) {
                            : "");
   m.precision(3);
   m << ", has GM " << e.gm_m << " m";
-  if (std::abs(heel_deg) >= 90.0) m << " and the ship on its side";
+  if (std::abs(heel_deg) >= 90.0) m << ": the ship has turned past its side";
   return m.str();
 }
 
