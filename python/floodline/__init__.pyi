@@ -78,11 +78,11 @@ class HydrostaticTable:
 
 class Equilibrium:
     status: str
-    draft_m: float
-    draft_aft_m: float
-    draft_fwd_m: float
+    draft_m: Optional[float]  # None on its side or on end
+    draft_aft_m: Optional[float]
+    draft_fwd_m: Optional[float]
     heel_deg: float
-    trim_m: float
+    trim_m: Optional[float]
     gm_m: float
     gm_solid_m: float
     gml_m: float

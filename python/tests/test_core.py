@@ -205,3 +205,21 @@ def test_loadcase_equals_the_command_line(cargo):
     ref = cli("loadcase", path("examples/cargo-ship/ship.yaml"), "--loadcase", "DP")
     assert lc.to_dict() == {"loadcase": ref["loadcase"], "equilibrium": ref["equilibrium"]}
     assert len(lc.to_dataframe()) == 8 and "LoadCase(name='DP'" in repr(lc)
+
+
+def test_a_ship_standing_on_end_has_no_draft_or_trim(tmp_path):
+    # The box barge with its forward 40 % open to the sea balances only past standing on its bow: a capsize,
+    # whose drafts and trim are None (a trim in metres past 90° would read as the opposite trim), as on the
+    # command line.
+    ship = tmp_path / "bow.yaml"
+    ship.write_text(
+        "ship: {name: bow barge, type: cargo, subdivision_length_m: 100, breadth_m: 20}\n"
+        "hull:\n  box: {length_m: 100, breadth_m: 20, depth_m: 10}\n"
+        "compartments:\n"
+        "  - {name: F, box: {x_m: [60, 100], y_m: [-10, 10], z_m: [0, 10]}, permeability: 0.95}\n"
+        "loadcases:\n  - {name: LC, displacement_t: 10250, lcg_m: 50, tcg_m: 0, vcg_m: 6}\n"
+        "damage_cases:\n  - {name: D1, compartments: [F]}\n")
+    d = floodline.damage(floodline.load_ship(str(ship)), "LC", "D1")
+    assert d.status == "capsizes" and "founders by the head" in d.message
+    assert d.draft_m is None and d.trim_m is None and d.draft_aft_m is None and d.gm_m < 0
+    assert d.to_dict() == cli("damage", str(ship), "--loadcase", "LC", "--case", "D1")["cases"][0]
