@@ -464,27 +464,24 @@ void bind_core(py::module_& m) {
 
   // ---- equilibrium, GZ, KN -------------------------------------------------------------------------------
   // On its side or on end a waterplane has no draft or trim: None there, as in to_dict().
-  auto plane = [](double hull::Waterplane::*field) {
-    return [field](const hull::Equilibrium& e) -> py::object {
-      return e.waterplane_defined ? py::object(py::float_(e.waterplane.*field)) : py::object(py::none());
+  auto plane = [](double (*figure)(const hull::Equilibrium&)) {
+    return [figure](const hull::Equilibrium& e) -> py::object {
+      return e.waterplane_defined ? py::object(py::float_(figure(e))) : py::object(py::none());
     };
   };
-  auto plane_end = [](double hull::Equilibrium::*field) {
-    return [field](const hull::Equilibrium& e) -> py::object {
-      return e.waterplane_defined ? py::object(py::float_(e.*field)) : py::object(py::none());
-    };
-  };
-  py::class_<hull::Equilibrium>(m, "Equilibrium",
-                                "A floating position: drafts (m), heel (deg), trim (m), GM (m). Drafts and "
-                                "trim are None on its side or "
-                                "on end.")
+  auto draft = plane([](const hull::Equilibrium& e) { return e.waterplane.draft_m; });
+  auto trim = plane([](const hull::Equilibrium& e) { return e.waterplane.trim_m; });
+  py::class_<hull::Equilibrium>(
+      m, "Equilibrium",
+      "A floating position: drafts (m), heel (deg), trim (m), GM (m). Drafts and trim "
+      "are None on its side or on end.")
       .def_property_readonly("status", [](const hull::Equilibrium& e) { return hull::to_string(e.status); })
-      .def_property_readonly("draft_m", plane(&hull::Waterplane::draft_m))
-      .def_property_readonly("draft_aft_m", plane_end(&hull::Equilibrium::draft_aft_m))
-      .def_property_readonly("draft_fwd_m", plane_end(&hull::Equilibrium::draft_fwd_m))
+      .def_property_readonly("draft_m", draft)
+      .def_property_readonly("draft_aft_m", plane([](const hull::Equilibrium& e) { return e.draft_aft_m; }))
+      .def_property_readonly("draft_fwd_m", plane([](const hull::Equilibrium& e) { return e.draft_fwd_m; }))
       .def_property_readonly("heel_deg",
                              [](const hull::Equilibrium& e) { return e.attitude.heel_rad * kDegPerRad; })
-      .def_property_readonly("trim_m", plane(&hull::Waterplane::trim_m))
+      .def_property_readonly("trim_m", trim)
       .def_readonly("gm_m", &hull::Equilibrium::gm_m)
       .def_readonly("gm_solid_m", &hull::Equilibrium::gm_solid_m)
       .def_readonly("gml_m", &hull::Equilibrium::gml_m)
@@ -497,11 +494,11 @@ void bind_core(py::module_& m) {
                                                      e.centre_of_gravity_m.z());
                              })
       .def("to_dict", [](const hull::Equilibrium& e) { return to_python(io::to_json(e)); })
-      .def("__repr__", [plane](const hull::Equilibrium& e) {
+      .def("__repr__", [draft, trim](const hull::Equilibrium& e) {
         return "Equilibrium(status='" + std::string(hull::to_string(e.status)) +
-               "', draft_m=" + py::repr(plane(&hull::Waterplane::draft_m)(e)).cast<std::string>() +
+               "', draft_m=" + py::repr(draft(e)).cast<std::string>() +
                ", heel_deg=" + py::repr(py::float_(e.attitude.heel_rad * kDegPerRad)).cast<std::string>() +
-               ", trim_m=" + py::repr(plane(&hull::Waterplane::trim_m)(e)).cast<std::string>() +
+               ", trim_m=" + py::repr(trim(e)).cast<std::string>() +
                ", gm_m=" + py::repr(py::float_(e.gm_m)).cast<std::string>() + ")";
       });
 
