@@ -75,11 +75,17 @@ int run(FloodOptions o) {
                    compartments::to_string(r.status));
         continue;
       }
-      fmt::print("{:<34} {:8.1f} {:10.1f} {:9.4f} {:8.3f} {:8.4f} {:8.4f} {:8.4f} {:7.2f} {:>6}\n", st.label,
-                 st.time_s, r.flood_water_t, r.equilibrium.waterplane.draft_m,
+      // As in `damage`: a stage that capsizes at an unstable balance has no GZmax or range, and one standing
+      // on end no draft or trim ("-", not placeholders).
+      const bool plane = r.equilibrium.waterplane_defined, gz = compartments::has_gz_figures(r.status);
+      fmt::print("{:<34} {:8.1f} {:10.1f} {:>9} {:8.3f} {:>8} {:8.4f} {:>8} {:>7} {:>6}\n", st.label,
+                 st.time_s, r.flood_water_t,
+                 plane ? fmt::format("{:.4f}", r.equilibrium.waterplane.draft_m) : "-",
                  shown(r.equilibrium.attitude.heel_rad * kDegPerRad, 3),
-                 shown(r.equilibrium.waterplane.trim_m, 4), r.equilibrium.gm_m, r.gz_max_m,
-                 r.range_rad * kDegPerRad, std::isnan(s_int) ? std::string() : fmt::format("{:.4f}", s_int));
+                 plane ? fmt::format("{:.4f}", shown(r.equilibrium.waterplane.trim_m, 4)) : "-",
+                 r.equilibrium.gm_m, gz ? fmt::format("{:.4f}", r.gz_max_m) : "-",
+                 gz ? fmt::format("{:.2f}", r.range_rad * kDegPerRad) : "-",
+                 std::isnan(s_int) ? std::string() : fmt::format("{:.4f}", s_int));
     }
     fmt::print("\ns_intermediate (SOLAS II-1/7-2.2, {} ship) = {:.4f}{}\n",
                ship.info.type == engine::ShipType::passenger ? "passenger" : "cargo", a.s_intermediate,
