@@ -73,6 +73,28 @@ double height_above(const hull::Attitude& a, const Eigen::Vector3d& p) {
   return hull::attitude_normal(a.heel_rad, a.trim_angle_rad).dot(p) - a.offset_m;
 }
 
+// Why a converged balance is no floating position, with where it is: a balance far from upright (a ship
+// flooded forward beyond what its trim can carry balances only standing almost on end) is told apart from a
+// small negative GM by its numbers.
+std::string unstable_balance_message(const hull::Equilibrium& e) {
+  const double heel_deg = e.attitude.heel_rad / kDeg, trim_deg = e.attitude.trim_angle_rad / kDeg;
+  std::ostringstream m;
+  m.setf(std::ios::fixed);
+  m.precision(1);
+  m << "no stable floating position after flooding: the balance found, at " << std::abs(heel_deg) << "° heel"
+    << (heel_deg > 0.05    ? " to starboard"
+        : heel_deg < -0.05 ? " to port"
+                           : "")
+    << " and " << std::abs(trim_deg) << "° trim"
+    << (trim_deg > 0.05    ? " by the stern"
+        : trim_deg < -0.05 ? " by the head"
+                           : "");
+  m.precision(3);
+  m << ", has GM " << e.gm_m << " m";
+  if (std::abs(heel_deg) >= 90.0) m << ": the ship has turned past its side";
+  return m.str();
+}
+
 }  // namespace
 
 bool is_tank(const std::vector<Compartment>& compartments, std::size_t room, const LoadingCondition& lc) {
@@ -259,32 +281,6 @@ DamageResult flood(const Arrangement& ship, const LoadingCondition& lc, const Da
 
   return assess_stability(std::move(r), body, damage, openings, env, options);
 }
-
-namespace {
-
-// Why a converged balance is no floating position, with where it is: a balance far from upright (a ship
-// flooded forward beyond what its trim can carry balances only standing almost on end) is told apart from a
-// small negative GM by its numbers.
-std::string unstable_balance_message(const hull::Equilibrium& e) {
-  const double heel_deg = e.attitude.heel_rad / kDeg, trim_deg = e.attitude.trim_angle_rad / kDeg;
-  std::ostringstream m;
-  m.setf(std::ios::fixed);
-  m.precision(1);
-  m << "no stable floating position after flooding: the balance found, at " << std::abs(heel_deg) << "° heel"
-    << (heel_deg > 0.05    ? " to starboard"
-        : heel_deg < -0.05 ? " to port"
-                           : "")
-    << " and " << std::abs(trim_deg) << "° trim"
-    << (trim_deg > 0.05    ? " by the stern"
-        : trim_deg < -0.05 ? " by the head"
-                           : "");
-  m.precision(3);
-  m << ", has GM " << e.gm_m << " m";
-  if (std::abs(heel_deg) >= 90.0) m << ": the ship has turned past its side";
-  return m.str();
-}
-
-}  // namespace
 
 DamageResult assess_stability(DamageResult r, const hull::FloatingBody& body, const DamageCase& damage,
                               const std::vector<Opening>& openings, const hull::Environment& env,

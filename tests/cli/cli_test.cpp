@@ -229,9 +229,10 @@ TEST(Cli, AShipStandingOnEndHasNoDraftOrTrim) {
   EXPECT_TRUE(c["heel_deg"].is_number());
   EXPECT_TRUE(c["gm_m"].is_number());
   const CliRun csv = run("damage " + path + " --loadcase LC --all --csv");
-  const std::size_t csv_row = csv.out.find("\nD1,F,capsizes,,");
+  const std::string draft_empty = "\nD1,F,capsizes,,";
+  const std::size_t csv_row = csv.out.find(draft_empty);
   ASSERT_NE(csv_row, std::string::npos) << csv.out;
-  const std::string fields = csv.out.substr(csv_row + 16);  // heel,,GM,,,
+  const std::string fields = csv.out.substr(csv_row + draft_empty.size());  // heel,,GM,,,
   EXPECT_NE(fields.find(",,-1.04"), std::string::npos) << csv.out;
   const CliRun text = run("damage " + path + " --loadcase LC --all");
   const std::size_t row = text.out.find("D1 ");
