@@ -27,6 +27,19 @@ bool has_floating_position(const DamageResult& r) {
          r.equilibrium.status == hull::EquilibriumStatus::converged;
 }
 
+namespace {
+bool stands_on_end(const hull::Equilibrium& e) {
+  return std::abs(e.attitude.trim_angle_rad) >= 90 * kRadPerDeg - 1e-9;
+}
+bool unstable_in_heel(const hull::Equilibrium& e) {
+  return e.gm_m <= 0.0 || std::abs(e.attitude.heel_rad) >= 90 * kRadPerDeg;
+}
+}  // namespace
+
+bool holds_floating_position(const hull::Equilibrium& e) {
+  return e.status == hull::EquilibriumStatus::converged && !stands_on_end(e) && !unstable_in_heel(e);
+}
+
 const char* to_string(DamageStatus s) {
   switch (s) {
     case DamageStatus::survives:
@@ -145,6 +158,24 @@ hull::FloatingBody stage_body(const hull::Hull& hull, const std::vector<Compartm
 
 namespace {
 
+// A ship with no floating position found that is unstable in trim at every trim on one side: held upright
+// (heel 0), its trimming lever (hull::trim_lever_at, positive towards level) pushes it away from level at
+// level and at every trim angle to 89° on that side, in 1° steps. Then no balance short of standing on end
+// exists there, and none on the other side is reached from level: it founders (pitchpoles) by the head
+// (−1, trim angle negative) or the stern (+1). 0 when it is not so, or a point cannot be computed.
+int pitchpoles(const hull::FloatingBody& body, const hull::Environment& env) {
+  const hull::TrimLeverPoint level = hull::trim_lever_at(body, 0.0, env);
+  if (level.status != hull::EquilibriumStatus::converged || level.lever_m == 0.0) return 0;
+  const double side = level.lever_m < 0.0 ? 1.0 : -1.0;  // the lever pushes a trim on this side further
+  double offset = level.offset_m;
+  for (int deg = 1; deg <= 89; ++deg) {
+    const hull::TrimLeverPoint p = hull::trim_lever_at(body, side * deg * kDeg, env, offset);
+    if (p.status != hull::EquilibriumStatus::converged || !(p.lever_m * side < 0.0)) return 0;
+    offset = p.offset_m;
+  }
+  return side < 0.0 ? -1 : 1;
+}
+
 // Solves the stage's floating position; when there is none, tells a capsize (no stable heel anywhere) from a
 // solver failure. True when the equilibrium converged and the stage goes on to its GZ curve.
 bool solve_stage(const hull::FloatingBody& body, const hull::Environment& env, const FloodingOptions& options,
@@ -181,6 +212,11 @@ bool solve_stage(const hull::FloatingBody& body, const hull::Environment& env, c
       r.status = DamageStatus::capsizes;
       r.message =
           "no stable heel between −90° and 90° after flooding (GZ heels it further everywhere): it capsizes";
+    } else if (const int by = pitchpoles(body, env); by != 0) {
+      r.status = DamageStatus::capsizes;
+      r.message = std::string("no stable trim between level and 90° by the ") + (by < 0 ? "head" : "stern") +
+                  " after flooding (the trimming moment takes it further everywhere): it founders by the " +
+                  (by < 0 ? "head" : "stern");
     } else {
       r.status = DamageStatus::no_equilibrium;
       r.message = e.message;
@@ -296,7 +332,7 @@ DamageResult assess_stability(DamageResult r, const hull::FloatingBody& body, co
     r.openings.push_back(s);
   }
 
-  if (std::abs(e.attitude.trim_angle_rad) >= 90 * kDeg - 1e-9) {
+  if (stands_on_end(e)) {
     // The only balance left is the ship standing on its end: it has pitchpoled. Told first, since such a
     // balance usually has GM < 0 as well and that would hide what happened.
     r.status = DamageStatus::capsizes;
@@ -304,7 +340,7 @@ DamageResult assess_stability(DamageResult r, const hull::FloatingBody& body, co
                 (e.attitude.trim_angle_rad < 0.0 ? "head" : "stern");
     return r;
   }
-  if (e.gm_m <= 0.0 || std::abs(e.attitude.heel_rad) >= 90 * kDeg) {
+  if (unstable_in_heel(e)) {
     r.status = DamageStatus::capsizes;
     r.message = unstable_balance_message(e);
     return r;

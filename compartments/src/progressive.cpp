@@ -759,7 +759,9 @@ ProgressiveFlooding flood_progressive(const Arrangement& ship, const LoadingCond
     const hull::FloatingBody body = stage_body(hull, cs, lc, stage_of(w), env, fo);
     return hull::solve_equilibrium(body, env, fo.equilibrium);
   };
-  // A stage that has no floating position ends the run with its verdict (sinks, capsizes).
+  // A stage that has no floating position ends the run with its verdict (sinks, capsizes): no balance found,
+  // or one the ship cannot float at (on end, unstable in heel: holds_floating_position), so every state of
+  // the history has a waterplane with a draft and a trim.
   auto stop_at = [&](double t, const Eigen::VectorXd& w) {
     ProgressiveStage s;
     s.time_s = t;
@@ -777,7 +779,7 @@ ProgressiveFlooding flood_progressive(const Arrangement& ship, const LoadingCond
   Eigen::VectorXd w = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
   for (std::size_t i = 0; i < initial.size(); ++i) w[static_cast<Eigen::Index>(i)] = initial[i];
   hull::Equilibrium e = solve(w);
-  if (e.status != hull::EquilibriumStatus::converged) {
+  if (!holds_floating_position(e)) {
     stop_at(0.0, w);
     return out;
   }
@@ -819,7 +821,7 @@ ProgressiveFlooding flood_progressive(const Arrangement& ship, const LoadingCond
       const hull::Attitude before = e.attitude;
       e = solve(w);
       w_eq = w;
-      if (e.status != hull::EquilibriumStatus::converged) break;
+      if (!holds_floating_position(e)) break;
       frame(e.attitude);
       const double moved = std::abs(e.attitude.offset_m - before.offset_m) +
                            lpp * (std::abs(e.attitude.heel_rad - before.heel_rad) +
@@ -829,7 +831,7 @@ ProgressiveFlooding flood_progressive(const Arrangement& ship, const LoadingCond
         break;
       }
     }
-    if (e.status != hull::EquilibriumStatus::converged) {
+    if (!holds_floating_position(e)) {
       stop_at(t, w);
       return out;
     }

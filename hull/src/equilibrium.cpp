@@ -751,7 +751,7 @@ Equilibrium make_result(const System& s, const Solution& sol) {
   Equilibrium r;
   r.status = sol.ok ? EquilibriumStatus::converged : EquilibriumStatus::no_equilibrium;
   r.iterations = sol.iterations;
-  r.attitude = {wrap_angle(sol.h), sol.t, sol.c};
+  r.attitude = {wrap_angle(sol.h), wrap_angle(sol.t), sol.c};
   const HullParticulars& hp = s.body.hull->particulars();
   // On its side or on end the waterplane has no draft or trim: they read 0 there.
   const std::optional<Waterplane> wp = to_waterplane(r.attitude, hp);
@@ -921,6 +921,22 @@ Equilibrium solve_equilibrium(const FloatingBody& body, const Environment& env,
                          ? "found by walking the GZ curve from upright (the free iteration did not converge)"
                          : "upright is unstable (GM < 0); the ship lolls to this angle";
   return stable;
+}
+
+TrimLeverPoint trim_lever_at(const FloatingBody& body, double trim_angle_rad, const Environment& env,
+                             double offset_guess_m) {
+  const System s = make_system(body, env);
+  TrimLeverPoint p;
+  p.trim_angle_rad = trim_angle_rad;
+  if (sinks(s)) {
+    p.status = EquilibriumStatus::sinks;
+    return p;
+  }
+  int evals = 0;
+  p.offset_m = solve_offset(s, trim_angle_rad, 0.0, offset_guess_m, &evals);
+  p.lever_m = -evaluate(s, p.offset_m, trim_angle_rad, 0.0).f[1] / s.target_volume_m3;  // −f2/V
+  p.status = EquilibriumStatus::converged;
+  return p;
 }
 
 GzPoint gz_at_heel(const Hull& hull, const MassProperties& mass, double heel_rad, const Environment& env,

@@ -226,3 +226,50 @@ TEST(ProgressiveFloating, AHeelPastTheDeckEdgeIsFollowed) {
       EXPECT_GE(std::abs(states[k].attitude.heel_rad), std::abs(states[k - 1].attitude.heel_rad) - 1e-9);
     }
 }
+
+TEST(ProgressiveFloating, ARunStopsAtTheFirstBalanceTheShipCannotFloatAt) {
+  // The forward 40 m (μ 0.95) flood through a 2 m² hole in the shell. The barge trims by the head; at 735 s
+  // the balance has gone unstable in heel (GM −0.12 m at 10° by the head, the deck forward under water): the
+  // run ends there, a capsize. (Before, a balance with GM < 0 was flown on as a floating position, and the
+  // run ran on to 745 s and ended as not_converged.) Every state of the history is one the ship floats at.
+  Barge b({box_compartment("F", {60, 100}, {-10, 10}, {0, 10}, 0.95)});
+  const fc::DamageCase d{"D", {0}};
+  fc::ProgressiveFloodingOptions o;
+  o.duration_s = 3000;
+  o.dt_s = 5;
+  const fc::ProgressiveFlooding p = b.run(d, {}, fc::Breach{2.0, 0.6}, o);
+  ASSERT_EQ(p.status, fc::ProgressiveStatus::capsizes) << p.message;
+  EXPECT_NEAR(p.end_time_s, 735.0, 1e-9);
+  const fc::DamageResult& last = p.stages.back().result;
+  EXPECT_EQ(last.status, fc::DamageStatus::capsizes);
+  ASSERT_EQ(last.equilibrium.status, fh::EquilibriumStatus::converged);
+  EXPECT_LT(last.equilibrium.gm_m, 0.0);
+  EXPECT_NE(p.message.find("has GM"), std::string::npos) << p.message;
+  for (const fc::FloodingState& st : p.history.states) {
+    const fc::DamageResult r =
+        fc::flood_stage({b.hull, b.comps, {}, {}}, barge_load(), d, {{0, false, st.water_m3[0]}});
+    EXPECT_TRUE(fc::holds_floating_position(r.equilibrium)) << st.time_s << " s: " << r.message;
+  }
+}
+
+TEST(ProgressiveFloating, AStageUnstableInTrimEverywhereFoundersByThatEnd) {
+  // 5 000 m³ held in the forward 40 m (KG 6 m): held upright, the trimming moment takes the barge further by
+  // the head at every trim from level to 89°, and the solver finds no balance (it reported no_equilibrium
+  // before). Mirrored aft, by the stern.
+  for (const bool forward : {true, false}) {
+    Barge b({box_compartment("END", forward ? std::array<double, 2>{60, 100} : std::array<double, 2>{0, 40},
+                             {-10, 10}, {0, 10}, 0.95)});
+    const fc::DamageResult r =
+        fc::flood_stage({b.hull, b.comps, {}, {}}, barge_load(), {"D", {0}}, {{0, false, 5000.0}});
+    EXPECT_EQ(r.status, fc::DamageStatus::capsizes) << r.message;
+    const std::string end = forward ? "head" : "stern";
+    EXPECT_NE(r.message.find("no stable trim between level and 90° by the " + end), std::string::npos)
+        << r.message;
+    EXPECT_NE(r.message.find("founders by the " + end), std::string::npos) << r.message;
+    // 3 000 m³ there leaves a balance at a few degrees by that end.
+    const fc::DamageResult ok =
+        fc::flood_stage({b.hull, b.comps, {}, {}}, barge_load(), {"D", {0}}, {{0, false, 3000.0}});
+    EXPECT_EQ(ok.status, fc::DamageStatus::survives) << ok.message;
+    EXPECT_GT((forward ? -1 : 1) * ok.equilibrium.attitude.trim_angle_rad, 0.0);  // negative: by the head
+  }
+}

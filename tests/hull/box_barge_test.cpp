@@ -117,6 +117,26 @@ TEST(BoxBarge, EquilibriumAndGm) {
   EXPECT_NEAR(e.gml_m, 2.5 + L * L / (12 * T) - KG, 1e-7);  // 163.167
 }
 
+TEST(BoxBarge, TrimLeverIsWallSidedUntilAnEndGoesUnderOrComesOut) {
+  // Held upright at a trim angle θ, the trimming lever of a box is the wall-sided formula in the longitudinal
+  // plane, sin θ (GMl + ½ BMl tan²θ), positive towards level, while the ends stay wet and dry: tan θ ≤
+  // min(2(D − T), 2T)/L = 0.1, 5.71°. Both signs of θ, to round-off.
+  const fh::Hull hull = ft::box_barge();
+  fh::FloatingBody body;
+  body.hull = &hull;
+  body.fixed = {10250.0, {50.0, 0.0, KG}};
+  const double bml = L * L / (12 * T), gml = T / 2 + bml - KG;
+  EXPECT_NEAR(fh::trim_lever_at(body, 0.0, {}).lever_m, 0.0, 1e-9);
+  for (double deg : {-5.5, -3.0, -1.0, 1.0, 3.0, 5.5}) {
+    const double t = deg * kDeg;
+    const fh::TrimLeverPoint p = fh::trim_lever_at(body, t, {});
+    ASSERT_EQ(p.status, fh::EquilibriumStatus::converged);
+    EXPECT_NEAR(p.lever_m, std::sin(t) * (gml + 0.5 * bml * std::tan(t) * std::tan(t)), 1e-9 * gml) << deg;
+    // The plane through the centre of flotation (L/2, 0, T), normal (sin θ, 0, cos θ).
+    EXPECT_NEAR(p.offset_m, L / 2 * std::sin(t) + T * std::cos(t), 1e-9) << deg;
+  }
+}
+
 TEST(BoxBarge, TrimByLcgIsWallSidedExact) {
   // LCG 2 m aft of amidships: exact for a box while the ends stay wet and dry: tan θ = (x_G - 50)/(BMl... )
   // via the longitudinal wall-sided relation  x_B - 50 = BMl tan θ,  z_B = T/2 + BMl tan²θ / 2,  B above...

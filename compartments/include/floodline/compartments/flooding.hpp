@@ -119,6 +119,12 @@ struct DamageResult {
 // equilibrium converged (a ship found to capsize at a converged heel has one; the report draws no GZ for it).
 bool has_floating_position(const DamageResult& r);
 
+// Whether a balance the solver found is one the ship can float at: converged, upright of its side (heel
+// within 90°), not standing on end (trim angle within 90°) and stable in heel (GM > 0). assess_stability
+// reports the others as capsizes; a flooding simulation stops at the first stage that is not
+// (progressive.hpp).
+bool holds_floating_position(const hull::Equilibrium& e);
+
 // Whether breached room `room` is a tank for SOLAS II-1/7-3.1 (permeability 0 or 0.95, whichever is more
 // severe): a liquid or liquid-cargo space, or a room `lc` fills. With
 // FloodingOptions::breached_tanks_keep_liquid such a room is taken as intact (μ = 0, its liquid kept);

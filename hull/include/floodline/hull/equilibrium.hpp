@@ -156,6 +156,18 @@ GzPoint gz_at_heel(const FloatingBody& body, double heel_rad, const Environment&
                    LiquidLevelHints* hints = nullptr,  // read and updated when given
                    GzAccuracy accuracy = GzAccuracy::converged);
 
+// The trimming lever at a fixed trim angle, the heel held at 0 and the plane's offset giving the body's
+// buoyancy: −(trimming moment about G)/∇, positive towards level (a moment that brings a positive trim back),
+// so that its slope at a balance is GMl, as GZ's is GM. What tells a ship unstable in trim (one flooded at an
+// end: compartments' pitchpole scan). converged: the offset was found (at any trim angle, past standing on
+// end as well); `offset_guess_m` (NaN: none) starts its search.
+struct TrimLeverPoint {
+  EquilibriumStatus status = EquilibriumStatus::no_equilibrium;  // converged, or sinks (too little volume)
+  double trim_angle_rad = 0.0, offset_m = 0.0, lever_m = 0.0;
+};
+TrimLeverPoint trim_lever_at(const FloatingBody& body, double trim_angle_rad, const Environment& env,
+                             double offset_guess_m = std::numeric_limits<double>::quiet_NaN());
+
 struct GzCurve {
   EquilibriumStatus status = EquilibriumStatus::no_equilibrium;  // worst status over the points
   std::string message;
