@@ -230,7 +230,7 @@ TEST(ProgressiveFloating, AHeelPastTheDeckEdgeIsFollowed) {
 TEST(ProgressiveFloating, ARunStopsAtTheFirstBalanceTheShipCannotFloatAt) {
   // The forward 40 m (μ 0.95) flood through a 2 m² hole in the shell. The barge trims by the head; at 735 s
   // the balance has gone unstable in heel (GM −0.12 m at 10° by the head, the deck forward under water): the
-  // run ends there, a capsize. (Before, a balance with GM < 0 was flown on as a floating position, and the
+  // run ends there, a capsize. (Before, a balance with GM < 0 was taken as a floating position, and the
   // run ran on to 745 s and ended as not_converged.) Every state of the history is one the ship floats at.
   Barge b({box_compartment("F", {60, 100}, {-10, 10}, {0, 10}, 0.95)});
   const fc::DamageCase d{"D", {0}};
