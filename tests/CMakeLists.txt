@@ -55,7 +55,8 @@ target_compile_definitions(test_dynamics PRIVATE FLOODLINE_EXAMPLES="${PROJECT_S
 gtest_discover_tests(test_dynamics PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 add_executable(test_engine engine/calibration_test.cpp engine/study_test.cpp engine/roll_test.cpp engine/criteria_test.cpp
-                           engine/wave_roll_test.cpp engine/flat_faces_ships_test.cpp)
+                           engine/wave_roll_test.cpp engine/flat_faces_ships_test.cpp
+                           engine/capsize_verdicts_test.cpp)
 target_link_libraries(test_engine PRIVATE floodline::io floodline_test_support GTest::gtest_main floodline_warnings)
 target_compile_definitions(test_engine PRIVATE FLOODLINE_EXAMPLES="${PROJECT_SOURCE_DIR}/examples"
                            FLOODLINE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

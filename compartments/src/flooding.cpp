@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 #include "floodline/base/constants.hpp"
@@ -156,6 +157,46 @@ hull::FloatingBody stage_body(const hull::Hull& hull, const std::vector<Compartm
   return b;
 }
 
+UprightCapsize capsizes_from_upright(const hull::FloatingBody& body, const hull::Environment& env,
+                                     const hull::EquilibriumOptions& options) {
+  constexpr double kBranchJump_rad = 5.0 * kDeg;  // a trim jump in one step: another branch (flooding.hpp)
+  hull::TrimLeverPoint last = hull::trim_lever_at(body, 0.0, env);
+  if (last.status != hull::EquilibriumStatus::converged) return {};
+  hull::Attitude upright;  // heel 0, trim and offset at the lever's first stable crossing from level
+  bool found = last.lever_m == 0.0;
+  if (found) upright.offset_m = last.offset_m;
+  const double side = last.lever_m < 0.0 ? 1.0 : -1.0;
+  for (int deg = 1; deg <= 89 && !found; ++deg) {
+    const hull::TrimLeverPoint p = hull::trim_lever_at(body, side * deg * kDeg, env, last.offset_m);
+    if (p.status != hull::EquilibriumStatus::converged) return {};
+    if (p.lever_m * side >= 0.0) {  // turned towards level between the last trim and this one
+      const double f = last.lever_m / (last.lever_m - p.lever_m);
+      upright.trim_angle_rad = last.trim_angle_rad + f * (p.trim_angle_rad - last.trim_angle_rad);
+      upright.offset_m = last.offset_m + f * (p.offset_m - last.offset_m);
+      found = true;
+    }
+    last = p;
+  }
+  if (!found) return {};  // no stable trim upright: pitchpoles' case
+  std::vector<hull::GzPoint> walk;
+  walk.push_back(hull::gz_at_heel(body, 0.0, env, options, &upright));
+  const hull::GzPoint p0 = walk.back();
+  if (p0.status != hull::EquilibriumStatus::converged || p0.gz_m == 0.0 ||
+      std::abs(p0.attitude.trim_angle_rad - upright.trim_angle_rad) > kBranchJump_rad)
+    return {};
+  const double to = p0.gz_m < 0.0 ? 1.0 : -1.0;  // GZ < 0: a moment towards positive heel (starboard)
+  for (int deg = 1; deg <= 89; ++deg) {
+    const double heel = to * deg * kDeg;
+    const std::optional<hull::Attitude> guess = hull::next_gz_guess(walk, heel);
+    const hull::GzPoint p = hull::gz_at_heel(body, heel, env, options, guess ? &*guess : nullptr);
+    if (p.status != hull::EquilibriumStatus::converged || !(to * p.gz_m < 0.0) ||
+        std::abs(p.attitude.trim_angle_rad - walk.back().attitude.trim_angle_rad) > kBranchJump_rad)
+      return {};
+    walk.push_back(p);
+  }
+  return {static_cast<int>(to), walk.front()};
+}
+
 namespace {
 
 // A ship with no floating position found that is unstable in trim at every trim on one side: held upright
@@ -217,6 +258,18 @@ bool solve_stage(const hull::FloatingBody& body, const hull::Environment& env, c
       r.message = std::string("no stable trim between level and 90° by the ") + (by < 0 ? "head" : "stern") +
                   " after flooding (the trimming moment takes it further everywhere): it founders by the " +
                   (by < 0 ? "head" : "stern");
+    } else if (const UprightCapsize c = capsizes_from_upright(body, env, options.equilibrium); c.to != 0) {
+      const char* side = c.to > 0 ? "starboard" : "port";
+      const double trim_deg = c.upright.attitude.trim_angle_rad / kDeg;
+      std::ostringstream m;
+      m.setf(std::ios::fixed);
+      m.precision(1);
+      m << "no stable heel from upright to 90° to " << side
+        << " after flooding: upright, at its first stable trim (" << std::abs(trim_deg) << "° by the "
+        << (trim_deg < 0.0 ? "head" : "stern") << "), GZ " << std::setprecision(3) << c.upright.gz_m
+        << " m heels it to " << side << ", and further at every heel on that side: it capsizes to " << side;
+      r.status = DamageStatus::capsizes;
+      r.message = m.str();
     } else {
       r.status = DamageStatus::no_equilibrium;
       r.message = e.message;

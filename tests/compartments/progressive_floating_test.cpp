@@ -273,3 +273,45 @@ TEST(ProgressiveFloating, AStageUnstableInTrimEverywhereFoundersByThatEnd) {
     EXPECT_GT((forward ? -1 : 1) * ok.equilibrium.attitude.trim_angle_rad, 0.0);  // negative: by the head
   }
 }
+
+TEST(ProgressiveFloating, AShipThatHeelsOverFromUprightCapsizesToThatSide) {
+  // Water held in a wing along the whole barge, |y| 4–10 m: 5 000 m³ heel it over (GZ upright −2.33 m, and
+  // still −0.66 m at 81°: more than the barge's own GZ gives back at any heel short of 90°); 1 000 m³ leave a
+  // balance at a few degrees to that side. Wing to starboard (y < 0) and to port. The barge's level trim is
+  // stable, so the walk starts there: trim 0.
+  const fh::Environment env;
+  for (const double side : {1.0, -1.0}) {  // +1: the wing to starboard
+    const std::array<double, 2> y = side > 0 ? std::array<double, 2>{-10, -4} : std::array<double, 2>{4, 10};
+    Barge b({box_compartment("WING", {0, 100}, y, {0, 10}, 0.95)});
+    const fh::FloatingBody heavy =
+        fc::stage_body(b.hull, b.comps, barge_load(), {{0, false, 5000.0}}, env, {});
+    const fc::UprightCapsize c = fc::capsizes_from_upright(heavy, env);
+    EXPECT_EQ(c.to, static_cast<int>(side));
+    ASSERT_EQ(c.upright.status, fh::EquilibriumStatus::converged);
+    EXPECT_EQ(c.upright.heel_rad, 0.0);
+    // The level trim (the barge is symmetric fore and aft), where GZ heels it towards the wing.
+    EXPECT_NEAR(c.upright.attitude.trim_angle_rad, 0.0, 1e-9);
+    EXPECT_LT(side * c.upright.gz_m, -1.0);
+    // Held at every heel on that side, GZ heels it further (what the verdict reads, at 5° steps here).
+    for (int deg = 5; deg <= 85; deg += 5)
+      EXPECT_LT(side * fh::gz_at_heel(heavy, side * deg * kDeg, env).gz_m, 0.0) << deg;
+    // flood_stage tells the same ship capsizes (by whichever scan decides it first).
+    const fc::DamageResult r =
+        fc::flood_stage({b.hull, b.comps, {}, {}}, barge_load(), {"D", {0}}, {{0, false, 5000.0}});
+    EXPECT_EQ(r.status, fc::DamageStatus::capsizes) << r.message;
+
+    const fh::FloatingBody light =
+        fc::stage_body(b.hull, b.comps, barge_load(), {{0, false, 1000.0}}, env, {});
+    EXPECT_EQ(fc::capsizes_from_upright(light, env).to, 0);
+    const fc::DamageResult ok =
+        fc::flood_stage({b.hull, b.comps, {}, {}}, barge_load(), {"D", {0}}, {{0, false, 1000.0}});
+    ASSERT_EQ(ok.status, fc::DamageStatus::survives) << ok.message;
+    EXPECT_GT(side * ok.equilibrium.attitude.heel_rad, 1 * kDeg);  // heeled towards the wing
+  }
+  // No stable trim upright (the pitchpole case above): not this verdict's to give.
+  Barge fwd({box_compartment("END", {60, 100}, {-10, 10}, {0, 10}, 0.95)});
+  EXPECT_EQ(fc::capsizes_from_upright(
+                fc::stage_body(fwd.hull, fwd.comps, barge_load(), {{0, false, 5000.0}}, env, {}), env)
+                .to,
+            0);
+}

@@ -125,6 +125,22 @@ bool has_floating_position(const DamageResult& r);
 // (progressive.hpp).
 bool holds_floating_position(const hull::Equilibrium& e);
 
+// Where no floating position is found: whether the ship heels over from upright. Held at heel 0, its trim
+// settles at the first stable trim from level (hull::trim_lever_at scanned in 1° steps the way it pushes,
+// until it turns towards level). If GZ there heels it to one side, and at every heel on that side to 89°
+// (1° steps, free trim, each point started from the last ones) heels it further, no balance is reached from
+// upright and it capsizes to that side, whatever the other side holds (a balance there lies beyond upright,
+// against the moment). `to` is +1 for starboard (heel positive), −1 for port, 0 when it is not so, when a
+// point cannot be computed, or when the trim leaves the branch it started on (a jump of more than 5° in one
+// step: a fold of the free-trim solution). Like any scan it reads signs at its steps: a balance and its
+// unstable twin within one step of each other are not seen. `upright` is the point it starts from.
+struct UprightCapsize {
+  int to = 0;
+  hull::GzPoint upright;
+};
+UprightCapsize capsizes_from_upright(const hull::FloatingBody& body, const hull::Environment& env,
+                                     const hull::EquilibriumOptions& options = {});
+
 // Whether breached room `room` is a tank for SOLAS II-1/7-3.1 (permeability 0 or 0.95, whichever is more
 // severe): a liquid or liquid-cargo space, or a room `lc` fills. With
 // FloodingOptions::breached_tanks_keep_liquid such a room is taken as intact (μ = 0, its liquid kept);
