@@ -157,32 +157,65 @@ hull::FloatingBody stage_body(const hull::Hull& hull, const std::vector<Compartm
   return b;
 }
 
-UprightCapsize capsizes_from_upright(const hull::FloatingBody& body, const hull::Environment& env,
-                                     const hull::EquilibriumOptions& options) {
-  constexpr double kBranchJump_rad = 5.0 * kDeg;  // a trim jump in one step: another branch (flooding.hpp)
+namespace {
+
+// The trimming lever held upright (heel 0; hull::trim_lever_at, positive towards level), scanned from level
+// in 1° steps the way it pushes there, to the first trim where it turns back towards level: the first stable
+// trim from level. `complete`: every point was computed (else nothing is decided). `side`: +1 where the lever
+// at level takes the trim by the stern, −1 by the head. `stable`: the attitude at that crossing (trim and
+// offset interpolated between the two points around it); none when it pushes further at every trim to 89°.
+struct UprightTrimScan {
+  bool complete = false;
+  int side = 0;
+  std::optional<hull::Attitude> stable;
+};
+UprightTrimScan scan_upright_trim(const hull::FloatingBody& body, const hull::Environment& env) {
+  UprightTrimScan scan;
   hull::TrimLeverPoint last = hull::trim_lever_at(body, 0.0, env);
-  if (last.status != hull::EquilibriumStatus::converged) return {};
-  hull::Attitude upright;  // heel 0, trim and offset at the lever's first stable crossing from level
-  bool found = last.lever_m == 0.0;
-  if (found) upright.offset_m = last.offset_m;
-  const double side = last.lever_m < 0.0 ? 1.0 : -1.0;
-  for (int deg = 1; deg <= 89 && !found; ++deg) {
-    const hull::TrimLeverPoint p = hull::trim_lever_at(body, side * deg * kDeg, env, last.offset_m);
-    if (p.status != hull::EquilibriumStatus::converged) return {};
-    if (p.lever_m * side >= 0.0) {  // turned towards level between the last trim and this one
+  if (last.status != hull::EquilibriumStatus::converged || !std::isfinite(last.lever_m)) return scan;
+  scan.side = last.lever_m < 0.0 ? 1 : -1;
+  if (last.lever_m == 0.0) {  // balanced at level
+    scan.complete = true;
+    scan.stable = hull::Attitude{0.0, 0.0, last.offset_m};
+    return scan;
+  }
+  for (int deg = 1; deg <= 89; ++deg) {
+    const hull::TrimLeverPoint p = hull::trim_lever_at(body, scan.side * deg * kDeg, env, last.offset_m);
+    if (p.status != hull::EquilibriumStatus::converged || !std::isfinite(p.lever_m)) return scan;
+    if (p.lever_m * scan.side >= 0.0) {  // turned towards level between the last trim and this one
       const double f = last.lever_m / (last.lever_m - p.lever_m);
-      upright.trim_angle_rad = last.trim_angle_rad + f * (p.trim_angle_rad - last.trim_angle_rad);
-      upright.offset_m = last.offset_m + f * (p.offset_m - last.offset_m);
-      found = true;
+      scan.stable = hull::Attitude{0.0, last.trim_angle_rad + f * (p.trim_angle_rad - last.trim_angle_rad),
+                                   last.offset_m + f * (p.offset_m - last.offset_m)};
+      break;
     }
     last = p;
   }
-  if (!found) return {};  // no stable trim upright: pitchpoles' case
+  scan.complete = true;
+  return scan;
+}
+
+// A ship with no floating position found that is unstable in trim at every trim on one side: held upright,
+// its trimming lever pushes it away from level at level and at every trim angle to 89° on that side. Then no
+// balance short of standing on end exists there, and none on the other side is reached from level: it
+// founders (pitchpoles) by the head (−1, trim angle negative) or the stern (+1). 0 when it is not so, or a
+// point cannot be computed.
+int pitchpoles(const hull::FloatingBody& body, const hull::Environment& env) {
+  const UprightTrimScan scan = scan_upright_trim(body, env);
+  return scan.complete && !scan.stable ? scan.side : 0;
+}
+
+}  // namespace
+
+UprightCapsize capsizes_from_upright(const hull::FloatingBody& body, const hull::Environment& env,
+                                     const hull::EquilibriumOptions& options) {
+  constexpr double kBranchJump_rad = 5.0 * kDeg;  // a trim jump in one step: another branch (flooding.hpp)
+  const UprightTrimScan scan = scan_upright_trim(body, env);
+  if (!scan.stable) return {};  // not computed, or no stable trim upright: pitchpoles' case
   std::vector<hull::GzPoint> walk;
-  walk.push_back(hull::gz_at_heel(body, 0.0, env, options, &upright));
+  walk.push_back(hull::gz_at_heel(body, 0.0, env, options, &*scan.stable));
   const hull::GzPoint p0 = walk.back();
   if (p0.status != hull::EquilibriumStatus::converged || p0.gz_m == 0.0 ||
-      std::abs(p0.attitude.trim_angle_rad - upright.trim_angle_rad) > kBranchJump_rad)
+      std::abs(p0.attitude.trim_angle_rad - scan.stable->trim_angle_rad) > kBranchJump_rad)
     return {};
   const double to = p0.gz_m < 0.0 ? 1.0 : -1.0;  // GZ < 0: a moment towards positive heel (starboard)
   for (int deg = 1; deg <= 89; ++deg) {
@@ -198,24 +231,6 @@ UprightCapsize capsizes_from_upright(const hull::FloatingBody& body, const hull:
 }
 
 namespace {
-
-// A ship with no floating position found that is unstable in trim at every trim on one side: held upright
-// (heel 0), its trimming lever (hull::trim_lever_at, positive towards level) pushes it away from level at
-// level and at every trim angle to 89° on that side, in 1° steps. Then no balance short of standing on end
-// exists there, and none on the other side is reached from level: it founders (pitchpoles) by the head
-// (−1, trim angle negative) or the stern (+1). 0 when it is not so, or a point cannot be computed.
-int pitchpoles(const hull::FloatingBody& body, const hull::Environment& env) {
-  const hull::TrimLeverPoint level = hull::trim_lever_at(body, 0.0, env);
-  if (level.status != hull::EquilibriumStatus::converged || level.lever_m == 0.0) return 0;
-  const double side = level.lever_m < 0.0 ? 1.0 : -1.0;  // the lever pushes a trim on this side further
-  double offset = level.offset_m;
-  for (int deg = 1; deg <= 89; ++deg) {
-    const hull::TrimLeverPoint p = hull::trim_lever_at(body, side * deg * kDeg, env, offset);
-    if (p.status != hull::EquilibriumStatus::converged || !(p.lever_m * side < 0.0)) return 0;
-    offset = p.offset_m;
-  }
-  return side < 0.0 ? -1 : 1;
-}
 
 // Solves the stage's floating position; when there is none, tells a capsize (no stable heel anywhere) from a
 // solver failure. True when the equilibrium converged and the stage goes on to its GZ curve.
