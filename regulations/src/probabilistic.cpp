@@ -60,6 +60,32 @@ void SubdivisionData::validate() const {
       throw InputError("subdivision.persons", "a passenger ship needs N1 and N2 (SOLAS 2009 R)",
                        "give subdivision.persons: {n1, n2}");
   }
+  for (std::size_t i = 0; i < immersion_limits.size(); ++i) {
+    const ImmersionLimit& l = immersion_limits[i];
+    const std::string at = "subdivision.immersion_limits[" + std::to_string(i) + "]";
+    if (l.name.empty()) throw InputError(at + ".name", "an immersion limit needs a name", "name it");
+    for (std::size_t j = 0; j < i; ++j)
+      if (immersion_limits[j].name == l.name)
+        throw InputError(at + ".name", "immersion limit '" + l.name + "' is defined twice", "rename one");
+    if (l.points_m.empty())
+      throw InputError(at + ".points_m", "immersion limit '" + l.name + "' has no points",
+                       "give at least one point [x, y, z] in metres");
+    for (const Eigen::Vector3d& p : l.points_m)
+      if (!p.allFinite())
+        throw InputError(at + ".points_m", "a point of immersion limit '" + l.name + "' is not finite",
+                         "give [x, y, z] in metres");
+  }
+}
+
+const ImmersionLimit* immersed_limit(const std::vector<ImmersionLimit>& limits, const hull::Attitude& a,
+                                     bool every_stage_only) {
+  const Eigen::Vector3d n = hull::attitude_normal(a.heel_rad, a.trim_angle_rad);
+  for (const ImmersionLimit& l : limits) {
+    if (every_stage_only && l.stages != ImmersionStages::every_stage) continue;
+    for (const Eigen::Vector3d& p : l.points_m)
+      if (n.dot(p) < a.offset_m) return &l;
+  }
+  return nullptr;
 }
 
 void IndexOptions::validate() const {
@@ -326,6 +352,12 @@ double s_factor(const fc::DamageResult& r, const std::vector<fc::Opening>& openi
       why = "opening " + openings[k].name + " under the final waterline (7-2.5.2.1)";
       return 0.0;
     }
+  // Reg. 7-2.5.2.2 and 7-2.5.3: a point that must stay dry under the final waterline.
+  if (const ImmersionLimit* l = immersed_limit(d.immersion_limits, r.equilibrium.attitude, false)) {
+    why = "immersion limit " + l->name + " under the final waterline (" +
+          (l->stages == ImmersionStages::final_stage ? "7-2.5.2.2" : "7-2.5.3") + ")";
+    return 0.0;
+  }
   const bool roro = involves_roro_space(set, cs);
   const double theta_e = std::abs(r.equilibrium.attitude.heel_rad) * kDegPerRad;
   const double range = r.range_rad * kDegPerRad;
@@ -465,6 +497,8 @@ void evaluate_task(Task& task, const fc::Arrangement& ship, const fc::LoadingCon
   // that end with water join the final set; the stages give s_intermediate where the rule applies.
   std::vector<std::size_t> final_set = task.set;
   double s_int = 1.0;
+  std::string
+      stage_limit;  // Reg. 7-2.5.3: an every-stage immersion limit under an intermediate stage's waterline
   if (!d.flood_openings.empty()) {
     const fc::DamageCase dc{"", task.set};
     const fc::FloodingNetwork net = fc::damage_network(cs, dc, d.flood_openings);
@@ -477,6 +511,13 @@ void evaluate_task(Task& task, const fc::Arrangement& ship, const fc::LoadingCon
       po.flooding.stop_gz_m = 0.05;
       const fc::ProgressiveFlooding run = fc::flood_progressive(ship, lc, dc, net, po);
       if (intermediate_applies) s_int = assess_intermediate_stages(run, d.type).s_intermediate;
+      for (std::size_t k = 0; k + 1 < run.stages.size() && stage_limit.empty(); ++k) {
+        const fc::DamageResult& sr = run.stages[k].result;
+        if (!fc::has_floating_position(sr)) continue;
+        if (const ImmersionLimit* l = immersed_limit(d.immersion_limits, sr.equilibrium.attitude, true))
+          stage_limit = "immersion limit " + l->name + " under the waterline of stage '" +
+                        run.stages[k].label + "' (7-2.5.3)";
+      }
       task.equalisation_time_s = run.equalisation_time_s;
       if (!run.stages.empty() && run.status == fc::ProgressiveStatus::settled)
         for (std::size_t i = 0; i < net.rooms.size(); ++i)
@@ -514,6 +555,10 @@ void evaluate_task(Task& task, const fc::Arrangement& ship, const fc::LoadingCon
   }
   if (s_int < s) why += std::string(why.empty() ? "" : ", ") + "intermediate stage (7-2.2)";
   task.s = std::min(s, s_int);  // Reg. 7-2.1: s = min(s_intermediate, s_final · s_mom)
+  if (!stage_limit.empty()) {
+    task.s = 0.0;
+    why += (why.empty() ? "" : ", ") + stage_limit;
+  }
   task.s_reason = why;
   task.governing = {r->status, r->equilibrium.attitude.heel_rad, r->gz_max_m, r->range_rad, r->stopped_early};
 }
@@ -574,6 +619,7 @@ IndexResult attained_subdivision_index(const fc::Arrangement& ship, const Initia
   const fc::LoadingCondition* lcs[3] = {ic.ds, ic.dp, ic.dl};
   const fc::Draught which[3] = {fc::Draught::ds, fc::Draught::dp, fc::Draught::dl};
   double draft[3], displacement[3];
+  hull::Attitude intact[3];
   for (int k = 0; k < 3; ++k) {
     const hull::FloatingBody body = fc::intact_body(hull, cs, *lcs[k]);
     const hull::Equilibrium e = hull::solve_equilibrium(body, env);
@@ -592,6 +638,7 @@ IndexResult attained_subdivision_index(const fc::Arrangement& ship, const Initia
     }
     draft[k] = draught_at_mid_ls_m(e, hull.particulars(), d);
     displacement[k] = e.displacement_t;
+    intact[k] = e.attitude;
     result.partial[k] = {which[k], lcs[k]->name, draft[k], 0.0,
                          partial_index_floor(d.type) * result.required_index};
   }
@@ -607,6 +654,16 @@ IndexResult attained_subdivision_index(const fc::Arrangement& ship, const Initia
         "openings: no unprotected or weathertight openings are given, so no s is reduced by an opening "
         "under the waterline (SOLAS II-1/7-2.5.2.1) or ending the range (7-2.3): the index is optimistic if "
         "the ship has vents, air pipes, doors or hatches");
+  // An immersion limit under an intact waterline already makes every case of that condition s = 0: most
+  // likely a point given in the wrong axes (y positive to port, z from the keel) or units.
+  for (int k = 0; k < 3; ++k)
+    if (const ImmersionLimit* l = immersed_limit(d.immersion_limits, intact[k], false))
+      result.warnings.push_back(
+          "subdivision.immersion_limits: '" + l->name + "' is under the intact waterline of " +
+          std::string(k == 0   ? "ds"
+                      : k == 1 ? "dp"
+                               : "dl") +
+          " (load case '" + lcs[k]->name + "'), so every case of that condition has s = 0: check its points");
   std::vector<fc::Placement> placements;
   for (const auto& c : cs) placements.push_back(fc::place(c, hull, d.zones_x_m, draft[0]));
   const bool symmetric = arrangement_is_symmetric(cs, d.breadth_m);
@@ -692,6 +749,13 @@ IndexResult attained_subdivision_index(const fc::Arrangement& ship, const Initia
     }
     std::vector<Fingerprint> room(cs.size());
     for (std::size_t i = 0; i < cs.size(); ++i) room[i] = compartment_fingerprint(cs[i]);
+    context.word(d.immersion_limits.size());
+    for (const ImmersionLimit& l : d.immersion_limits) {
+      context.text(l.name);
+      context.word(static_cast<std::uint64_t>(l.stages));
+      context.word(l.points_m.size());
+      for (const Eigen::Vector3d& p : l.points_m) add_vector(context, p);
+    }
     context.word(d.flood_openings.size());
     for (const fc::FloodOpening& o : d.flood_openings) {
       context.text(o.name);

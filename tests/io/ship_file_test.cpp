@@ -409,3 +409,38 @@ TEST(ShipFile, LppMustFitTheHull) {
       write("lpp3.yaml", replace(base, "  box: {length_m: 100, breadth_m: 20, depth_m: 10}\n",
                                  "  box: {length_m: 100, breadth_m: 20, depth_m: 10}\n  lpp_m: 96\n"))));
 }
+
+TEST(ShipFile, ImmersionLimitsLoadAndTheirErrorsNameTheKey) {
+  const std::string with =
+      replace(kMinimum, "  initial_conditions: {ds: LC, dp: LC, dl: LC}\n",
+              "  initial_conditions: {ds: LC, dp: LC, dl: LC}\n"
+              "  immersion_limits:\n"
+              "    - {name: route, stages: final, points_m: [[10, 9, 10], [90, -9, 10]]}\n"
+              "    - {name: hatch, stages: every, points_m: [[50, 0, 10]]}\n");
+  const fe::Ship s = floodline::io::load_ship(write("limits.yaml", with));
+  ASSERT_TRUE(s.subdivision.has_value());
+  const auto& limits = s.subdivision->data.immersion_limits;
+  ASSERT_EQ(limits.size(), 2u);
+  EXPECT_EQ(limits[0].name, "route");
+  EXPECT_EQ(limits[0].stages, floodline::regulations::ImmersionStages::final_stage);
+  ASSERT_EQ(limits[0].points_m.size(), 2u);
+  EXPECT_EQ(limits[0].points_m[1], Eigen::Vector3d(90, -9, 10));
+  EXPECT_EQ(limits[1].stages, floodline::regulations::ImmersionStages::every_stage);
+
+  const std::string stages = error_of("stages.yaml", replace(with, "stages: every", "stages: all"));
+  EXPECT_NE(stages.find("stages.yaml:26"), std::string::npos) << stages;
+  EXPECT_NE(stages.find("subdivision.immersion_limits[1].stages"), std::string::npos) << stages;
+  EXPECT_NE(stages.find("use final"), std::string::npos) << stages;
+  const std::string point = error_of("point.yaml", replace(with, "[[50, 0, 10]]", "[[50, 0]]"));
+  EXPECT_NE(point.find("subdivision.immersion_limits[1].points_m[0]"), std::string::npos) << point;
+  EXPECT_NE(point.find("[x, y, z]"), std::string::npos) << point;
+  EXPECT_NE(error_of("twice.yaml", replace(with, "name: hatch", "name: route")).find("defined twice"),
+            std::string::npos);
+  EXPECT_NE(error_of("empty.yaml", replace(with, "[[50, 0, 10]]", "[]")).find("non-empty list"),
+            std::string::npos);
+  EXPECT_NE(error_of("nan.yaml", replace(with, "[[50, 0, 10]]", "[[50, 0, .nan]]")).find("not a number"),
+            std::string::npos);
+  EXPECT_NE(error_of("key.yaml", replace(with, "stages: every,", "stages: every, leads_to: C1,"))
+                .find("unknown key 'leads_to'"),
+            std::string::npos);
+}

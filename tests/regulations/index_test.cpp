@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "floodline/base/error.hpp"
 #include "floodline/regulations/probabilistic.hpp"
@@ -256,6 +257,81 @@ TEST(Index, WeathertightOpeningUnderTheFinalWaterlineGivesSZero) {
   EXPECT_NEAR(watertight.attained_index, 0.8655003157, 1e-9);
 }
 
+TEST(Index, ImmersionLimitUnderTheFinalWaterlineGivesSZero) {
+  // SOLAS II-1/7-2.5.2.2 and 7-2.5.3: a point that must stay dry. Every hold flooded sinks the box amidships
+  // from 4 m to 5.3 m or more, so a point at 4.5 m there is under every final waterline and A is 0; one at
+  // 9.9 m is under none and A is that of no limits, bit for bit.
+  FourZoneShip plain(1.0);
+  const fr::IndexResult none = plain.index();
+  ASSERT_NEAR(none.attained_index, 0.8655003157, 1e-9);
+  auto with_limit = [](double z_m, fr::ImmersionStages stages) {
+    FourZoneShip b(1.0);
+    b.data.immersion_limits = {{"route", {{50, 0, z_m}}, stages}};
+    return b.index();
+  };
+  const fr::IndexResult low = with_limit(4.5, fr::ImmersionStages::final_stage);
+  EXPECT_EQ(low.attained_index, 0.0);
+  int by_limit = 0;  // the cases that float get s = 0 from the limit; the others capsize or sink
+  for (std::size_t i = 0; i < low.results.size(); ++i) {
+    const std::string& why = low.results[i].levels.front().s_reason;
+    const std::string& was = none.results[i].levels.front().s_reason;
+    if (none.results[i].s > 0.0) {
+      EXPECT_EQ(why, "immersion limit route under the final waterline (7-2.5.2.2)") << i;
+      ++by_limit;
+    } else {
+      EXPECT_EQ(why, was) << i;
+    }
+  }
+  EXPECT_GT(by_limit, 0);
+  EXPECT_EQ(low.warnings, none.warnings);  // above the intact waterline: no warning
+  const fr::IndexResult every = with_limit(4.5, fr::ImmersionStages::every_stage);
+  EXPECT_EQ(every.attained_index, 0.0);
+  for (std::size_t i = 0; i < every.results.size(); ++i) {
+    if (none.results[i].s > 0.0) {
+      EXPECT_EQ(every.results[i].levels.front().s_reason,
+                "immersion limit route under the final waterline (7-2.5.3)");
+    }
+  }
+  const fr::IndexResult high = with_limit(9.9, fr::ImmersionStages::every_stage);
+  EXPECT_EQ(high.attained_index, none.attained_index);
+  // Under the intact waterline (4 m): every case s = 0, and a warning that says so for each condition.
+  const fr::IndexResult wet = with_limit(3.0, fr::ImmersionStages::final_stage);
+  EXPECT_EQ(wet.attained_index, 0.0);
+  EXPECT_EQ(std::count_if(wet.warnings.begin(), wet.warnings.end(),
+                          [](const std::string& w) {
+                            return w.find("'route' is under the intact waterline") != std::string::npos;
+                          }),
+            3);
+}
+
+TEST(Index, ImmersionLimitsAreInTheCacheKey) {
+  // A design study's cache must not hand a variant with an immersion limit the s of one without.
+  FourZoneShip b(1.0);
+  fr::FloodingCache cache;
+  fr::IndexOptions o;
+  o.cache = &cache;
+  const fr::IndexResult none =
+      fr::attained_subdivision_index({b.hull, b.comps, {}, {}}, {&b.lc, &b.lc, &b.lc}, b.data, o);
+  const std::size_t hits = cache.hits();
+  b.data.immersion_limits = {{"route", {{50, 0, 4.5}}, fr::ImmersionStages::final_stage}};
+  const fr::IndexResult with =
+      fr::attained_subdivision_index({b.hull, b.comps, {}, {}}, {&b.lc, &b.lc, &b.lc}, b.data, o);
+  EXPECT_GT(none.attained_index, 0.8);
+  EXPECT_EQ(with.attained_index, 0.0);
+  EXPECT_EQ(cache.hits(), hits);  // nothing reused
+}
+
+TEST(Index, BadImmersionLimitIsAnInputError) {
+  FourZoneShip b(1.0);
+  b.data.immersion_limits = {{"route", {}, fr::ImmersionStages::final_stage}};
+  EXPECT_THROW(b.index(), floodline::InputError);
+  b.data.immersion_limits = {{"route", {{50, 0, 9}}, fr::ImmersionStages::final_stage},
+                             {"route", {{60, 0, 9}}, fr::ImmersionStages::final_stage}};
+  EXPECT_THROW(b.index(), floodline::InputError);
+  b.data.immersion_limits = {{"route", {{50, 0, std::nan("")}}, fr::ImmersionStages::final_stage}};
+  EXPECT_THROW(b.index(), floodline::InputError);
+}
+
 namespace {
 
 // Box 100 × 20 × 10 m at T 5 m, KG 6 m, wing tanks WS/WP (x 40–60, |y| 6–10) joined by a duct.
@@ -317,6 +393,50 @@ TEST(Index, CrossFloodingBeyondTenMinutesGivesSZeroUnder2020) {
   EXPECT_EQ(c2009.final_set.size(), 1u);
   EXPECT_GT(c2009.theta_e_deg, 5.0);
   EXPECT_GT(c2009.s, 0.9);
+}
+
+TEST(Index, EveryStageImmersionLimitUnderAnIntermediateWaterlineGivesSZero) {
+  // Reg. 7-2.5.3 counts every stage: the wing tank flooding alone before the duct equalises heels the barge
+  // towards it, and a point on that side's deck edge goes under at that stage though the final, upright
+  // waterline leaves it dry. A final-stage limit there (7-2.5.2.2) does not count.
+  CrossFloodedBarge probe(0.3);
+  const fr::CaseResult base = probe.wing_case(fr::Edition::solas2009);
+  ASSERT_EQ(base.s, 1.0);
+  // The stages as the index runs them: the one wing tank (the case's first set) flooded in time.
+  const std::size_t breached = base.levels.front().governing.front();
+  fc::ProgressiveFloodingOptions po;
+  po.duration_s = fr::IndexOptions{}.flooding_time_s;
+  po.dt_s = fr::IndexOptions{}.flooding_dt_s;
+  const fc::DamageCase dc{"wing", {breached}};
+  const fc::ProgressiveFlooding run =
+      fc::flood_progressive({probe.hull, probe.comps, {}, {}}, probe.lc, dc,
+                            fc::damage_network(probe.comps, dc, probe.data.flood_openings), po);
+  ASSERT_GE(run.stages.size(), 2u);
+  // The deck edge amidships on the breached side; its height over each stage's waterline.
+  const Eigen::Vector3d edge(50.0, probe.comps[breached].bounds.y_m[0] > 0 ? 10.0 : -10.0, 0.0);
+  auto depth_below = [&](const fh::Attitude& a) {  // how far under the plane the edge's foot is
+    return a.offset_m - fh::attitude_normal(a.heel_rad, a.trim_angle_rad).dot(edge);
+  };
+  double highest = 0.0;  // the waterline's height at the edge, m (the normal is within 10° of vertical)
+  for (std::size_t k = 0; k + 1 < run.stages.size(); ++k)
+    highest = std::max(highest, depth_below(run.stages[k].result.equilibrium.attitude));
+  const double final_height = depth_below(run.stages.back().result.equilibrium.attitude);
+  ASSERT_GT(highest, final_height + 0.2);  // the intermediate waterline stands clearly higher there
+  const Eigen::Vector3d point = edge + Eigen::Vector3d(0, 0, 0.5 * (highest + final_height));
+  for (const auto stages : {fr::ImmersionStages::every_stage, fr::ImmersionStages::final_stage}) {
+    CrossFloodedBarge b(0.3);
+    b.data.immersion_limits = {{"escape hatch", {point}, stages}};
+    const fr::CaseResult c = b.wing_case(fr::Edition::solas2009);
+    if (stages == fr::ImmersionStages::every_stage) {
+      EXPECT_EQ(c.s, 0.0);
+      EXPECT_NE(c.levels.front().s_reason.find("immersion limit escape hatch under the waterline of stage '"),
+                std::string::npos)
+          << c.levels.front().s_reason;
+      EXPECT_NE(c.levels.front().s_reason.find("(7-2.5.3)"), std::string::npos);
+    } else {
+      EXPECT_EQ(c.s, 1.0) << c.levels.front().s_reason;
+    }
+  }
 }
 
 namespace {

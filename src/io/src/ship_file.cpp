@@ -630,6 +630,48 @@ void read_flood_openings(MapReader& top, const std::string& path, Ship& ship) {
 
 // `subdivision:` (docs/ship-file.md): zones, initial conditions (load cases by name), edition, sides,
 // persons, wind and survival craft; the regulation validates what it needs.
+// `subdivision.immersion_limits`: points that must stay dry (SOLAS II-1/7-2.5.2.2 and 7-2.5.3).
+void read_immersion_limits(MapReader& r, const std::string& path, regulations::SubdivisionData& data) {
+  const YAML::Node limits = r.child("immersion_limits", false);
+  if (!limits) return;
+  if (!limits.IsSequence())
+    throw InputError(where(path, limits, "subdivision.immersion_limits"),
+                     "expected a list of immersion limits",
+                     "write `- {name: ..., stages: final, points_m: [[x, y, z], ...]}`");
+  for (std::size_t i = 0; i < limits.size(); ++i) {
+    MapReader l(limits[i], path, "subdivision.immersion_limits[" + std::to_string(i) + "]");
+    regulations::ImmersionLimit lim;
+    lim.name = l.name("name");
+    for (const auto& earlier : data.immersion_limits)
+      if (earlier.name == lim.name)
+        throw InputError(l.where_key("name"), "immersion limit '" + lim.name + "' is defined twice",
+                         "rename one");
+    const std::string stages = l.text("stages");
+    if (stages == "final")
+      lim.stages = regulations::ImmersionStages::final_stage;
+    else if (stages == "every")
+      lim.stages = regulations::ImmersionStages::every_stage;
+    else
+      throw InputError(l.where_key("stages"), "unknown stages '" + stages + "'",
+                       "use final (SOLAS II-1/7-2.5.2.2: evacuation routes on the bulkhead deck) or every "
+                       "(7-2.5.3: escape hatches, controls, unclosed piping and ducts)");
+    const YAML::Node pts = l.child("points_m");
+    const std::string key = l.key_path("points_m");
+    if (!pts.IsSequence() || pts.size() == 0)
+      throw InputError(where(path, pts, key), "expected a non-empty list of points",
+                       "write [[x, y, z], ...] in metres");
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      const std::string at = key + "[" + std::to_string(k) + "]";
+      if (!pts[k].IsSequence() || pts[k].size() != 3)
+        throw InputError(where(path, pts[k], at), "expected a point [x, y, z]", "write [x, y, z] in metres");
+      lim.points_m.emplace_back(l.to_number(pts[k][0], at), l.to_number(pts[k][1], at),
+                                l.to_number(pts[k][2], at));
+    }
+    l.finish();
+    data.immersion_limits.push_back(std::move(lim));
+  }
+}
+
 void read_subdivision(MapReader& top, const std::string& path, const std::set<std::string>& names,
                       Ship& ship) {
   const YAML::Node sub = top.child("subdivision", false);
@@ -701,6 +743,7 @@ void read_subdivision(MapReader& top, const std::string& path, const std::set<st
     data.lateral_area_lever_m = w.positive("lever_m");
     w.finish();
   }
+  read_immersion_limits(r, path, data);
   r.finish();
   // The regulation's own checks (zones increasing and spanning Ls, persons for a passenger ship), with the
   // ship file's line of the subdivision section.

@@ -31,6 +31,25 @@ struct GeneratedCase {
 
 enum class SideCombination { mean, worse };
 
+// Points that must stay out of the water: MSC.1/Circ.1226 on Reg. 7-2 calls them immersion limits. Any one
+// of them under the waterline makes s = 0, in the final stage only (Reg. 7-2.5.2.2: a part of the bulkhead
+// deck that is a horizontal evacuation route, on a passenger ship) or in every stage, intermediate ones
+// included (Reg. 7-2.5.3: a vertical escape hatch in the bulkhead deck, the controls of watertight doors,
+// equalisation devices and valves worked from above it, piping and ducts through a watertight boundary
+// without a watertight closure at each). The index's intermediate stages are those of a set flooded in time
+// (SubdivisionData::flood_openings). Unlike an opening, an immersion limit lets no water in and does not end
+// the range.
+enum class ImmersionStages { final_stage, every_stage };
+struct ImmersionLimit {
+  std::string name;
+  std::vector<Eigen::Vector3d> points_m;  // ship axes (interfaces.md), m
+  ImmersionStages stages = ImmersionStages::final_stage;
+};
+// The first limit with a point under the plane of `a` (among the every-stage ones only, with
+// `every_stage_only`), or none.
+const ImmersionLimit* immersed_limit(const std::vector<ImmersionLimit>& limits, const hull::Attitude& a,
+                                     bool every_stage_only);
+
 struct SubdivisionData {
   ShipType type = ShipType::cargo;
   Edition edition = Edition::solas2009;
@@ -49,6 +68,7 @@ struct SubdivisionData {
   // with cross-flooding devices under SOLAS 2020.
   std::vector<compartments::FloodOpening> flood_openings;
   SideCombination sides = SideCombination::mean;  // Reg. 7.5: mean of port and starboard, or the worse side
+  std::vector<ImmersionLimit> immersion_limits;   // Reg. 7-2.5.2.2 and 7-2.5.3 (above)
   void validate() const;  // throws InputError (zones not increasing, Ls <= 0, missing persons...)
 };
 
