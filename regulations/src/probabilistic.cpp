@@ -100,18 +100,95 @@ double required_index(const SubdivisionData& d) {
   return required_index_passenger_2009(d.ls_m, *d.persons_n1, *d.persons_n2);
 }
 
-bool arrangement_is_symmetric(const std::vector<fc::Compartment>& cs, double breadth) {
+namespace {
+
+// Each compartment's mirror image about the centreline (arrangement_is_symmetric), or nothing where one has
+// none. `missing` is told the first without.
+std::optional<std::vector<std::size_t>> mirror_compartments(const std::vector<fc::Compartment>& cs,
+                                                            double breadth, std::string* missing = nullptr) {
   const double tol = 1e-6 * breadth;
   auto near = [&](double a, double b) { return std::abs(a - b) <= tol; };
-  for (const auto& a : cs) {
+  std::vector<std::size_t> mirror(cs.size());
+  for (std::size_t i = 0; i < cs.size(); ++i) {
+    const fc::Compartment& a = cs[i];
     bool found = false;
-    for (const auto& b : cs)
-      found |= near(a.bounds.x_m[0], b.bounds.x_m[0]) && near(a.bounds.x_m[1], b.bounds.x_m[1]) &&
-               near(a.bounds.z_m[0], b.bounds.z_m[0]) && near(a.bounds.z_m[1], b.bounds.z_m[1]) &&
-               near(a.bounds.y_m[0], -b.bounds.y_m[1]) && near(a.bounds.y_m[1], -b.bounds.y_m[0]);
-    if (!found) return false;
+    for (std::size_t j = 0; j < cs.size() && !found; ++j) {
+      const fc::Compartment& b = cs[j];
+      found = near(a.bounds.x_m[0], b.bounds.x_m[0]) && near(a.bounds.x_m[1], b.bounds.x_m[1]) &&
+              near(a.bounds.z_m[0], b.bounds.z_m[0]) && near(a.bounds.z_m[1], b.bounds.z_m[1]) &&
+              near(a.bounds.y_m[0], -b.bounds.y_m[1]) && near(a.bounds.y_m[1], -b.bounds.y_m[0]) &&
+              a.type == b.type && a.permeability.ds == b.permeability.ds &&
+              a.permeability.dp == b.permeability.dp && a.permeability.dl == b.permeability.dl;
+      if (found) mirror[i] = j;
+    }
+    if (!found) {
+      if (missing) *missing = "compartment " + a.name + " has no mirror image about the centreline";
+      return std::nullopt;
+    }
   }
-  return true;
+  return mirror;
+}
+
+}  // namespace
+
+bool arrangement_is_symmetric(const std::vector<fc::Compartment>& cs, double breadth) {
+  return mirror_compartments(cs, breadth).has_value();
+}
+
+std::string index_asymmetry(const fc::Arrangement& ship, const InitialConditions& ic,
+                            const SubdivisionData& d) {
+  std::string why;
+  const auto mirror = mirror_compartments(ship.compartments, d.breadth_m, &why);
+  if (!mirror) return why;
+  const double tol = 1e-6 * d.breadth_m;
+  auto mirrored = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return std::abs(a.x() - b.x()) <= tol && std::abs(a.y() + b.y()) <= tol && std::abs(a.z() - b.z()) <= tol;
+  };
+  auto room = [&](int k) { return k < 0 ? k : static_cast<int>((*mirror)[static_cast<std::size_t>(k)]); };
+  for (const fc::Opening& o : ship.openings)
+    if (std::none_of(ship.openings.begin(), ship.openings.end(), [&](const fc::Opening& m) {
+          return mirrored(o.position_m, m.position_m) && o.kind == m.kind && room(o.leads_to) == m.leads_to;
+        }))
+      return "opening " + o.name + " has no mirror image about the centreline";
+  for (const ImmersionLimit& l : d.immersion_limits)
+    for (const Eigen::Vector3d& p : l.points_m)
+      if (std::none_of(d.immersion_limits.begin(), d.immersion_limits.end(), [&](const ImmersionLimit& m) {
+            return m.stages == l.stages &&
+                   std::any_of(m.points_m.begin(), m.points_m.end(),
+                               [&](const Eigen::Vector3d& q) { return mirrored(p, q); });
+          }))
+        return "immersion limit " + l.name + " has a point with no mirror image about the centreline";
+  for (const fc::FloodOpening& o : d.flood_openings)
+    if (std::none_of(d.flood_openings.begin(), d.flood_openings.end(), [&](const fc::FloodOpening& m) {
+          const bool same = std::abs(o.x_m - m.x_m) <= tol && std::abs(o.y_m + m.y_m) <= tol &&
+                            o.z_bottom_m == m.z_bottom_m && o.z_top_m == m.z_top_m &&
+                            o.area_m2 == m.area_m2 && o.discharge_coefficient == m.discharge_coefficient &&
+                            o.kind == m.kind && o.collapse_head_m == m.collapse_head_m;
+          // A door's head acts from one side; water flows either way through the others.
+          return same &&
+                 ((room(o.from) == m.from && room(o.to) == m.to) ||
+                  (o.kind != fc::FloodOpeningKind::door && room(o.from) == m.to && room(o.to) == m.from));
+        }))
+      return "flood opening " + o.name + " has no mirror image about the centreline";
+  for (const fc::LoadingCondition* lc : {ic.ds, ic.dp, ic.dl}) {
+    if (!lc) continue;
+    for (const fc::TankFill& f : lc->tanks)
+      if (f.volume_m3 > 0 && std::none_of(lc->tanks.begin(), lc->tanks.end(), [&](const fc::TankFill& m) {
+            return m.tank == (*mirror)[f.tank] && m.density_t_per_m3 == f.density_t_per_m3 &&
+                   std::abs(m.volume_m3 - f.volume_m3) <= 1e-6 * f.volume_m3;
+          }))
+        return "load case " + lc->name + " fills " + ship.compartments[f.tank].name +
+               " but not its mirror image " + ship.compartments[(*mirror)[f.tank]].name + " alike";
+    double mass = 0.0, moment = 0.0;
+    for (const fc::MassItem& m : lc->items) {
+      mass += m.mass_t;
+      moment += m.mass_t * m.centre_m.y();
+    }
+    if (std::abs(moment) > tol * std::abs(mass))
+      return "load case " + lc->name + " has its masses off the centreline (TCG " +
+             short_number(moment / mass) + " m without the tanks)";
+  }
+  return {};
 }
 
 namespace {
@@ -666,7 +743,12 @@ IndexResult attained_subdivision_index(const fc::Arrangement& ship, const Initia
           " (load case '" + lcs[k]->name + "'), so every case of that condition has s = 0: check its points");
   std::vector<fc::Placement> placements;
   for (const auto& c : cs) placements.push_back(fc::place(c, hull, d.zones_x_m, draft[0]));
-  const bool symmetric = arrangement_is_symmetric(cs, d.breadth_m);
+  // One side stands for both only where nothing of the ship or its loading tells them apart (Reg. 7.5).
+  const std::string asymmetric = index_asymmetry(ship, ic, d);
+  const bool symmetric = asymmetric.empty();
+  if (!symmetric && arrangement_is_symmetric(cs, d.breadth_m))
+    result.warnings.push_back("the compartments mirror each other about the centreline but " + asymmetric +
+                              ": the damage cases are computed on each side (SOLAS II-1/7.5)");
   result.cases = generate_cases(cs, placements, d, symmetric);
 
   // Vertical levels of each case and the flooding sets they need (Reg. 7-2.6), shared between cases.

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "floodline/base/error.hpp"
 #include "floodline/regulations/probabilistic.hpp"
@@ -319,6 +320,112 @@ TEST(Index, ImmersionLimitsAreInTheCacheKey) {
   EXPECT_GT(none.attained_index, 0.8);
   EXPECT_EQ(with.attained_index, 0.0);
   EXPECT_EQ(cache.hits(), hits);  // nothing reused
+}
+
+namespace {
+
+// Box 100 × 20 × 10 m at T 4 m, KG 5 m, four 25 m zones: holds in zones 1, 3 and 4, and in zone 2 a hold
+// between two wing tanks (|y| 6–10 m) that mirror each other. Flooding the port wing heels it about 4° to
+// port: the water stands near 5 m at the port deck edge amidships of zone 2 and near 3.5 m at starboard's.
+struct WingedShip {
+  fh::Hull hull{fh::make_box_mesh(100, 20, 10), {100, 20, 10, 50}};
+  std::vector<fc::Compartment> comps;
+  fc::LoadingCondition lc;
+  fr::SubdivisionData data;
+  WingedShip() {
+    comps = fc::build_compartments(hull, {box_compartment("H1", {0, 25}, {-10, 10}, {0, 10}, 1.0),
+                                          box_compartment("WP2", {25, 50}, {6, 10}, {0, 10}, 1.0),
+                                          box_compartment("H2", {25, 50}, {-6, 6}, {0, 10}, 1.0),
+                                          box_compartment("WS2", {25, 50}, {-10, -6}, {0, 10}, 1.0),
+                                          box_compartment("H3", {50, 75}, {-10, 10}, {0, 10}, 1.0),
+                                          box_compartment("H4", {75, 100}, {-10, 10}, {0, 10}, 1.0)});
+    lc.name = "LC";
+    lc.items.push_back({"ship", 100 * 20 * 4 * 1.025, {50, 0, 5}});
+    data.ls_m = 100;
+    data.breadth_m = 20;
+    data.zones_x_m = {0, 25, 50, 75, 100};
+  }
+  fr::IndexResult index(const std::vector<fc::Opening>& openings = {}) {
+    return fr::attained_subdivision_index({hull, comps, openings, {}}, {&lc, &lc, &lc}, data, {});
+  }
+};
+
+bool has_side(const fr::IndexResult& r, fr::DamageSide side) {
+  return std::any_of(r.cases.begin(), r.cases.end(),
+                     [&](const fr::GeneratedCase& g) { return g.side == side; });
+}
+
+bool warns(const fr::IndexResult& r, const std::string& text) {
+  return std::any_of(r.warnings.begin(), r.warnings.end(),
+                     [&](const std::string& w) { return w.find(text) != std::string::npos; });
+}
+
+}  // namespace
+
+TEST(Index, AnImmersionLimitOnOneSideIsCountedOnThatSideOnly) {
+  // Reg. 7.5: one side's cases stand for both only where nothing tells the sides apart. A limit at the port
+  // deck edge of zone 2 (4.5 m) goes under when the port wing floods, not when the starboard one does; with
+  // one side standing for both, the index saw only one of the two.
+  WingedShip plain;
+  const fr::IndexResult none = plain.index();
+  ASSERT_TRUE(has_side(none, fr::DamageSide::both));
+  ASSERT_FALSE(has_side(none, fr::DamageSide::port));
+  const Eigen::Vector3d port_edge(37.5, 10.0, 4.5), starboard_edge(37.5, -10.0, 4.5);
+  WingedShip pair;
+  pair.data.immersion_limits = {{"route", {port_edge, starboard_edge}, fr::ImmersionStages::final_stage}};
+  const fr::IndexResult both_sides = pair.index();
+  EXPECT_FALSE(has_side(both_sides, fr::DamageSide::port));  // a mirrored pair keeps the symmetry
+  WingedShip one;
+  one.data.immersion_limits = {{"route", {port_edge}, fr::ImmersionStages::final_stage}};
+  const fr::IndexResult port_only = one.index();
+  EXPECT_TRUE(
+      warns(port_only, "immersion limit route has a point with no mirror image about the centreline"));
+  // The wing tank of zone 2 alone, at ds, on each side.
+  auto wing = [](const fr::IndexResult& r, fr::DamageSide side) -> const fr::CaseResult& {
+    for (const auto& c : r.results) {
+      const fr::GeneratedCase& g = r.cases[c.case_index];
+      if (c.draught == fc::Draught::ds && g.first_zone == 2 && g.last_zone == 2 && g.barrier == 1 &&
+          g.side == side)
+        return c;
+    }
+    throw std::runtime_error("no such case");
+  };
+  const fr::CaseResult& alone = wing(none, fr::DamageSide::both);
+  ASSERT_GT(alone.s, 0.5);
+  const fr::CaseResult& port = wing(port_only, fr::DamageSide::port);
+  EXPECT_EQ(port.s, 0.0);
+  EXPECT_EQ(port.levels.front().s_reason, "immersion limit route under the final waterline (7-2.5.2.2)");
+  const fr::CaseResult& starboard = wing(port_only, fr::DamageSide::starboard);
+  EXPECT_NEAR(starboard.s, alone.s, 1e-12);
+  EXPECT_EQ(starboard.levels.front().s_reason, alone.levels.front().s_reason);
+  // So A lies strictly between the ship without the limit and the ship with it on both sides.
+  EXPECT_GT(none.attained_index - port_only.attained_index, 1e-3);
+  EXPECT_GT(port_only.attained_index - both_sides.attained_index, 1e-3);
+}
+
+TEST(Index, AnOpeningOrALoadingOnOneSideMakesBothSidesComputed) {
+  WingedShip plain;
+  // A vent high on the port side only: both sides are computed.
+  const fr::IndexResult vent = plain.index({{"vent", {60, 9, 9.9}, fc::OpeningKind::unprotected, -1}});
+  EXPECT_TRUE(has_side(vent, fr::DamageSide::port));
+  EXPECT_TRUE(has_side(vent, fr::DamageSide::starboard));
+  EXPECT_TRUE(warns(vent, "opening vent has no mirror image"));
+  // Its mirror image restores the symmetry.
+  const fr::IndexResult vents = plain.index({{"vent P", {60, 9, 9.9}, fc::OpeningKind::unprotected, -1},
+                                             {"vent S", {60, -9, 9.9}, fc::OpeningKind::unprotected, -1}});
+  EXPECT_FALSE(has_side(vents, fr::DamageSide::port));
+  EXPECT_TRUE(vents.warnings.empty());
+  // The ship's masses 0.1 m off the centreline: both sides.
+  WingedShip listing;
+  listing.lc.items.front().centre_m.y() = 0.1;
+  const fr::IndexResult off = listing.index();
+  EXPECT_TRUE(has_side(off, fr::DamageSide::port));
+  EXPECT_TRUE(warns(off, "load case LC has its masses off the centreline (TCG 0.1 m"));
+  // A wing filled on one side only: both sides.
+  WingedShip tank;
+  tank.lc.tanks.push_back({1, 100.0, 1.0});
+  tank.lc.items.front().mass_t -= 100.0;
+  EXPECT_TRUE(warns(tank.index(), "load case LC fills WP2 but not its mirror image WS2 alike"));
 }
 
 TEST(Index, BadImmersionLimitIsAnInputError) {

@@ -189,8 +189,10 @@ std::vector<regulations::GeneratedCase> generated_cases(const Ship& ship) {
   std::vector<compartments::Placement> placements;
   for (const auto& c : ship.compartments)
     placements.push_back(compartments::place(c, ship.hull, d.zones_x_m, ds_draft));
+  const regulations::InitialConditions ic{&ds.condition, &ship.loadcase(ship.subdivision->dp).condition,
+                                          &ship.loadcase(ship.subdivision->dl).condition};
   return regulations::generate_cases(ship.compartments, placements, d,
-                                     regulations::arrangement_is_symmetric(ship.compartments, d.breadth_m));
+                                     regulations::index_asymmetry(ship.arrangement(), ic, d).empty());
 }
 
 regulations::IndexResult subdivision_index(const Ship& ship, std::optional<regulations::Edition> edition,

@@ -83,7 +83,8 @@ std::vector<GeneratedCase> generate_cases(const std::vector<compartments::Compar
                                           const std::vector<compartments::Placement>& placements,
                                           const SubdivisionData& data, bool symmetric);
 
-// True when every compartment has a mirror image about the centreline (within 1e-6·B).
+// True when every compartment has a mirror image about the centreline (within 1e-6·B): the same extents
+// mirrored, the same type and permeabilities (a compartment across the centreline can be its own).
 bool arrangement_is_symmetric(const std::vector<compartments::Compartment>& compartments, double breadth_m);
 
 // Flooding calculations kept across index evaluations of variants of one ship (design studies): each is
@@ -202,6 +203,15 @@ struct InitialConditions {
   const compartments::LoadingCondition* dp = nullptr;
   const compartments::LoadingCondition* dl = nullptr;
 };
+
+// Whether one side's damage cases stand for both (Reg. 7.5 asks for both sides of an unsymmetrical
+// arrangement only): the compartments mirror each other (arrangement_is_symmetric), and so do the openings
+// (position, kind, the room they lead to), the immersion limits' points (by stages), the flood openings and
+// each initial condition's loading (every tank fill has its mirror: the same volume and density in the
+// mirror tank; the other masses' transverse moment is 0), all within 1e-6·B (volumes 1e-6 relative). Empty
+// when so; else what breaks the symmetry first, for a message.
+std::string index_asymmetry(const compartments::Arrangement& ship, const InitialConditions& ic,
+                            const SubdivisionData& d);
 
 // Reg. 6 for the ship.
 double required_index(const SubdivisionData& data);
