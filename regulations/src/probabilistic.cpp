@@ -77,14 +77,16 @@ void SubdivisionData::validate() const {
   }
 }
 
+bool is_immersed(const ImmersionLimit& limit, const hull::Attitude& a) {
+  const Eigen::Vector3d n = hull::attitude_normal(a.heel_rad, a.trim_angle_rad);
+  return std::any_of(limit.points_m.begin(), limit.points_m.end(),
+                     [&](const Eigen::Vector3d& p) { return n.dot(p) < a.offset_m; });
+}
+
 const ImmersionLimit* immersed_limit(const std::vector<ImmersionLimit>& limits, const hull::Attitude& a,
                                      bool every_stage_only) {
-  const Eigen::Vector3d n = hull::attitude_normal(a.heel_rad, a.trim_angle_rad);
-  for (const ImmersionLimit& l : limits) {
-    if (every_stage_only && l.stages != ImmersionStages::every_stage) continue;
-    for (const Eigen::Vector3d& p : l.points_m)
-      if (n.dot(p) < a.offset_m) return &l;
-  }
+  for (const ImmersionLimit& l : limits)
+    if ((!every_stage_only || l.stages == ImmersionStages::every_stage) && is_immersed(l, a)) return &l;
   return nullptr;
 }
 

@@ -949,3 +949,33 @@ TEST(Cli, CriteriaGiveEachCheckWithValueLimitAndVerdict) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("Parametric rolling (level 1, MSC.1/Circ.1627 2.4.2)"), std::string::npos) << r.out;
 }
+
+TEST(Cli, FloodNamesTheImmersionLimitsUnderEachStage) {
+  // The cross-flooding barge heels 6.86° to port before the duct fills the other wing: the water stands at
+  // about 6.45 m at the port deck edge amidships, 6.20 m at 25 % of the water, 5.96 m at 50 % and 5.49 m at
+  // the end. An every-stage limit there at 6.0 m (7-2.5.3) is under the first two stages; a final-stage one
+  // at 5.45 m (7-2.5.2.2) counts at the end only, though the earlier stages cover it too.
+  std::ifstream in(kCross);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string at = "subdivision:\n";
+  ASSERT_NE(text.find(at), std::string::npos);
+  text.replace(text.find(at), at.size(),
+               at + "  immersion_limits:\n"
+                    "    - {name: escape hatch, stages: every, points_m: [[50, 10, 6.0]]}\n"
+                    "    - {name: route, stages: final, points_m: [[50, 10, 5.45]]}\n");
+  const std::string ship = write_ship("limits.yaml", text);
+  const CliRun r = run("flood " + ship + " --loadcase LC --case DS --time 300 --dt 1 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json doc = json::parse(r.out);
+  const json& stages = doc["stages"];
+  ASSERT_EQ(stages.size(), 5u);
+  const json expected[5] = {{"escape hatch"}, {"escape hatch"}, json::array(), json::array(), {"route"}};
+  for (std::size_t k = 0; k < 5; ++k) EXPECT_EQ(stages[k]["immersion_limits_under"], expected[k]) << k;
+  const CliRun table = run("flood " + ship + " --loadcase LC --case DS --time 300 --dt 1");
+  EXPECT_NE(table.out.find("25 % of the final water: escape hatch"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("end of the run: route"), std::string::npos) << table.out;
+  // Without limits the key is not written.
+  const json plain =
+      json::parse(run("flood " + kCross + " --loadcase LC --case DS --time 300 --dt 1 --json").out);
+  EXPECT_FALSE(plain["stages"][0].contains("immersion_limits_under"));
+}

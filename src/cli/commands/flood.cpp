@@ -87,6 +87,17 @@ int run(FloodOptions o) {
                  gz ? fmt::format("{:.2f}", r.range_rad * kDegPerRad) : "-",
                  std::isnan(s_int) ? std::string() : fmt::format("{:.4f}", s_int));
     }
+    if (ship.subdivision && !ship.subdivision->data.immersion_limits.empty()) {
+      std::string under;
+      for (std::size_t k = 0; k < run.stages.size(); ++k) {
+        const std::vector<std::string> names = engine::immersion_limits_under(ship, run, k);
+        if (!names.empty()) under += fmt::format("\n  {}: {}", run.stages[k].label, list(names));
+      }
+      fmt::print(
+          "\nimmersion limits under the waterline (SOLAS II-1/7-2.5.3 at every stage, 7-2.5.2.2 at the "
+          "final one):{}\n",
+          under.empty() ? " none" : under);
+    }
     fmt::print("\ns_intermediate (SOLAS II-1/7-2.2, {} ship) = {:.4f}{}\n",
                ship.info.type == engine::ShipType::passenger ? "passenger" : "cargo", a.s_intermediate,
                a.reason.empty() ? "" : " — " + a.reason);

@@ -88,6 +88,19 @@ FloodStudy flood_study(const Ship& ship, const LoadCase& lc, const compartments:
   return f;
 }
 
+std::vector<std::string> immersion_limits_under(const Ship& ship,
+                                                const compartments::ProgressiveFlooding& run, std::size_t k) {
+  std::vector<std::string> names;
+  const compartments::DamageResult& r = run.stages.at(k).result;
+  if (!ship.subdivision || !compartments::has_floating_position(r)) return names;
+  const bool final_stage = k + 1 == run.stages.size();
+  for (const regulations::ImmersionLimit& l : ship.subdivision->data.immersion_limits)
+    if ((final_stage || l.stages == regulations::ImmersionStages::every_stage) &&
+        regulations::is_immersed(l, r.equilibrium.attitude))
+      names.push_back(l.name);
+  return names;
+}
+
 const char* to_string(DamagedGm g) {
   switch (g) {
     case DamagedGm::lost_buoyancy:

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "floodline/base/constants.hpp"
+#include "floodline/engine/analysis.hpp"
 #include "floodline/engine/inventory.hpp"
 
 namespace floodline::io {
@@ -404,6 +405,8 @@ Json flood_json(const engine::Ship& ship, const std::string& loadcase, const com
     sj["time_s"] = st.time_s;
     sj["water_m3"] = st.water_m3;
     sj["result"] = to_json(st.result);
+    if (ship.subdivision && !ship.subdivision->data.immersion_limits.empty())
+      sj["immersion_limits_under"] = engine::immersion_limits_under(ship, run, stages.size());
     stages.push_back(sj);
   }
   doc["stages"] = stages;

@@ -45,6 +45,8 @@ struct ImmersionLimit {
   std::vector<Eigen::Vector3d> points_m;  // ship axes (interfaces.md), m
   ImmersionStages stages = ImmersionStages::final_stage;
 };
+// Whether a point of the limit is under the plane of `a`.
+bool is_immersed(const ImmersionLimit& limit, const hull::Attitude& a);
 // The first limit with a point under the plane of `a` (among the every-stage ones only, with
 // `every_stage_only`), or none.
 const ImmersionLimit* immersed_limit(const std::vector<ImmersionLimit>& limits, const hull::Attitude& a,

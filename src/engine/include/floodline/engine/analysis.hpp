@@ -56,6 +56,11 @@ struct FloodStudy {
 FloodStudy flood_study(const Ship& ship, const LoadCase& lc, const compartments::DamageCase& dc,
                        const compartments::ProgressiveFloodingOptions& options,
                        const compartments::Breach& breach = {});
+// The names of the ship's immersion limits (subdivision.immersion_limits) under the waterline of stage k of
+// `run`: the every-stage ones at an intermediate stage (SOLAS II-1/7-2.5.3), all of them at the final one
+// (and 7-2.5.2.2). Empty for a stage without a floating position.
+std::vector<std::string> immersion_limits_under(const Ship& ship,
+                                                const compartments::ProgressiveFlooding& run, std::size_t k);
 
 // Which GM of a damaged condition (flooding.hpp): lost buoyancy on the damaged displacement, lost buoyancy
 // on the intact displacement (they differ only when a breached tank held liquid), or by the added-weight
