@@ -223,3 +223,24 @@ def test_a_ship_standing_on_end_has_no_draft_or_trim(tmp_path):
     assert d.status == "capsizes" and "founders by the head" in d.message
     assert d.draft_m is None and d.trim_m is None and d.draft_aft_m is None and d.gm_m < 0
     assert d.to_dict() == cli("damage", str(ship), "--loadcase", "LC", "--case", "D1")["cases"][0]
+
+
+def test_immersion_limits_are_read_and_count_in_the_index(tmp_path):
+    # The cargo ship with its deck edges as a final-stage limit (SOLAS II-1/7-2.5.2.2): the same limits in
+    # Python as in the file, and the index of the ship file, with those cases at s = 0.
+    text = open(path("examples", "cargo-ship", "ship.yaml")).read().replace(
+        "  initial_conditions: {ds: DS, dp: DP, dl: DL}\n",
+        "  initial_conditions: {ds: DS, dp: DP, dl: DL}\n"
+        "  immersion_limits:\n"
+        "    - {name: deck edge, stages: final, points_m: [[12, 13, 16], [12, -13, 16], [160, 13, 16], [160, -13, 16]]}\n")
+    ship_file = tmp_path / "ship.yaml"
+    ship_file.write_text(text)
+    (tmp_path / "hull.csv").write_text(open(path("examples", "cargo-ship", "hull.csv")).read())
+    ship = floodline.load_ship(str(ship_file))
+    assert ship.immersion_limits == [{"name": "deck edge", "stages": "final",
+                                      "points_m": [(12.0, 13.0, 16.0), (12.0, -13.0, 16.0),
+                                                   (160.0, 13.0, 16.0), (160.0, -13.0, 16.0)]}]
+    assert floodline.load_ship(path("examples", "cargo-ship", "ship.yaml")).immersion_limits == []
+    index = floodline.index(ship)
+    assert index.attained_index == cli("index", ship_file)["attained_index"]
+    assert index.attained_index < floodline.index(floodline.load_ship(path("examples", "cargo-ship", "ship.yaml"))).attained_index
