@@ -187,8 +187,10 @@ std::string index_asymmetry(const fc::Arrangement& ship, const InitialConditions
       moment += m.mass_t * m.centre_m.y();
     }
     if (std::abs(moment) > tol * std::abs(mass))
-      return "load case " + lc->name + " has its masses off the centreline (TCG " +
-             short_number(moment / mass) + " m without the tanks)";
+      return "load case " + lc->name + " has its masses off the centreline (" +
+             (mass != 0.0 ? "TCG " + short_number(moment / mass) + " m"
+                          : "moment " + short_number(moment) + " t·m") +
+             " without the tanks)";
   }
   return {};
 }
@@ -576,8 +578,8 @@ void evaluate_task(Task& task, const fc::Arrangement& ship, const fc::LoadingCon
   // that end with water join the final set; the stages give s_intermediate where the rule applies.
   std::vector<std::size_t> final_set = task.set;
   double s_int = 1.0;
-  std::string
-      stage_limit;  // Reg. 7-2.5.3: an every-stage immersion limit under an intermediate stage's waterline
+  // Reg. 7-2.5.3: an every-stage immersion limit under an intermediate stage's waterline.
+  std::string stage_limit;
   if (!d.flood_openings.empty()) {
     const fc::DamageCase dc{"", task.set};
     const fc::FloodingNetwork net = fc::damage_network(cs, dc, d.flood_openings);
