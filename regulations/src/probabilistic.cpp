@@ -102,6 +102,11 @@ double required_index(const SubdivisionData& d) {
   return required_index_passenger_2009(d.ls_m, *d.persons_n1, *d.persons_n2);
 }
 
+std::string both_sides_warning(const std::string& asymmetry) {
+  return "the compartments mirror each other about the centreline but " + asymmetry +
+         ": the damage cases are computed on each side (SOLAS II-1/7.5)";
+}
+
 namespace {
 
 // Each compartment's mirror image about the centreline (arrangement_is_symmetric), or nothing where one has
@@ -751,8 +756,7 @@ IndexResult attained_subdivision_index(const fc::Arrangement& ship, const Initia
   const std::string asymmetric = index_asymmetry(ship, ic, d);
   const bool symmetric = asymmetric.empty();
   if (!symmetric && arrangement_is_symmetric(cs, d.breadth_m))
-    result.warnings.push_back("the compartments mirror each other about the centreline but " + asymmetric +
-                              ": the damage cases are computed on each side (SOLAS II-1/7.5)");
+    result.warnings.push_back(both_sides_warning(asymmetric));
   result.cases = generate_cases(cs, placements, d, symmetric);
 
   // Vertical levels of each case and the flooding sets they need (Reg. 7-2.6), shared between cases.

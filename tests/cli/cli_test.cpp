@@ -979,3 +979,26 @@ TEST(Cli, FloodNamesTheImmersionLimitsUnderEachStage) {
       json::parse(run("flood " + kCross + " --loadcase LC --case DS --time 300 --dt 1 --json").out);
   EXPECT_FALSE(plain["stages"][0].contains("immersion_limits_under"));
 }
+
+TEST(Cli, CasesOnBothSidesWhereAnOpeningHasNoMirror) {
+  // The box barge's one compartment spans the centreline, so one side stands for both; a vent on the port
+  // side alone tells the sides apart, and `cases` says so as `index` does.
+  std::ifstream in(kBox);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string at = "subdivision:\n";
+  ASSERT_NE(text.find(at), std::string::npos);
+  text.replace(text.find(at), at.size(),
+               "openings:\n  - {name: vent, position_m: [50, 9, 9.5], kind: unprotected}\n" + at);
+  const std::string ship = write_ship("vent.yaml", text);
+  const json plain = json::parse(run("cases " + kBox + " --json").out);
+  const CliRun r = run("cases " + ship + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["cases"].size(), 2 * plain["cases"].size());
+  EXPECT_NEAR(j["sum_p"].get<double>(), 2.0, 1e-12);  // each side's cases sum to 1, averaged in the index
+  EXPECT_NE(r.err.find("warning: the compartments mirror each other about the centreline but opening vent"),
+            std::string::npos)
+      << r.err;
+  const CliRun idx = run("index " + ship);
+  EXPECT_NE(idx.err.find("opening vent has no mirror image"), std::string::npos) << idx.err;
+}

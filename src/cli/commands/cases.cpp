@@ -17,7 +17,9 @@ struct CasesOptions {
 
 int run(const CasesOptions& o) {
   const engine::Ship ship = load_ship(o.ship);
-  const auto cases = engine::generated_cases(ship);
+  std::vector<std::string> warnings;
+  const auto cases = engine::generated_cases(ship, &warnings);
+  for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
   double sum = 0;
   for (const auto& g : cases) sum += g.p;
   if (o.out.json) {
@@ -27,7 +29,7 @@ int run(const CasesOptions& o) {
     for (const auto& g : cases) arr.push_back(io::case_json(ship, g));
     doc["cases"] = arr;
     doc["sum_p"] = sum;
-    io::add_ship_notes(doc, ship);
+    io::add_ship_notes(doc, ship, warnings);
     std::cout << doc.dump(2) << "\n";
     return kExitOk;
   }

@@ -190,7 +190,8 @@ regulations::SubdivisionData subdivision_data(const Ship& ship, std::optional<re
   return d;
 }
 
-std::vector<regulations::GeneratedCase> generated_cases(const Ship& ship) {
+std::vector<regulations::GeneratedCase> generated_cases(const Ship& ship,
+                                                        std::vector<std::string>* warnings) {
   const regulations::SubdivisionData d = subdivision_data(ship);
   const LoadCase& ds = ship.loadcase(ship.subdivision->ds);
   const hull::Equilibrium e = hull::solve_equilibrium(
@@ -204,8 +205,11 @@ std::vector<regulations::GeneratedCase> generated_cases(const Ship& ship) {
     placements.push_back(compartments::place(c, ship.hull, d.zones_x_m, ds_draft));
   const regulations::InitialConditions ic{&ds.condition, &ship.loadcase(ship.subdivision->dp).condition,
                                           &ship.loadcase(ship.subdivision->dl).condition};
-  return regulations::generate_cases(ship.compartments, placements, d,
-                                     regulations::index_asymmetry(ship.arrangement(), ic, d).empty());
+  const std::string asymmetric = regulations::index_asymmetry(ship.arrangement(), ic, d);
+  if (warnings && !asymmetric.empty() &&
+      regulations::arrangement_is_symmetric(ship.compartments, d.breadth_m))
+    warnings->push_back(regulations::both_sides_warning(asymmetric));
+  return regulations::generate_cases(ship.compartments, placements, d, asymmetric.empty());
 }
 
 regulations::IndexResult subdivision_index(const Ship& ship, std::optional<regulations::Edition> edition,

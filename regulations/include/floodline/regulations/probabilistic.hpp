@@ -214,6 +214,9 @@ struct InitialConditions {
 // when so; else what breaks the symmetry first, for a message.
 std::string index_asymmetry(const compartments::Arrangement& ship, const InitialConditions& ic,
                             const SubdivisionData& d);
+// The warning (of the index and of `floodline cases`) where the compartments mirror each other but what
+// index_asymmetry found does not.
+std::string both_sides_warning(const std::string& asymmetry);
 
 // Reg. 6 for the ship.
 double required_index(const SubdivisionData& data);

@@ -83,8 +83,11 @@ dynamics::GmTable damage_gm_table(const Ship& ship, DamagedGm which,
 regulations::SubdivisionData subdivision_data(const Ship& ship,
                                               std::optional<regulations::Edition> edition = {});
 
-// The damage cases SOLAS II-1/7-1 generates from the zones (placement at the ds initial condition).
-std::vector<regulations::GeneratedCase> generated_cases(const Ship& ship);
+// The damage cases SOLAS II-1/7-1 generates from the zones (placement at the ds initial condition); one
+// side stands for both where regulations::index_asymmetry finds nothing that tells them apart. `warnings`,
+// when given, is told (as the index tells it) where the compartments mirror but something else does not.
+std::vector<regulations::GeneratedCase> generated_cases(const Ship& ship,
+                                                        std::vector<std::string>* warnings = nullptr);
 
 // The attained subdivision index against the required one.
 regulations::IndexResult subdivision_index(const Ship& ship, std::optional<regulations::Edition> edition = {},
