@@ -467,6 +467,16 @@ std::string write_ship(const std::string& name, const std::string& text) {
   std::ofstream(path) << text;
   return path.string();
 }
+
+// The text of the file at `path` with its first `marker` replaced by `replacement` (a test failure when the
+// marker is not there).
+std::string file_with(const std::string& path, const std::string& marker, const std::string& replacement) {
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t at = text.find(marker);
+  EXPECT_NE(at, std::string::npos) << marker << " not in " << path;
+  return at == std::string::npos ? text : text.replace(at, marker.size(), replacement);
+}
 }  // namespace
 
 TEST(Cli, FloodEndsAtTheStaticEquilibriumOfBothWingTanks) {
@@ -955,15 +965,12 @@ TEST(Cli, FloodNamesTheImmersionLimitsUnderEachStage) {
   // about 6.45 m at the port deck edge amidships, 6.20 m at 25 % of the water, 5.96 m at 50 % and 5.49 m at
   // the end. An every-stage limit there at 6.0 m (7-2.5.3) is under the first two stages; a final-stage one
   // at 5.45 m (7-2.5.2.2) counts at the end only, though the earlier stages cover it too.
-  std::ifstream in(kCross);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string at = "subdivision:\n";
-  ASSERT_NE(text.find(at), std::string::npos);
-  text.replace(text.find(at), at.size(),
-               at + "  immersion_limits:\n"
-                    "    - {name: escape hatch, stages: every, points_m: [[50, 10, 6.0]]}\n"
-                    "    - {name: route, stages: final, points_m: [[50, 10, 5.45]]}\n");
-  const std::string ship = write_ship("limits.yaml", text);
+  const std::string ship = write_ship(
+      "limits.yaml", file_with(kCross, "subdivision:\n",
+                               "subdivision:\n"
+                               "  immersion_limits:\n"
+                               "    - {name: escape hatch, stages: every, points_m: [[50, 10, 6.0]]}\n"
+                               "    - {name: route, stages: final, points_m: [[50, 10, 5.45]]}\n"));
   const CliRun r = run("flood " + ship + " --loadcase LC --case DS --time 300 --dt 1 --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const json doc = json::parse(r.out);
@@ -983,13 +990,10 @@ TEST(Cli, FloodNamesTheImmersionLimitsUnderEachStage) {
 TEST(Cli, CasesOnBothSidesWhereAnOpeningHasNoMirror) {
   // The box barge's one compartment spans the centreline, so one side stands for both; a vent on the port
   // side alone tells the sides apart, and `cases` says so as `index` does.
-  std::ifstream in(kBox);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string at = "subdivision:\n";
-  ASSERT_NE(text.find(at), std::string::npos);
-  text.replace(text.find(at), at.size(),
-               "openings:\n  - {name: vent, position_m: [50, 9, 9.5], kind: unprotected}\n" + at);
-  const std::string ship = write_ship("vent.yaml", text);
+  const std::string ship = write_ship(
+      "vent.yaml", file_with(kBox, "subdivision:\n",
+                             "openings:\n  - {name: vent, position_m: [50, 9, 9.5], kind: unprotected}\n"
+                             "subdivision:\n"));
   const json plain = json::parse(run("cases " + kBox + " --json").out);
   const CliRun r = run("cases " + ship + " --json");
   ASSERT_EQ(r.status, 0) << r.err;
