@@ -389,22 +389,22 @@ void bind_core(py::module_& m) {
                                }
                                return out;
                              })
-      .def_property_readonly("immersion_limits",
-                             [](const PyShip& s) {
-                               py::list out;
-                               if (!s.get().subdivision) return out;
-                               for (const auto& l : s.get().subdivision->data.immersion_limits) {
-                                 py::dict d;
-                                 d["name"] = l.name;
-                                 d["stages"] =
-                                     l.stages == regulations::ImmersionStages::final_stage ? "final" : "every";
-                                 py::list points;
-                                 for (const auto& p : l.points_m) points.append(py::make_tuple(p.x(), p.y(), p.z()));
-                                 d["points_m"] = points;
-                                 out.append(d);
-                               }
-                               return out;
-                             })
+      .def_property_readonly(
+          "immersion_limits",
+          [](const PyShip& s) {
+            py::list out;
+            if (!s.get().subdivision) return out;
+            for (const auto& l : s.get().subdivision->data.immersion_limits) {
+              py::dict d;
+              d["name"] = l.name;
+              d["stages"] = l.stages == regulations::ImmersionStages::final_stage ? "final" : "every";
+              py::list points;
+              for (const auto& p : l.points_m) points.append(py::make_tuple(p.x(), p.y(), p.z()));
+              d["points_m"] = points;
+              out.append(d);
+            }
+            return out;
+          })
       .def_property_readonly("warnings", [](const PyShip& s) { return s.get().warnings; })
       .def(
           "write",

@@ -399,14 +399,15 @@ Json flood_json(const engine::Ship& ship, const std::string& loadcase, const com
   }
   doc["history"] = hist;
   Json stages = Json::array();
-  for (const auto& st : run.stages) {
+  const bool limits = ship.subdivision && !ship.subdivision->data.immersion_limits.empty();
+  for (std::size_t k = 0; k < run.stages.size(); ++k) {
+    const auto& st = run.stages[k];
     Json sj;
     sj["label"] = st.label;
     sj["time_s"] = st.time_s;
     sj["water_m3"] = st.water_m3;
     sj["result"] = to_json(st.result);
-    if (ship.subdivision && !ship.subdivision->data.immersion_limits.empty())
-      sj["immersion_limits_under"] = engine::immersion_limits_under(ship, run, stages.size());
+    if (limits) sj["immersion_limits_under"] = engine::immersion_limits_under(ship, run, k);
     stages.push_back(sj);
   }
   doc["stages"] = stages;
