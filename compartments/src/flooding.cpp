@@ -399,6 +399,16 @@ DamageResult assess_stability(DamageResult r, const hull::FloatingBody& body, co
     s.immersed = s.height_above_waterline_m < 0.0;
     r.openings.push_back(s);
   }
+  // The deck edge at the equilibrium: its points' heights are linear along the edge between them.
+  for (const Eigen::Vector3d& p : body.hull->deck_edge()) {
+    const double h = height_above(e.attitude, p);
+    r.deck_freeboard_m = r.deck_freeboard_m ? std::min(*r.deck_freeboard_m, h) : h;
+    if (h < 0.0)
+      r.deck_immersed_x_m = r.deck_immersed_x_m
+                                ? std::array<double, 2>{std::min((*r.deck_immersed_x_m)[0], p.x()),
+                                                        std::max((*r.deck_immersed_x_m)[1], p.x())}
+                                : std::array<double, 2>{p.x(), p.x()};
+  }
 
   if (stands_on_end(e)) {
     // The only balance left is the ship standing on its end: it has pitchpoled. Told first, since such a

@@ -223,6 +223,48 @@ std::vector<bool> find_flat_faces(const TriangleMesh& mesh, const Eigen::Vector3
   return in_face;
 }
 
+// Hull::deck_edge (hull.hpp): per strip of [0, Lpp] and per side, the deck vertex with the largest z + |y|.
+std::vector<Eigen::Vector3d> deck_edge_points(const TriangleMesh& mesh, const HullParticulars& hp) {
+  constexpr int kStrips = 200;
+  double x0 = 0.0, x1 = hp.length_m;
+  if (!hp.length_is_lpp) {
+    x0 = std::numeric_limits<double>::infinity();
+    x1 = -x0;
+    for (const auto& v : mesh.vertices) {
+      x0 = std::min(x0, v.x());
+      x1 = std::max(x1, v.x());
+    }
+  }
+  if (!(x1 > x0)) return {};
+  std::vector<bool> on_deck(mesh.vertices.size(), false);
+  for (const auto& t : mesh.triangles) {
+    const Eigen::Vector3d& a = mesh.vertices[static_cast<std::size_t>(t[0])];
+    const Eigen::Vector3d n = (mesh.vertices[static_cast<std::size_t>(t[1])] - a)
+                                  .cross(mesh.vertices[static_cast<std::size_t>(t[2])] - a);
+    const double len = n.norm();
+    if (len > 0.0 && n.z() >= 0.5 * len)
+      for (int v = 0; v < 3; ++v) on_deck[static_cast<std::size_t>(t[v])] = true;
+  }
+  // best[2 k + side]: the vertex index (−1: none) and its score.
+  std::vector<std::pair<std::int64_t, double>> best(2 * kStrips, {-1, 0.0});
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    if (!on_deck[i]) continue;
+    const Eigen::Vector3d& v = mesh.vertices[i];
+    if (v.x() < x0 || v.x() > x1) continue;
+    const int strip = std::min(kStrips - 1, static_cast<int>((v.x() - x0) / (x1 - x0) * kStrips));
+    const double score = v.z() + std::abs(v.y());
+    for (int side = 0; side < 2; ++side) {
+      if (side == 0 ? v.y() < 0.0 : v.y() > 0.0) continue;
+      auto& b = best[static_cast<std::size_t>(2 * strip + side)];
+      if (b.first < 0 || score > b.second) b = {static_cast<std::int64_t>(i), score};
+    }
+  }
+  std::vector<Eigen::Vector3d> points;
+  for (const auto& [i, score] : best)
+    if (i >= 0) points.push_back(mesh.vertices[static_cast<std::size_t>(i)]);
+  return points;
+}
+
 }  // namespace
 
 Hull::Hull(TriangleMesh mesh, HullParticulars particulars, FlatFaces flat_faces)
@@ -354,6 +396,8 @@ Hull::Hull(TriangleMesh mesh, HullParticulars particulars, FlatFaces flat_faces)
     section_.push_back({cut[0][1], cut[0][2], cut[1][1], cut[1][2], normal[1] / inplane * length,
                         normal[2] / inplane * length});
   }
+
+  deck_edge_ = deck_edge_points(mesh_, particulars_);
 }
 
 HullParticulars particulars_from_extent(const TriangleMesh& mesh) {

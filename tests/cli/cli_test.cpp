@@ -5,6 +5,7 @@
 #include <unistd.h>
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -187,14 +188,18 @@ TEST(Cli, DamageGivesNoFiguresAStatusDoesNotHave) {
     EXPECT_TRUE(wing[key].is_number()) << key;
   }
   const CliRun csv = run("damage " + path + " --loadcase LC --all --csv");
-  EXPECT_NE(csv.out.find("\nALL,PORT;STBD;FWD,sinks,,,,,,,\n"), std::string::npos) << csv.out;
+  EXPECT_NE(csv.out.find("\nALL,PORT;STBD;FWD,sinks,,,,,,,,\n"), std::string::npos) << csv.out;
   const std::size_t wing_row = csv.out.find("\nWING,STBD,capsizes,");
   ASSERT_NE(wing_row, std::string::npos) << csv.out;
   const std::string wing_csv = csv.out.substr(wing_row + 1, csv.out.find('\n', wing_row + 1) - wing_row - 1);
-  ASSERT_GT(wing_csv.size(), 4u);
-  EXPECT_EQ(wing_csv.substr(wing_csv.size() - 3), ",,,") << wing_csv;  // GM, then three empty fields
-  EXPECT_NE(wing_csv[wing_csv.size() - 4], ',') << wing_csv;
-  EXPECT_EQ(std::count(wing_csv.begin(), wing_csv.end(), ','), 9) << wing_csv;
+  // GM, three empty fields (GZmax, θv, range), then the deck edge's freeboard, which a position has.
+  const std::size_t last = wing_csv.rfind(',');
+  ASSERT_NE(last, std::string::npos) << wing_csv;
+  ASSERT_GT(last, 4u);
+  EXPECT_EQ(wing_csv.substr(last - 3, 4), ",,,,") << wing_csv;
+  EXPECT_NE(wing_csv[last - 4], ',') << wing_csv;
+  EXPECT_GT(wing_csv.size(), last + 1) << wing_csv;
+  EXPECT_EQ(std::count(wing_csv.begin(), wing_csv.end(), ','), 10) << wing_csv;
   const CliRun text = run("damage " + path + " --loadcase LC --all");
   const std::size_t row = text.out.find("WING ");
   ASSERT_NE(row, std::string::npos) << text.out;
@@ -1005,4 +1010,38 @@ TEST(Cli, CasesOnBothSidesWhereAnOpeningHasNoMirror) {
       << r.err;
   const CliRun idx = run("index " + ship);
   EXPECT_NE(idx.err.find("opening vent has no mirror image"), std::string::npos) << idx.err;
+}
+
+TEST(Cli, DamageTellsWhereTheDeckEdgeIsUnderWater) {
+  // The box barge flooded over its aft 20 m trims by the stern until its deck aft is under water. It still
+  // survives: the hull counts as watertight up to its deck. The case's JSON has the deck edge's least
+  // freeboard (negative: how deep) and where it is under; the table says so under it, naming the case; the
+  // CSV has the freeboard as its last column. The midship case of the example keeps its deck dry: D − T.
+  const std::string path =
+      write_ship("aft.yaml", file_with(kBox, "box: {x_m: [40, 60], y_m: [-10, 10], z_m: [0, 10]}",
+                                       "box: {x_m: [0, 20], y_m: [-10, 10], z_m: [0, 10]}"));
+  const CliRun r = run("damage " + path + " --loadcase LC --all --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json c = json::parse(r.out)["cases"][0];
+  EXPECT_EQ(c["status"], "survives");
+  const double aft = c["draft_aft_m"].get<double>();
+  ASSERT_GT(aft, 10.0);
+  const double theta = std::atan(c["trim_m"].get<double>() / 100.0);
+  EXPECT_NEAR(c["deck_freeboard_m"].get<double>(), (10.0 - aft) * std::cos(theta), 1e-9);
+  EXPECT_EQ(c["deck_immersed_x_m"], json({0.0, 0.0}));
+  const CliRun text = run("damage " + path + " --loadcase LC --all");
+  ASSERT_EQ(text.status, 0) << text.err;
+  char note[96], field[48];
+  std::snprintf(note, sizeof note, "\nD1: the deck edge is under water from x = 0.0 to 0.0 m, %.2f m deep",
+                -c["deck_freeboard_m"].get<double>());
+  EXPECT_NE(text.out.find(note), std::string::npos) << text.out;
+  const CliRun csv = run("damage " + path + " --loadcase LC --all --csv");
+  std::snprintf(field, sizeof field, ",%.10g\n", c["deck_freeboard_m"].get<double>());
+  EXPECT_NE(csv.out.find(field), std::string::npos) << csv.out;
+
+  const CliRun dry = run("damage " + kBox + " --loadcase LC --all --json");
+  const json d = json::parse(dry.out)["cases"][0];
+  EXPECT_NEAR(d["deck_freeboard_m"].get<double>(), 10.0 - d["draft_m"].get<double>(), 1e-9);
+  EXPECT_TRUE(d["deck_immersed_x_m"].is_null());
+  EXPECT_EQ(run("damage " + kBox + " --loadcase LC --all").out.find("deck edge"), std::string::npos);
 }

@@ -95,6 +95,38 @@ TEST(LostBuoyancy, WingCompartmentHeelsToItsSideAndItsMirrorTheOtherWay) {
   EXPECT_GT(port.heel_direction * port.gz[5].gz_m, 0.0);
 }
 
+// The deck edge's least height over the final waterline, from the figures the equilibrium reports: on the
+// box its points are the deck's four corners, so with the trim at zero the lowest is a corner on the low
+// side, (D − T) cos φ − (B/2) |sin φ| above the water.
+TEST(DeckEdge, FreeboardIsTheLowCornersHeightOverTheFinalWaterline) {
+  Barge b;
+  const fc::DamageResult r = b.flood({box_compartment("WS", {40, 60}, {-10, -6}, {0, 10})}, {0});
+  ASSERT_EQ(r.status, fc::DamageStatus::survives) << r.message;
+  const double phi = r.equilibrium.attitude.heel_rad;
+  ASSERT_GT(phi, 0.01);
+  ASSERT_NEAR(r.equilibrium.waterplane.trim_m, 0.0, 1e-9);
+  ASSERT_TRUE(r.deck_freeboard_m);
+  EXPECT_NEAR(*r.deck_freeboard_m,
+              (D - r.equilibrium.waterplane.draft_m) * std::cos(phi) - B / 2 * std::sin(phi), 1e-9);
+  EXPECT_FALSE(r.deck_immersed_x_m);
+}
+
+// Flooded over its aft 20 m the barge trims by the stern until its deck aft is under: the deck edge's
+// points there (the box's corners at x = 0) are that far under, (D − draft aft) cos θ along the vertical.
+TEST(DeckEdge, ADeckUnderWaterIsToldWhereAndHowDeep) {
+  Barge b;
+  const fc::DamageResult r = b.flood({box_compartment("AFT", {0, 20}, {-10, 10}, {0, 10})}, {0});
+  ASSERT_TRUE(fc::has_floating_position(r)) << r.message;
+  ASSERT_NEAR(r.equilibrium.attitude.heel_rad, 0.0, 1e-9);
+  ASSERT_GT(r.equilibrium.draft_aft_m, D);
+  const double theta = std::atan(r.equilibrium.waterplane.trim_m / L);
+  ASSERT_TRUE(r.deck_freeboard_m);
+  EXPECT_NEAR(*r.deck_freeboard_m, (D - r.equilibrium.draft_aft_m) * std::cos(theta), 1e-9);
+  ASSERT_TRUE(r.deck_immersed_x_m);
+  EXPECT_EQ((*r.deck_immersed_x_m)[0], 0.0);
+  EXPECT_EQ((*r.deck_immersed_x_m)[1], 0.0);
+}
+
 TEST(LostBuoyancy, TheCurvesFirstPointIsTheEquilibriumsOwn) {
   // assess_stability takes the GZ point at θe from the equilibrium's solve (Equilibrium::gz_point) instead of
   // solving it again; marked with a GZ no solve gives here, the mark must come through. Without one at hand

@@ -2,7 +2,9 @@
 // closed form to round-off (1e-9 relative).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <tuple>
 #include <vector>
 
 #include "floodline/hull/equilibrium.hpp"
@@ -29,6 +31,16 @@ double section_gz(double heel_rad) {
 }
 
 }  // namespace
+
+TEST(BoxBarge, DeckEdgeIsTheFourTopCorners) {
+  // The deck's long edges are straight: their ends are all the points the least height needs.
+  const fh::Hull hull = ft::box_barge();
+  std::vector<Eigen::Vector3d> edge = hull.deck_edge();
+  std::sort(edge.begin(), edge.end(),
+            [](const auto& a, const auto& b) { return std::tie(a.x(), a.y()) < std::tie(b.x(), b.y()); });
+  const std::vector<Eigen::Vector3d> corners{{0, -B / 2, D}, {0, B / 2, D}, {L, -B / 2, D}, {L, B / 2, D}};
+  EXPECT_EQ(edge, corners);
+}
 
 TEST(BoxBarge, HydrostaticsEqualClosedForms) {
   const fh::Hull hull = ft::box_barge();

@@ -189,6 +189,33 @@ TEST_P(HullProperties, ALevelledLiquidHasTheLeastPotentialEnergyOfItsVolume) {
   }
 }
 
+// The deck edge (Hull::deck_edge): on each side of each station, the vertex of the deck furthest out and up.
+// Every point is a mesh vertex on a face that looks up, no vertex at its x on its side lies further out
+// and up, and the symmetric fixtures give each point its mirror.
+TEST_P(HullProperties, DeckEdgeIsTheTopOuterCornerOfEachStationOnBothSides) {
+  const Fixture& f = GetParam();
+  const fh::TriangleMesh m = f.mesh();
+  const fh::Hull hull = make(m);
+  const auto& edge = hull.deck_edge();
+  ASSERT_GE(edge.size(), 4u) << f.name;
+  for (const Eigen::Vector3d& p : edge) {
+    bool is_vertex = false, has_mirror = false;
+    for (const Eigen::Vector3d& v : m.vertices) {
+      is_vertex = is_vertex || v == p;
+      const bool same_side = p.y() >= 0.0 ? v.y() >= 0.0 : v.y() <= 0.0;
+      if (std::abs(v.x() - p.x()) < 1e-9 && same_side) {
+        EXPECT_LE(v.z() + std::abs(v.y()), p.z() + std::abs(p.y()) + 1e-12) << f.name << " x " << p.x();
+      }
+    }
+    for (const Eigen::Vector3d& q : edge)
+      has_mirror = has_mirror || q == Eigen::Vector3d(p.x(), -p.y(), p.z());
+    EXPECT_TRUE(is_vertex) << f.name;
+    EXPECT_TRUE(has_mirror) << f.name << " x " << p.x() << " y " << p.y();
+    // Above the design draft: the deck, not a point of the bottom.
+    EXPECT_GT(p.z(), f.draft_m) << f.name << " x " << p.x();
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(AllHulls, HullProperties, ::testing::ValuesIn(fixtures()),
                          [](const auto& param_info) { return std::string(param_info.param.name); });
 

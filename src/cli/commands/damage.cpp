@@ -8,6 +8,7 @@
 #include "floodline/base/constants.hpp"
 #include "floodline/base/error.hpp"
 #include "floodline/engine/analysis.hpp"
+#include "floodline/io/json.hpp"
 
 namespace floodline::cli {
 namespace {
@@ -71,6 +72,8 @@ int run(const DamageOptions& o) {
                  gz ? fmt::format("{:.2f}", r.theta_v_rad * kDegPerRad) : "-",
                  gz ? fmt::format("{:.2f}", r.range_rad * kDegPerRad) : "-");
     }
+    for (const auto& r : results)
+      if (const auto note = io::deck_immersed_note(r)) fmt::print("\n{}: {}\n", r.name, *note);
   }
   for (const auto& r : results)
     if (!compartments::has_floating_position(r)) {

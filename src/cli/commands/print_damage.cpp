@@ -4,6 +4,7 @@
 
 #include "../common.hpp"
 #include "floodline/base/constants.hpp"
+#include "floodline/io/json.hpp"
 
 namespace floodline::cli {
 
@@ -55,6 +56,7 @@ void print_damage(const compartments::DamageResult& r) {
     if (o.immersed)
       fmt::print("  opening {} ({}) is under water at equilibrium\n", o.name,
                  compartments::to_string(o.kind));
+  if (const auto note = io::deck_immersed_note(r)) fmt::print("  {}\n", *note);
 }
 
 }  // namespace floodline::cli

@@ -145,6 +145,8 @@ Json to_json(const compartments::DamageResult& r) {
                         : Json(r.theta_v_by_opening ? "opening " + r.theta_v_opening
                                                     : (r.vanishing_found ? "gz" : "end of computed range"));
   j["range_deg"] = stable(r.range_rad * kDegPerRad);
+  j["deck_freeboard_m"] = floats && r.deck_freeboard_m ? Json(*r.deck_freeboard_m) : Json(nullptr);
+  j["deck_immersed_x_m"] = floats && r.deck_immersed_x_m ? Json(*r.deck_immersed_x_m) : Json(nullptr);
   Json ops = Json::array();
   for (const auto& o : r.openings) {
     Json oj;
@@ -234,7 +236,9 @@ std::string gz_points_csv(const std::vector<hull::GzPoint>& points, double sign)
 }
 
 std::string damage_csv(const std::vector<compartments::DamageResult>& results) {
-  std::string csv = "name,compartments,status,draft_m,heel_deg,trim_m,gm_m,gz_max_m,theta_v_deg,range_deg\n";
+  std::string csv =
+      "name,compartments,status,draft_m,heel_deg,trim_m,gm_m,gz_max_m,theta_v_deg,range_deg,deck_freeboard_"
+      "m\n";
   for (const auto& r : results) {
     std::string names;
     for (const auto& c : r.compartments) names += (names.empty() ? "" : ";") + c;
@@ -242,14 +246,27 @@ std::string damage_csv(const std::vector<compartments::DamageResult>& results) {
     const bool floats = compartments::has_floating_position(r), gz = compartments::has_gz_figures(r.status);
     const bool plane = floats && r.equilibrium.waterplane_defined;
     auto field = [](bool has, double v) { return has ? fmt::format("{:.10g}", v) : std::string(); };
-    csv += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", r.name, names, compartments::to_string(r.status),
+    csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", r.name, names, compartments::to_string(r.status),
                        field(plane, r.equilibrium.waterplane.draft_m),
                        field(floats, r.equilibrium.attitude.heel_rad * kDegPerRad),
                        field(plane, r.equilibrium.waterplane.trim_m), field(floats, r.equilibrium.gm_m),
                        field(gz, r.gz_max_m), field(gz, r.theta_v_rad * kDegPerRad),
-                       field(gz, r.range_rad * kDegPerRad));
+                       field(gz, r.range_rad * kDegPerRad),
+                       field(floats && r.deck_freeboard_m, r.deck_freeboard_m.value_or(0.0)));
   }
   return csv;
+}
+
+std::optional<std::string> deck_immersed_note(const compartments::DamageResult& r) {
+  // Said where s takes the GZ curve's figures; a capsize's s is 0 whatever the deck does.
+  if (!compartments::has_floating_position(r) || !compartments::has_gz_figures(r.status) ||
+      !r.deck_immersed_x_m)
+    return std::nullopt;
+  return fmt::format(
+      "the deck edge is under water from x = {:.1f} to {:.1f} m, {:.2f} m deep at most: the hull counts as "
+      "watertight up to its deck, so only the openings and immersion limits given there bound s (SOLAS "
+      "II-1/7-2.5.2, 7-2.5.3)",
+      (*r.deck_immersed_x_m)[0], (*r.deck_immersed_x_m)[1], -r.deck_freeboard_m.value_or(0.0));
 }
 
 std::string case_verdict(const regulations::CaseResult& c) {

@@ -303,7 +303,7 @@ void damage(Builder& b) {
       rows_html.push_back(
           {html_escape(dc.name), html_escape(names),
            "<span class=\"fail\">" + std::string(compartments::to_string(r.status)) + "</span>", "–", "–",
-           "–", "–", "–", "–", "–"});
+           "–", "–", "–", "–", "–", "–"});
       jd.push_back(j);
       continue;
     }
@@ -352,11 +352,13 @@ void damage(Builder& b) {
          num(e.waterplane.draft_m, 3), num(e.attitude.heel_rad * kDegPerRad, 2), num(e.waterplane.trim_m, 3),
          num(e.gm_m, 3), at_least_gz + num(r.gz_max_m, 3), at_least_range + num(r.range_rad * kDegPerRad, 1),
          num(r.theta_v_rad * r.heel_direction * kDegPerRad, 1) +
-             (r.theta_v_by_opening ? " (" + html_escape(r.theta_v_opening) + ")" : "")});
+             (r.theta_v_by_opening ? " (" + html_escape(r.theta_v_opening) + ")" : ""),
+         r.deck_freeboard_m ? num(*r.deck_freeboard_m, 3) : "–"});
+    if (const auto note = io::deck_immersed_note(r)) b.notes.push_back("damage " + dc.name + ": " + *note);
     jd.push_back(j);
   }
   b.table({"case", "breached", "status", "draft (m)", "heel (deg)", "trim (m)", "GM (m)", "GZmax (m)",
-           "range (deg)", "θv (deg)"},
+           "range (deg)", "θv (deg)", "deck freeboard (m)"},
           rows_html);
   b.html += "<div class=\"grid\">\n" + figures_html + "</div>\n</section>\n";
   b.doc["damage"] = {{"loadcase", lc.name}, {"cases", jd}};
