@@ -288,6 +288,7 @@ struct Task {
     double theta_e_rad = 0.0;
     double gz_max_m = 0.0, range_rad = 0.0;
     bool gz_stopped_at_targets = false;
+    std::optional<double> deck_freeboard_m;
   } governing;
   double s_intermediate = 1.0;
   std::optional<double> equalisation_time_s;
@@ -646,7 +647,9 @@ void evaluate_task(Task& task, const fc::Arrangement& ship, const fc::LoadingCon
     why += (why.empty() ? "" : ", ") + stage_limit;
   }
   task.s_reason = why;
-  task.governing = {r->status, r->equilibrium.attitude.heel_rad, r->gz_max_m, r->range_rad, r->stopped_early};
+  task.governing = {r->status,        r->equilibrium.attitude.heel_rad,
+                    r->gz_max_m,      r->range_rad,
+                    r->stopped_early, r->deck_freeboard_m};
 }
 
 }  // namespace
@@ -948,6 +951,7 @@ IndexResult attained_subdivision_index(const fc::Arrangement& ship, const Initia
           cr.gz_max_m = r.gz_max_m;
           cr.range_deg = r.range_rad * kDegPerRad;
           cr.gz_stopped_at_targets = r.gz_stopped_at_targets;
+          cr.deck_freeboard_m = r.deck_freeboard_m;
           cr.s_intermediate = tasks[governing].s_intermediate;
           cr.equalisation_time_s = tasks[governing].equalisation_time_s;
           cr.final_set = tasks[governing].final_set;

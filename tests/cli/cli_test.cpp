@@ -1045,3 +1045,44 @@ TEST(Cli, DamageTellsWhereTheDeckEdgeIsUnderWater) {
   EXPECT_TRUE(d["deck_immersed_x_m"].is_null());
   EXPECT_EQ(run("damage " + kBox + " --loadcase LC --all").out.find("deck edge"), std::string::npos);
 }
+
+TEST(Cli, IndexCountsTheCasesThatCountWithTheirDeckUnderWater) {
+  // Four 25 m holds in the box at T = 4 m: an end hold flooded puts the deck at that end under water with s
+  // > 0. Each case's JSON has its deck freeboard; the note under the table counts the cases with s > 0 and a
+  // negative one and names the deepest, as the JSON has them.
+  const std::string path = write_ship(
+      "four.yaml",
+      "ship: {name: four holds, type: cargo, subdivision_length_m: 100, breadth_m: 20}\n"
+      "hull:\n  box: {length_m: 100, breadth_m: 20, depth_m: 10}\n"
+      "compartments:\n"
+      "  - {name: H1, box: {x_m: [0, 25], y_m: [-10, 10], z_m: [0, 10]}, permeability: 1}\n"
+      "  - {name: H2, box: {x_m: [25, 50], y_m: [-10, 10], z_m: [0, 10]}, permeability: 1}\n"
+      "  - {name: H3, box: {x_m: [50, 75], y_m: [-10, 10], z_m: [0, 10]}, permeability: 1}\n"
+      "  - {name: H4, box: {x_m: [75, 100], y_m: [-10, 10], z_m: [0, 10]}, permeability: 1}\n"
+      "loadcases:\n  - {name: LC, displacement_t: 8200, lcg_m: 50, tcg_m: 0, vcg_m: 5}\n"
+      "subdivision:\n  zones_x_m: [0, 25, 50, 75, 100]\n  initial_conditions: {ds: LC, dp: LC, dl: LC}\n");
+  const CliRun r = run("index " + path + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  int under = 0;
+  double deepest = 0.0;
+  const json doc = json::parse(r.out);
+  for (const json& c : doc["cases"]) {
+    ASSERT_TRUE(c.contains("deck_freeboard_m"));
+    if (c["deck_freeboard_m"].is_null() || c["s"].get<double>() <= 0.0) continue;
+    const double fb = c["deck_freeboard_m"].get<double>();
+    if (fb < 0.0) {
+      ++under;
+      deepest = std::max(deepest, -fb);
+    }
+  }
+  ASSERT_GT(under, 0);
+  const CliRun text = run("index " + path);
+  ASSERT_EQ(text.status, 0) << text.err;
+  char note[128];
+  std::snprintf(note, sizeof note,
+                "\n%d cases with s > 0 have the deck edge under water at the final equilibrium "
+                "(deepest %.2f m: ",
+                under, deepest);
+  EXPECT_NE(text.out.find(note), std::string::npos) << text.out;
+  EXPECT_EQ(run("index " + kBox).out.find("deck edge"), std::string::npos);  // the midship hold keeps it dry
+}

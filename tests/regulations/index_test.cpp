@@ -305,6 +305,28 @@ TEST(Index, ImmersionLimitUnderTheFinalWaterlineGivesSZero) {
             3);
 }
 
+TEST(Index, EachCaseCarriesItsGoverningSetsDeckFreeboard) {
+  // The box at T = 4 m with an end hold flooded trims until its deck there is under water, and still has
+  // the GZ for s > 0: SOLAS bounds s there by openings and immersion limits only. Each case carries the deck
+  // edge's freeboard at the final equilibrium of the set that governs it, the one flooding that set alone
+  // gives (`damage`).
+  FourZoneShip b(1.0);
+  const fr::IndexResult r = b.index();
+  int floating = 0, under = 0;
+  for (const fr::CaseResult& c : r.results) {
+    if (!fc::has_gz_figures(c.status)) continue;
+    ++floating;
+    ASSERT_TRUE(c.deck_freeboard_m);
+    const fc::DamageResult d =
+        fc::flood({b.hull, b.comps, {}, {}}, b.lc, {"D", c.levels.front().governing}, fc::FloodingOptions{});
+    ASSERT_TRUE(d.deck_freeboard_m);
+    EXPECT_NEAR(*c.deck_freeboard_m, *d.deck_freeboard_m, 1e-9);
+    if (c.s > 0.0 && *c.deck_freeboard_m < 0.0) ++under;
+  }
+  EXPECT_GT(floating, 0);
+  EXPECT_GT(under, 0);
+}
+
 TEST(Index, ImmersionLimitsAreInTheCacheKey) {
   // A design study's cache must not hand a variant with an immersion limit the s of one without.
   FourZoneShip b(1.0);

@@ -111,6 +111,7 @@ int run(const IndexOptions& o) {
                    std::isfinite(l.h_m) ? fmt::format("{:.3f}", l.h_m) : "top", l.v, l.s_min,
                    l.governing.empty() ? std::string("nothing flooded") : io::names_text(ship, l.governing));
     }
+    if (const auto note = io::index_deck_note(r)) fmt::print("\n{}\n", *note);
   }
   return kExitOk;
 }

@@ -312,6 +312,7 @@ Json index_json(const engine::Ship& ship, const regulations::IndexResult& r, con
     j["gz_max_m"] = floats ? Json(c.gz_max_m) : Json(nullptr);
     j["range_deg"] = floats ? Json(c.range_deg) : Json(nullptr);
     j["gz_stopped_at_targets"] = c.gz_stopped_at_targets;
+    j["deck_freeboard_m"] = floats && c.deck_freeboard_m ? Json(*c.deck_freeboard_m) : Json(nullptr);
     j["s_intermediate"] = c.s_intermediate;
     j["equalisation_time_s"] = c.equalisation_time_s ? Json(*c.equalisation_time_s) : Json(nullptr);
     Json final_names = Json::array();
@@ -335,7 +336,7 @@ Json index_json(const engine::Ship& ship, const regulations::IndexResult& r, con
 std::string index_csv(const engine::Ship& ship, const regulations::IndexResult& r) {
   std::string csv =
       "draught,zones,side,barrier,b_m,compartments,p,r,v,s,contribution,status,theta_e_deg,gz_max_m,range_"
-      "deg,levels,verdict,gz_stopped_at_targets\n";
+      "deg,levels,verdict,gz_stopped_at_targets,deck_freeboard_m\n";
   for (const auto& c : r.results) {
     const regulations::GeneratedCase& g = r.cases[c.case_index];
     std::string names = names_text(ship, g.compartments);
@@ -343,13 +344,35 @@ std::string index_csv(const engine::Ship& ship, const regulations::IndexResult& 
     const bool floats = compartments::has_gz_figures(c.status);  // else θe, GZmax and range are empty
     auto figure = [&](double x) { return floats ? fmt::format("{:.10g}", x) : std::string(); };
     csv += fmt::format(
-        "{},{},{},{},{:.10g},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{},{},{},{},{},\"{}\",{}\n",
+        "{},{},{},{},{:.10g},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{},{},{},{},{},\"{}\",{},{}\n",
         draught_name(c.draught), zone_text(g), regulations::to_string(g.side), g.barrier, g.b_m, names, g.p,
         g.r, c.v, c.s, c.contribution, compartments::to_string(c.status), figure(c.theta_e_deg),
         figure(c.gz_max_m), figure(c.range_deg), c.levels.size(), case_verdict(c),
-        c.gz_stopped_at_targets ? "true" : "false");  // GZmax and range are then lower bounds
+        c.gz_stopped_at_targets ? "true" : "false",  // GZmax and range are then lower bounds
+        floats && c.deck_freeboard_m ? fmt::format("{:.10g}", *c.deck_freeboard_m) : std::string());
   }
   return csv;
+}
+
+std::optional<std::string> index_deck_note(const regulations::IndexResult& r) {
+  std::size_t count = 0;
+  const regulations::CaseResult* deepest = nullptr;
+  for (const auto& c : r.results)
+    if (c.s > 0.0 && compartments::has_gz_figures(c.status) && c.deck_freeboard_m &&
+        *c.deck_freeboard_m < 0.0) {
+      ++count;
+      if (!deepest || *c.deck_freeboard_m < *deepest->deck_freeboard_m) deepest = &c;
+    }
+  if (!deepest) return std::nullopt;
+  const regulations::GeneratedCase& g = r.cases[deepest->case_index];
+  return fmt::format(
+      "{} case{} with s > 0 {} the deck edge under water at the final equilibrium (deepest {:.2f} m: {} "
+      "zones {} "
+      "{} k {}). The hull counts as watertight up to its deck: only openings and immersion limits on the "
+      "deck "
+      "(subdivision.immersion_limits) would lower s there (SOLAS II-1/7-2.5.2, 7-2.5.3).",
+      count, count == 1 ? "" : "s", count == 1 ? "has" : "have", -*deepest->deck_freeboard_m,
+      draught_name(deepest->draught), zone_text(g), regulations::to_string(g.side), g.barrier);
 }
 
 std::pair<std::string, std::string> opening_sides(const engine::Ship& ship,

@@ -390,6 +390,7 @@ void index(Builder& b) {
     b.html += "</section>\n";
     return;
   }
+  if (const auto note = io::index_deck_note(r)) b.note("Index: " + *note);
   std::vector<std::vector<std::string>> rows;
   json jp = json::array();
   for (int k = 0; k < 3; ++k) {

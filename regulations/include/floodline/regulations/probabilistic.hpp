@@ -160,6 +160,10 @@ struct CaseResult {
   std::optional<double> equalisation_time_s;  // through its cross-flooding devices, if any
   std::vector<std::size_t> final_set;         // the set after flooding in time (with the rooms reached)
   bool gz_stopped_at_targets = false;  // the curve stopped once s was capped: GZmax, range are "at least"
+  // That set's deck edge at its final stage (compartments::DamageResult::deck_freeboard_m): its least height
+  // above the waterline, negative where the deck is under water (which s does not see: openings and
+  // immersion limits on the deck do).
+  std::optional<double> deck_freeboard_m;
   compartments::DamageStatus status = compartments::DamageStatus::survives;
 };
 

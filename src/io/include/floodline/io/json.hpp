@@ -53,6 +53,9 @@ const char* draught_name(compartments::Draught d);  // ds, dp, dl
 // level whose s_min is below 1), or the outcome of the flooding (sinks, capsizes, no_equilibrium,
 // no_positive_stability) of the set that governs the first level.
 std::string case_verdict(const regulations::CaseResult& c);
+// How many cases with s > 0 have the deck edge under water at their final equilibrium, and the deepest:
+// what says so under the index table and in the report's notes; nothing where there is none.
+std::optional<std::string> index_deck_note(const regulations::IndexResult& r);
 std::string zone_text(const regulations::GeneratedCase& g);  // "3" or "3-5"
 std::string names_text(const engine::Ship& ship,
                        const std::vector<std::size_t>& compartments);  // "A,B" or "-"
