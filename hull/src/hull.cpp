@@ -223,18 +223,16 @@ std::vector<bool> find_flat_faces(const TriangleMesh& mesh, const Eigen::Vector3
   return in_face;
 }
 
-// Hull::deck_edge (hull.hpp): per strip of [0, Lpp] and per side, the deck vertex with the largest z + |y|.
+// Hull::deck_edge (hull.hpp): per strip of the length and per side, the deck vertex with the largest z + |y|.
 std::vector<Eigen::Vector3d> deck_edge_points(const TriangleMesh& mesh, const HullParticulars& hp) {
   constexpr int kStrips = 200;
-  double x0 = 0.0, x1 = hp.length_m;
-  if (!hp.length_is_lpp) {
-    x0 = std::numeric_limits<double>::infinity();
-    x1 = -x0;
-    for (const auto& v : mesh.vertices) {
-      x0 = std::min(x0, v.x());
-      x1 = std::max(x1, v.x());
-    }
+  double x_min = std::numeric_limits<double>::infinity(), x_max = -x_min;
+  for (const auto& v : mesh.vertices) {
+    x_min = std::min(x_min, v.x());
+    x_max = std::max(x_max, v.x());
   }
+  // From the aft end (a stern overhang's deck is the first to go under by the stern) to the FP.
+  const double x0 = x_min, x1 = hp.length_is_lpp ? std::min(hp.length_m, x_max) : x_max;
   if (!(x1 > x0)) return {};
   std::vector<bool> on_deck(mesh.vertices.size(), false);
   for (const auto& t : mesh.triangles) {

@@ -42,6 +42,17 @@ TEST(BoxBarge, DeckEdgeIsTheFourTopCorners) {
   EXPECT_EQ(edge, corners);
 }
 
+TEST(BoxBarge, DeckEdgeRunsFromTheAftEndToTheFp) {
+  // A box from x = −5 to 105 m with Lpp 100 m: the deck aft of the AP (a stern overhang, the first to go
+  // under by the stern) is in, the end forward of the FP (where a bulb's top would be) is not.
+  fh::TriangleMesh m = fh::make_box_mesh(110, B, D);
+  for (auto& v : m.vertices) v.x() -= 5.0;
+  const fh::Hull hull(m, {L, B, D, L / 2});
+  std::vector<Eigen::Vector3d> edge = hull.deck_edge();
+  std::sort(edge.begin(), edge.end(), [](const auto& a, const auto& b) { return a.y() < b.y(); });
+  EXPECT_EQ(edge, (std::vector<Eigen::Vector3d>{{-5, -B / 2, D}, {-5, B / 2, D}}));
+}
+
 TEST(BoxBarge, HydrostaticsEqualClosedForms) {
   const fh::Hull hull = ft::box_barge();
   const fh::Hydrostatics h = fh::hydrostatics(hull, {T, 0.0, 0.0}, {});

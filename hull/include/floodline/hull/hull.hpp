@@ -103,13 +103,14 @@ class Hull {
   const std::vector<detail::TriangleCorners>& corners() const { return corners_; }  // not on flat faces
   const std::vector<detail::FaceEdge>& face_edges() const { return edges_; }
   const std::vector<detail::SectionSegment>& midship_section() const { return section_; }
-  // The deck edge, as points in ship axes: between the perpendiculars (x in [0, Lpp], the mesh's x extent
-  // without an Lpp) cut into 200 equal strips, on each side (y >= 0 port, y <= 0 starboard) the vertex of
-  // the deck that lies furthest out and up (largest z + |y|), a vertex of the deck being one of a triangle
-  // that faces up within 60° (n_z >= 0.5: flat, cambered or sheered). That is the corner of the deck and
-  // the side shell, (±B/2, D) for a box, and the top of the stem or transom at the ends. A strip without
-  // such a vertex gives none; a bulb forward of the FP is outside the strips. Along a straight edge between
-  // two of these points the height over any plane is linear, so the least height is at one of them.
+  // The deck edge, as points in ship axes: the hull from its aft end to the FP (x = Lpp; the mesh's forward
+  // end without an Lpp) cut into 200 equal strips, on each side (y >= 0 port, y <= 0 starboard) the vertex
+  // of the deck that lies furthest out and up (largest z + |y|), a vertex of the deck being one of a
+  // triangle that faces up within 60° (n_z >= 0.5: flat, cambered or sheered). That is the corner of the
+  // deck and the side shell, (±B/2, D) for a box, and the top of the stem or transom at the ends. A strip
+  // without such a vertex gives none; a bulb forward of the FP is outside the strips (the top of a bulb
+  // faces up too), a stern overhang inside. Along a straight edge between two of these points the height
+  // over any plane is linear, so the least height is at one of them.
   const std::vector<Eigen::Vector3d>& deck_edge() const { return deck_edge_; }
 
  private:
