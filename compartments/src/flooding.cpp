@@ -400,8 +400,9 @@ DamageResult assess_stability(DamageResult r, const hull::FloatingBody& body, co
     r.openings.push_back(s);
   }
   // The deck edge at the equilibrium: its points' heights are linear along the edge between them.
+  const Eigen::Vector3d up = hull::attitude_normal(e.attitude.heel_rad, e.attitude.trim_angle_rad);
   for (const Eigen::Vector3d& p : body.hull->deck_edge()) {
-    const double h = height_above(e.attitude, p);
+    const double h = up.dot(p) - e.attitude.offset_m;  // height_above, the normal taken once
     r.deck_freeboard_m = r.deck_freeboard_m ? std::min(*r.deck_freeboard_m, h) : h;
     if (h < 0.0)
       r.deck_immersed_x_m = r.deck_immersed_x_m
