@@ -111,7 +111,7 @@ BENCHMARK(BM_RoRoKernelCall)->Arg(0)->Arg(1)->Unit(benchmark::kNanosecond);
 
 // One bulkhead of a study moved, the cache warm from the base design: only the flooding calculations whose
 // rooms or tanks changed run again. Arg: 0 the cargo ship's x = 120 m bulkhead (holds 10/11, no tank of a
-// load case on it), 1 the Ro-Ro's x = 163 m bulkhead (T60 bounds it: empty at ds, partly filled at dp).
+// load case on it), 1 the Ro-Ro's x = 163 m bulkhead (T60 bounds it: 99.4 % full at ds, empty at dp, dl).
 static void BM_IncrementalBulkhead(benchmark::State& state) {
   const bool roro = state.range(0) == 1;
   const fe::Ship ship = floodline::io::load_ship(roro ? FLOODLINE_EXAMPLES "/ro-ro/ship.yaml"
