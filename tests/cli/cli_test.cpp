@@ -1015,8 +1015,9 @@ TEST(Cli, CasesOnBothSidesWhereAnOpeningHasNoMirror) {
 TEST(Cli, DamageTellsWhereTheDeckEdgeIsUnderWater) {
   // The box barge flooded over its aft 20 m trims by the stern until its deck aft is under water. It still
   // survives: the hull counts as watertight up to its deck. The case's JSON has the deck edge's least
-  // freeboard (negative: how deep) and where it is under; the table says so under it, naming the case; the
-  // CSV has the freeboard as its last column. The midship case of the example keeps its deck dry: D − T.
+  // freeboard (negative: how deep) and where it is under; the table says so under it, naming the case (and
+  // `flood` under its final stage); the CSV has the freeboard as its last column. The midship case of the
+  // example keeps its deck dry: D − T.
   const std::string path =
       write_ship("aft.yaml", file_with(kBox, "box: {x_m: [40, 60], y_m: [-10, 10], z_m: [0, 10]}",
                                        "box: {x_m: [0, 20], y_m: [-10, 10], z_m: [0, 10]}"));
@@ -1038,6 +1039,9 @@ TEST(Cli, DamageTellsWhereTheDeckEdgeIsUnderWater) {
   const CliRun csv = run("damage " + path + " --loadcase LC --all --csv");
   std::snprintf(field, sizeof field, ",%.10g\n", c["deck_freeboard_m"].get<double>());
   EXPECT_NE(csv.out.find(field), std::string::npos) << csv.out;
+  const CliRun flood = run("flood " + path + " --loadcase LC --case D1");  // its final stage: the same note
+  ASSERT_EQ(flood.status, 0) << flood.err;
+  EXPECT_NE(flood.out.find(std::string("\nfinal: ") + (note + 5)), std::string::npos) << flood.out;
 
   const CliRun dry = run("damage " + kBox + " --loadcase LC --all --json");
   const json d = json::parse(dry.out)["cases"][0];

@@ -98,6 +98,8 @@ int run(FloodOptions o) {
           "final one):{}\n",
           under.empty() ? " none" : under);
     }
+    for (const auto& st : run.stages)
+      if (const auto note = io::deck_immersed_note(st.result)) fmt::print("\n{}: {}\n", st.label, *note);
     fmt::print("\ns_intermediate (SOLAS II-1/7-2.2, {} ship) = {:.4f}{}\n",
                ship.info.type == engine::ShipType::passenger ? "passenger" : "cargo", a.s_intermediate,
                a.reason.empty() ? "" : " — " + a.reason);
