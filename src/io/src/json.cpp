@@ -237,8 +237,8 @@ std::string gz_points_csv(const std::vector<hull::GzPoint>& points, double sign)
 
 std::string damage_csv(const std::vector<compartments::DamageResult>& results) {
   std::string csv =
-      "name,compartments,status,draft_m,heel_deg,trim_m,gm_m,gz_max_m,theta_v_deg,range_deg,deck_freeboard_"
-      "m\n";
+      "name,compartments,status,draft_m,heel_deg,trim_m,gm_m,gz_max_m,theta_v_deg,range_deg,"
+      "deck_freeboard_m\n";
   for (const auto& r : results) {
     std::string names;
     for (const auto& c : r.compartments) names += (names.empty() ? "" : ";") + c;
@@ -366,11 +366,10 @@ std::optional<std::string> index_deck_note(const regulations::IndexResult& r) {
   if (!deepest) return std::nullopt;
   const regulations::GeneratedCase& g = r.cases[deepest->case_index];
   return fmt::format(
-      "{} case{} with s > 0 {} the deck edge under water at the final equilibrium (deepest {:.2f} m: {} "
-      "zones {} "
-      "{} k {}). The hull counts as watertight up to its deck: only openings and immersion limits on the "
-      "deck "
-      "(subdivision.immersion_limits) would lower s there (SOLAS II-1/7-2.5.2, 7-2.5.3).",
+      "{} case{} with s > 0 {} the deck edge under water at the final equilibrium "
+      "(deepest {:.2f} m: {} zones {} {} k {}). The hull counts as watertight up to its deck: "
+      "only openings and immersion limits on the deck (subdivision.immersion_limits) would lower s there "
+      "(SOLAS II-1/7-2.5.2, 7-2.5.3).",
       count, count == 1 ? "" : "s", count == 1 ? "has" : "have", -*deepest->deck_freeboard_m,
       draught_name(deepest->draught), zone_text(g), regulations::to_string(g.side), g.barrier);
 }
