@@ -399,17 +399,9 @@ DamageResult assess_stability(DamageResult r, const hull::FloatingBody& body, co
     s.immersed = s.height_above_waterline_m < 0.0;
     r.openings.push_back(s);
   }
-  // The deck edge at the equilibrium: its points' heights are linear along the edge between them.
-  const Eigen::Vector3d up = hull::attitude_normal(e.attitude.heel_rad, e.attitude.trim_angle_rad);
-  for (const Eigen::Vector3d& p : body.hull->deck_edge()) {
-    const double h = up.dot(p) - e.attitude.offset_m;  // height_above, the normal taken once
-    r.deck_freeboard_m = r.deck_freeboard_m ? std::min(*r.deck_freeboard_m, h) : h;
-    if (h < 0.0)
-      r.deck_immersed_x_m = r.deck_immersed_x_m
-                                ? std::array<double, 2>{std::min((*r.deck_immersed_x_m)[0], p.x()),
-                                                        std::max((*r.deck_immersed_x_m)[1], p.x())}
-                                : std::array<double, 2>{p.x(), p.x()};
-  }
+  const hull::DeckFreeboard deck = hull::deck_freeboard(*body.hull, e.attitude);
+  r.deck_freeboard_m = deck.least_m;
+  r.deck_immersed_x_m = deck.immersed_x_m;
 
   if (stands_on_end(e)) {
     // The only balance left is the ship standing on its end: it has pitchpoled. Told first, since such a

@@ -91,6 +91,8 @@ LoadingSummary summarize_loading(const hull::Hull& hull, const std::vector<Compa
   s.centre_of_gravity_m = b.centre_of_gravity_m(Eigen::Vector3d(0, 0, 1));
   s.equilibrium = hull::solve_equilibrium(b, env);
   s.free_surface_moment_tm = s.equilibrium.free_surface_moment_tm;
+  if (s.equilibrium.status == hull::EquilibriumStatus::converged)
+    s.deck_freeboard_m = hull::deck_freeboard(hull, s.equilibrium.attitude).least_m;
   return s;
 }
 

@@ -29,6 +29,21 @@ Eigen::Vector3d attitude_normal(double heel_rad, double trim_angle_rad) {
   return {st, ct * std::sin(heel_rad), ct * std::cos(heel_rad)};
 }
 
+DeckFreeboard deck_freeboard(const Hull& hull, const Attitude& a) {
+  // Along the straight edge between two points the height is linear: the least is at one of them.
+  const Eigen::Vector3d up = attitude_normal(a.heel_rad, a.trim_angle_rad);
+  DeckFreeboard f;
+  for (const Eigen::Vector3d& p : hull.deck_edge()) {
+    const double h = up.dot(p) - a.offset_m;
+    f.least_m = f.least_m ? std::min(*f.least_m, h) : h;
+    if (h < 0.0)
+      f.immersed_x_m = f.immersed_x_m ? std::array<double, 2>{std::min((*f.immersed_x_m)[0], p.x()),
+                                                              std::max((*f.immersed_x_m)[1], p.x())}
+                                      : std::array<double, 2>{p.x(), p.x()};
+  }
+  return f;
+}
+
 Attitude to_attitude(const Waterplane& wp, const HullParticulars& hp) {
   // Plane z = T - s (x - x_ref) - y tan h, s = trim/Lpp: normal ∝ (s cos h, sin h, cos h).
   Attitude a;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <tuple>
 #include <vector>
@@ -51,6 +52,25 @@ TEST(BoxBarge, DeckEdgeRunsFromTheAftEndToTheFp) {
   std::vector<Eigen::Vector3d> edge = hull.deck_edge();
   std::sort(edge.begin(), edge.end(), [](const auto& a, const auto& b) { return a.y() < b.y(); });
   EXPECT_EQ(edge, (std::vector<Eigen::Vector3d>{{-5, -B / 2, D}, {-5, B / 2, D}}));
+}
+
+TEST(BoxBarge, DeckFreeboardIsTheLowDeckCornersHeight) {
+  // Upright at T the deck is D − T above the water; heeled φ about the centreline at T, the low corners are
+  // (D − T) cos φ − (B/2) sin φ above it, and under water past the deck edge's immersion, all along.
+  const fh::Hull hull = ft::box_barge();
+  for (const double heel_deg : {0.0, 10.0, 40.0}) {
+    const double phi = heel_deg * kDeg;
+    const fh::DeckFreeboard f = fh::deck_freeboard(hull, fh::to_attitude({T, phi, 0.0}, hull.particulars()));
+    ASSERT_TRUE(f.least_m) << heel_deg;
+    const double expected = (D - T) * std::cos(phi) - B / 2 * std::sin(phi);
+    EXPECT_NEAR(*f.least_m, expected, 1e-12) << heel_deg;
+    if (expected < 0.0) {
+      ASSERT_TRUE(f.immersed_x_m) << heel_deg;
+      EXPECT_EQ(*f.immersed_x_m, (std::array<double, 2>{0.0, L}));
+    } else {
+      EXPECT_FALSE(f.immersed_x_m) << heel_deg;
+    }
+  }
 }
 
 TEST(BoxBarge, HydrostaticsEqualClosedForms) {

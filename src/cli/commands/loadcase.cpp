@@ -58,6 +58,9 @@ int run(const LoadcaseOptions& o) {
                hull::to_string(e.status), e.waterplane.draft_m, e.draft_aft_m, e.draft_fwd_m,
                shown(e.attitude.heel_rad * kDegPerRad, 3), shown(e.waterplane.trim_m, 4));
     fmt::print("GM fluid {:.4f} m, GM solid {:.4f} m, GMl {:.3f} m\n", e.gm_m, e.gm_solid_m, e.gml_m);
+    if (s.deck_freeboard_m)
+      fmt::print("deck freeboard {:.4f} m (the deck edge's least height above the waterline)\n",
+                 *s.deck_freeboard_m);
     if (!e.message.empty()) fmt::print("  {}\n", e.message);
   }
   if (!answered) {

@@ -522,6 +522,7 @@ Json loadcase_json(const engine::Ship& ship, const engine::LoadCase& lc,
   l["tanks"] = tanks;
   Json eq = to_json(s.equilibrium);
   eq["gm_solid_m"] = s.equilibrium.gm_solid_m;
+  eq["deck_freeboard_m"] = s.deck_freeboard_m ? Json(*s.deck_freeboard_m) : Json(nullptr);
   return {{"loadcase", l}, {"equilibrium", eq}};
 }
 

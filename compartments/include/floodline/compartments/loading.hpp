@@ -1,6 +1,7 @@
 #pragma once
 // Loading conditions: masses and tank contents, turned into the floating body the hull layer solves.
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,9 @@ struct LoadingSummary {
   Eigen::Vector3d centre_of_gravity_m = Eigen::Vector3d::Zero();  // liquids level in the ship upright
   double free_surface_moment_tm = 0.0;                            // at the equilibrium
   hull::Equilibrium equilibrium;                                  // GM solid and fluid inside
+  // The deck edge's least height above that waterline (hull::deck_freeboard): the intact freeboard to it.
+  // Empty without a converged equilibrium or a deck edge.
+  std::optional<double> deck_freeboard_m;
 };
 LoadingSummary summarize_loading(const hull::Hull& hull, const std::vector<Compartment>& compartments,
                                  const LoadingCondition& lc, const hull::Environment& env);

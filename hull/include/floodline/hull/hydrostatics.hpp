@@ -2,6 +2,7 @@
 // Exact hydrostatics of a closed hull mesh cut by a plane (divergence theorem, triangle-by-triangle
 // clipping). No CGAL and no allocation in this path.
 #include <Eigen/Core>
+#include <array>
 #include <optional>
 
 #include "floodline/base/environment.hpp"
@@ -31,6 +32,15 @@ struct Attitude {
 };
 
 Eigen::Vector3d attitude_normal(double heel_rad, double trim_angle_rad);
+
+// The deck edge (Hull::deck_edge) against a waterplane: its least height above it along the normal (the
+// vertical; negative: that deep under water) and the x extent of its points under it. No least height for a
+// hull without a deck edge (no face looks up).
+struct DeckFreeboard {
+  std::optional<double> least_m;
+  std::optional<std::array<double, 2>> immersed_x_m;
+};
+DeckFreeboard deck_freeboard(const Hull& hull, const Attitude& a);
 Attitude to_attitude(const Waterplane& wp, const HullParticulars& hp);
 // Inverse of to_attitude. With the ship on its side or on end (|cos| < 1e-9 of heel or trim angle), or
 // trimmed past its end (|trim angle| > 90°, which to_attitude never gives), draft and trim are not defined:
