@@ -258,8 +258,8 @@ std::vector<Eigen::Vector3d> deck_edge_points(const TriangleMesh& mesh, const Hu
     }
   }
   std::vector<Eigen::Vector3d> points;
-  for (const auto& [i, score] : best)
-    if (i >= 0) points.push_back(mesh.vertices[static_cast<std::size_t>(i)]);
+  for (const auto& b : best)
+    if (b.first >= 0) points.push_back(mesh.vertices[static_cast<std::size_t>(b.first)]);
   return points;
 }
 
