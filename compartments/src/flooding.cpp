@@ -399,9 +399,7 @@ DamageResult assess_stability(DamageResult r, const hull::FloatingBody& body, co
     s.immersed = s.height_above_waterline_m < 0.0;
     r.openings.push_back(s);
   }
-  const hull::DeckFreeboard deck = hull::deck_freeboard(*body.hull, e.attitude);
-  r.deck_freeboard_m = deck.least_m;
-  r.deck_immersed_x_m = deck.immersed_x_m;
+  r.deck_edge = hull::deck_freeboard(*body.hull, e.attitude);
 
   if (stands_on_end(e)) {
     // The only balance left is the ship standing on its end: it has pitchpoled. Told first, since such a

@@ -649,7 +649,7 @@ void evaluate_task(Task& task, const fc::Arrangement& ship, const fc::LoadingCon
   task.s_reason = why;
   task.governing = {r->status,        r->equilibrium.attitude.heel_rad,
                     r->gz_max_m,      r->range_rad,
-                    r->stopped_early, r->deck_freeboard_m};
+                    r->stopped_early, r->deck_edge.least_m};
 }
 
 }  // namespace

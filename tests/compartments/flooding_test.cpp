@@ -105,10 +105,10 @@ TEST(DeckEdge, FreeboardIsTheLowCornersHeightOverTheFinalWaterline) {
   const double phi = r.equilibrium.attitude.heel_rad;
   ASSERT_GT(phi, 0.01);
   ASSERT_NEAR(r.equilibrium.waterplane.trim_m, 0.0, 1e-9);
-  ASSERT_TRUE(r.deck_freeboard_m);
-  EXPECT_NEAR(*r.deck_freeboard_m,
+  ASSERT_TRUE(r.deck_edge.least_m);
+  EXPECT_NEAR(*r.deck_edge.least_m,
               (D - r.equilibrium.waterplane.draft_m) * std::cos(phi) - B / 2 * std::sin(phi), 1e-9);
-  EXPECT_FALSE(r.deck_immersed_x_m);
+  EXPECT_FALSE(r.deck_edge.immersed_x_m);
 }
 
 // Flooded over its aft 20 m the barge trims by the stern until its deck aft is under: the deck edge's
@@ -120,11 +120,11 @@ TEST(DeckEdge, ADeckUnderWaterIsToldWhereAndHowDeep) {
   ASSERT_NEAR(r.equilibrium.attitude.heel_rad, 0.0, 1e-9);
   ASSERT_GT(r.equilibrium.draft_aft_m, D);
   const double theta = std::atan(r.equilibrium.waterplane.trim_m / L);
-  ASSERT_TRUE(r.deck_freeboard_m);
-  EXPECT_NEAR(*r.deck_freeboard_m, (D - r.equilibrium.draft_aft_m) * std::cos(theta), 1e-9);
-  ASSERT_TRUE(r.deck_immersed_x_m);
-  EXPECT_EQ((*r.deck_immersed_x_m)[0], 0.0);
-  EXPECT_EQ((*r.deck_immersed_x_m)[1], 0.0);
+  ASSERT_TRUE(r.deck_edge.least_m);
+  EXPECT_NEAR(*r.deck_edge.least_m, (D - r.equilibrium.draft_aft_m) * std::cos(theta), 1e-9);
+  ASSERT_TRUE(r.deck_edge.immersed_x_m);
+  EXPECT_EQ((*r.deck_edge.immersed_x_m)[0], 0.0);
+  EXPECT_EQ((*r.deck_edge.immersed_x_m)[1], 0.0);
 }
 
 TEST(LostBuoyancy, TheCurvesFirstPointIsTheEquilibriumsOwn) {

@@ -319,8 +319,8 @@ TEST(Index, EachCaseCarriesItsGoverningSetsDeckFreeboard) {
     ASSERT_TRUE(c.deck_freeboard_m);
     const fc::DamageResult d =
         fc::flood({b.hull, b.comps, {}, {}}, b.lc, {"D", c.levels.front().governing}, fc::FloodingOptions{});
-    ASSERT_TRUE(d.deck_freeboard_m);
-    EXPECT_NEAR(*c.deck_freeboard_m, *d.deck_freeboard_m, 1e-9);
+    ASSERT_TRUE(d.deck_edge.least_m);
+    EXPECT_NEAR(*c.deck_freeboard_m, *d.deck_edge.least_m, 1e-9);
     if (c.s > 0.0 && *c.deck_freeboard_m < 0.0) ++under;
   }
   EXPECT_GT(floating, 0);

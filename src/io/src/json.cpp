@@ -145,8 +145,9 @@ Json to_json(const compartments::DamageResult& r) {
                         : Json(r.theta_v_by_opening ? "opening " + r.theta_v_opening
                                                     : (r.vanishing_found ? "gz" : "end of computed range"));
   j["range_deg"] = stable(r.range_rad * kDegPerRad);
-  j["deck_freeboard_m"] = floats && r.deck_freeboard_m ? Json(*r.deck_freeboard_m) : Json(nullptr);
-  j["deck_immersed_x_m"] = floats && r.deck_immersed_x_m ? Json(*r.deck_immersed_x_m) : Json(nullptr);
+  j["deck_freeboard_m"] = floats && r.deck_edge.least_m ? Json(*r.deck_edge.least_m) : Json(nullptr);
+  j["deck_immersed_x_m"] =
+      floats && r.deck_edge.immersed_x_m ? Json(*r.deck_edge.immersed_x_m) : Json(nullptr);
   Json ops = Json::array();
   for (const auto& o : r.openings) {
     Json oj;
@@ -252,7 +253,7 @@ std::string damage_csv(const std::vector<compartments::DamageResult>& results) {
                        field(plane, r.equilibrium.waterplane.trim_m), field(floats, r.equilibrium.gm_m),
                        field(gz, r.gz_max_m), field(gz, r.theta_v_rad * kDegPerRad),
                        field(gz, r.range_rad * kDegPerRad),
-                       field(floats && r.deck_freeboard_m, r.deck_freeboard_m.value_or(0.0)));
+                       field(floats && r.deck_edge.least_m, r.deck_edge.least_m.value_or(0.0)));
   }
   return csv;
 }
@@ -260,13 +261,13 @@ std::string damage_csv(const std::vector<compartments::DamageResult>& results) {
 std::optional<std::string> deck_immersed_note(const compartments::DamageResult& r) {
   // Said where s takes the GZ curve's figures; a capsize's s is 0 whatever the deck does.
   if (!compartments::has_floating_position(r) || !compartments::has_gz_figures(r.status) ||
-      !r.deck_immersed_x_m)
+      !r.deck_edge.immersed_x_m)
     return std::nullopt;
   return fmt::format(
       "the deck edge is under water from x = {:.1f} to {:.1f} m, {:.2f} m deep at most: the hull counts as "
       "watertight up to its deck, so only the openings and immersion limits given there bound s (SOLAS "
       "II-1/7-2.5.2, 7-2.5.3)",
-      (*r.deck_immersed_x_m)[0], (*r.deck_immersed_x_m)[1], -r.deck_freeboard_m.value_or(0.0));
+      (*r.deck_edge.immersed_x_m)[0], (*r.deck_edge.immersed_x_m)[1], -r.deck_edge.least_m.value_or(0.0));
 }
 
 std::string case_verdict(const regulations::CaseResult& c) {

@@ -353,7 +353,7 @@ void damage(Builder& b) {
          num(e.gm_m, 3), at_least_gz + num(r.gz_max_m, 3), at_least_range + num(r.range_rad * kDegPerRad, 1),
          num(r.theta_v_rad * r.heel_direction * kDegPerRad, 1) +
              (r.theta_v_by_opening ? " (" + html_escape(r.theta_v_opening) + ")" : ""),
-         r.deck_freeboard_m ? num(*r.deck_freeboard_m, 3) : "–"});
+         r.deck_edge.least_m ? num(*r.deck_edge.least_m, 3) : "–"});
     if (const auto note = io::deck_immersed_note(r)) b.notes.push_back("damage " + dc.name + ": " + *note);
     jd.push_back(j);
   }

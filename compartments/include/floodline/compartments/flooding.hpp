@@ -2,8 +2,6 @@
 // Flooding of damaged compartments: lost buoyancy at constant displacement (SOLAS II-1/7-2), the added-weight
 // method for comparison, and flooding stages (each breached compartment with its own filling).
 #include <Eigen/Core>
-#include <array>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -115,13 +113,11 @@ struct DamageResult {
   bool stopped_early = false;  // the curve stopped at the FloodingOptions stop criteria (GZmax, range ≥ them)
   double range_rad = 0.0;      // θv - θe
   std::vector<OpeningState> openings;
-  // The hull's deck edge (hull::Hull::deck_edge) at the equilibrium: its least height above the waterline,
-  // along the vertical (negative: that deep under water), and, where some of it is under, the x extent of
-  // the points that are. The hull counts as watertight up to its deck wherever it is, so an immersed deck
+  // The hull's deck edge at the equilibrium (hull::deck_freeboard: its least height above the waterline and
+  // where it is under). The hull counts as watertight up to its deck wherever it is, so an immersed deck
   // edge changes no figure above; openings and immersion limits on the deck are what give s = 0 for it
-  // (SOLAS II-1/7-2.5.2, 7-2.5.3). Empty where the hull has no deck edge (no face looks up).
-  std::optional<double> deck_freeboard_m;
-  std::optional<std::array<double, 2>> deck_immersed_x_m;
+  // (SOLAS II-1/7-2.5.2, 7-2.5.3).
+  hull::DeckFreeboard deck_edge;
 };
 
 // A result with a floating position to show: the ship neither sinks nor lacks an equilibrium, and the
